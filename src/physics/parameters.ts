@@ -1,0 +1,82 @@
+import { boxSize, type Box, type Vec3 } from './vec.ts';
+import { kernelCoefficients, poly6, type KernelCoefficients } from './kernels.ts';
+import { gridForDomain, type GridSpec } from './grid.ts';
+
+/**
+ * The physical parameters of one SPH run, in SI units. This is what the CPU reference and the GPU
+ * step both consume; the UI/URL schema (src/params) maps user-facing controls onto it.
+ */
+export interface SphParameters {
+  /** Smoothing radius h [m]: kernel support, and the grid's voxel size. */
+  readonly smoothingRadius: number;
+  /** Initial lattice spacing s [m] of the fluid blocks; fixes the particle mass (see particleMass). */
+  readonly particleSpacing: number;
+  /** Rest density ρ0 [kg/m³]. */
+  readonly restDensity: number;
+  /** Stiffness k [m²/s²] of the equation of state p = p0 + k(ρ − ρ0); the speed of sound is c = √k. */
+  readonly stiffness: number;
+  /** Rest pressure p0 [Pa]. */
+  readonly restPressure: number;
+  /** Dynamic viscosity μ [Pa·s] (Müller et al. 2003, eq. 14). */
+  readonly viscosity: number;
+  /** Gravity [m/s²]. */
+  readonly gravity: Vec3;
+  /** Time step dt [s]. */
+  readonly timeStep: number;
+  /** Fraction of the normal velocity kept when a particle bounces off a wall (0 = inelastic, 1 = elastic). */
+  readonly wallRestitution: number;
+  /** The box the particles' centres are kept in [m]. */
+  readonly domain: Box;
+}
+
+/** Everything computed once from the parameters (on the CPU) and shared by the reference and the GPU. */
+export interface DerivedConstants {
+  readonly kernel: KernelCoefficients;
+  readonly particleMass: number;
+  readonly grid: GridSpec;
+}
+
+/**
+ * Particle mass for lattice spacing s: m = ρ0 / Σ_j W_poly6(|x_j|), the sum over the points x_j of an
+ * infinite cubic lattice of spacing s (the particle itself included). A particle inside a freshly
+ * filled block then sums to exactly ρ0, so the fluid starts at rest pressure instead of with the
+ * few-percent density error of the naïve m = ρ0 s³ (the SPH sum is not the integral at h ≈ 2s).
+ */
+export function particleMass(spacing: number, h: number, restDensity: number): number {
+  const c = kernelCoefficients(h);
+  const n = Math.ceil(h / spacing);
+  let sum = 0;
+  for (let i = -n; i <= n; i++)
+    for (let j = -n; j <= n; j++)
+      for (let k = -n; k <= n; k++) sum += poly6((i * i + j * j + k * k) * spacing * spacing, c);
+  return restDensity / sum;
+}
+
+export function deriveConstants(p: SphParameters): DerivedConstants {
+  validateParameters(p);
+  return {
+    kernel: kernelCoefficients(p.smoothingRadius),
+    particleMass: particleMass(p.particleSpacing, p.smoothingRadius, p.restDensity),
+    grid: gridForDomain(p.domain, p.smoothingRadius),
+  };
+}
+
+/** Rejects parameters no SPH step can use, naming the parameter. (Ranges for users live in src/params.) */
+export function validateParameters(p: SphParameters): void {
+  const positive: (keyof SphParameters)[] = ['smoothingRadius', 'particleSpacing', 'restDensity', 'timeStep'];
+  for (const key of positive) {
+    const v = p[key] as number;
+    if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a positive finite number, got ${v}`);
+  }
+  const nonNegative: (keyof SphParameters)[] = ['stiffness', 'viscosity'];
+  for (const key of nonNegative) {
+    const v = p[key] as number;
+    if (!(v >= 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a finite number ≥ 0, got ${v}`);
+  }
+  if (!Number.isFinite(p.restPressure)) throw new RangeError(`restPressure must be finite, got ${p.restPressure}`);
+  if (!(p.wallRestitution >= 0 && p.wallRestitution <= 1))
+    throw new RangeError(`wallRestitution must be in [0, 1], got ${p.wallRestitution}`);
+  if (!p.gravity.every(Number.isFinite)) throw new RangeError(`gravity must be finite, got ${p.gravity.join(', ')}`);
+  const size = boxSize(p.domain);
+  if (!size.every((s) => s > 0)) throw new RangeError(`domain must have positive size, got ${size.join(' × ')} m`);
+}

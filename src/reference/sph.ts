@@ -1,0 +1,171 @@
+import { poly6, spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
+import { deriveConstants, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { findNeighbors, type NeighborLists } from './neighbors.ts';
+
+/**
+ * The CPU reference SPH step in float64: the ground truth the GPU step is tested against, and the
+ * place where the equations are meant to be read. Pass for pass it has the GPU's structure:
+ * grid (neighbours) → density → forces → integrate (with walls).
+ *
+ * Equations (Müller et al. 2003; Harada et al. 2007), for particle i with neighbours j:
+ *   density     ρ_i = Σ_j m_j W_poly6(r_ij)                                  (self included)
+ *   pressure    p_i = p0 + k (ρ_i − ρ0)
+ *   pressure    a_i = −(1/ρ_i) Σ_j m_j (p_i + p_j) / (2 ρ_j) ∇W_spiky(r_ij)
+ *   viscosity   a_i = (μ/ρ_i) Σ_j m_j (v_j − v_i) / ρ_j ∇²W_visc(r_ij)
+ *   total       a_i = pressure + viscosity + g
+ *   integrate   v ← v + a dt,  x ← x + v dt                   (semi-implicit Euler)
+ */
+
+export interface ParticleState {
+  readonly count: number;
+  /** xyz per particle [m]. */
+  readonly position: Float64Array;
+  /** xyz per particle [m/s]. */
+  readonly velocity: Float64Array;
+}
+
+/** What one reference step computed, for comparison with the GPU. */
+export interface StepRecord {
+  readonly density: Float64Array;
+  readonly pressure: Float64Array;
+  /** Acceleration from the pressure term alone, xyz per particle. */
+  readonly pressureAcceleration: Float64Array;
+  /** Acceleration from the viscosity term alone, xyz per particle. */
+  readonly viscosityAcceleration: Float64Array;
+  /** Total acceleration (pressure + viscosity + gravity), xyz per particle. */
+  readonly acceleration: Float64Array;
+  /** How many particles the walls put back this step (a component is counted once per axis). */
+  readonly wallContacts: number;
+}
+
+export function createState(positions: ArrayLike<number>, velocities?: ArrayLike<number>): ParticleState {
+  const count = positions.length / 3;
+  if (!Number.isInteger(count)) throw new RangeError('positions must hold xyz triples');
+  const velocity = new Float64Array(positions.length);
+  if (velocities) velocity.set(velocities);
+  return { count, position: Float64Array.from(positions), velocity };
+}
+
+/** ρ_i = Σ_j m W_poly6(|x_i − x_j|), over the neighbour lists (which include i itself). */
+export function computeDensity(state: ParticleState, neighbors: NeighborLists, c: DerivedConstants): Float64Array {
+  const { position: x, count } = state;
+  const density = new Float64Array(count);
+  for (let i = 0; i < count; i++) {
+    let sum = 0;
+    for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
+      const j = neighbors.indices[s];
+      const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      sum += poly6(dx * dx + dy * dy + dz * dz, c.kernel);
+    }
+    density[i] = c.particleMass * sum;
+  }
+  return density;
+}
+
+/** The linear equation of state of Harada et al. 2007: p = p0 + k(ρ − ρ0). */
+export function computePressure(density: Float64Array, p: SphParameters): Float64Array {
+  return density.map((rho) => p.restPressure + p.stiffness * (rho - p.restDensity));
+}
+
+/**
+ * Pressure and viscosity accelerations.
+ *
+ * Which density divides which term, and why:
+ * - Inside each sum, m_j/ρ_j is the volume of neighbour j: the SPH estimate of a field's gradient
+ *   or Laplacian at i weights each neighbour by its volume (the slides' A_S = Σ m_j A_j/ρ_j W).
+ * - The sums give force densities (N/m³); dividing by ρ_i turns them into accelerations.
+ * - Pressure uses (p_i + p_j)/2 instead of p_j (Müller's symmetrisation), and viscosity uses the
+ *   difference v_j − v_i: with both, the force on i from j, m_i a_ij = m_i m_j (…)/(ρ_i ρ_j),
+ *   is exactly minus the force on j from i, so momentum is conserved pair by pair.
+ */
+export function computeAccelerations(
+  state: ParticleState,
+  density: Float64Array,
+  pressure: Float64Array,
+  neighbors: NeighborLists,
+  p: SphParameters,
+  c: DerivedConstants,
+): { pressure: Float64Array; viscosity: Float64Array } {
+  const { position: x, velocity: v, count } = state;
+  const m = c.particleMass;
+  const aPressure = new Float64Array(3 * count);
+  const aViscosity = new Float64Array(3 * count);
+  for (let i = 0; i < count; i++) {
+    let px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0;
+    for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
+      const j = neighbors.indices[s];
+      if (j === i) continue;
+      const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      const r = Math.sqrt(dx * dx + dy * dy + dz * dz);
+      // −m_j (p_i + p_j)/(2ρ_j) ∇W(r⃗_ij), with ∇W = g·r⃗_ij (g < 0: the gradient points from i to j).
+      const fp = (-m * (pressure[i] + pressure[j]) / (2 * density[j])) * spikyGradFactor(r, c.kernel);
+      px += fp * dx; py += fp * dy; pz += fp * dz;
+      const fv = (m / density[j]) * viscosityLaplacian(r, c.kernel);
+      vx += fv * (v[3 * j] - v[3 * i]); vy += fv * (v[3 * j + 1] - v[3 * i + 1]); vz += fv * (v[3 * j + 2] - v[3 * i + 2]);
+    }
+    const invRho = 1 / density[i];
+    aPressure[3 * i] = px * invRho; aPressure[3 * i + 1] = py * invRho; aPressure[3 * i + 2] = pz * invRho;
+    const mu = p.viscosity * invRho;
+    aViscosity[3 * i] = vx * mu; aViscosity[3 * i + 1] = vy * mu; aViscosity[3 * i + 2] = vz * mu;
+  }
+  return { pressure: aPressure, viscosity: aViscosity };
+}
+
+/** Semi-implicit (symplectic) Euler: the new velocity moves the particle. */
+export function integrate(state: ParticleState, acceleration: Float64Array, dt: number): void {
+  const { position: x, velocity: v } = state;
+  for (let k = 0; k < 3 * state.count; k++) {
+    v[k] += acceleration[k] * dt;
+    x[k] += v[k] * dt;
+  }
+}
+
+/**
+ * Box walls: a centre that crossed a face is put back on it and its normal velocity is reflected
+ * and scaled by the restitution e. Each axis is handled on its own, which is what makes corners
+ * (two or three faces crossed in one step) come out right. Returns the number of corrections.
+ */
+export function applyWalls(state: ParticleState, p: SphParameters): number {
+  const { position: x, velocity: v } = state;
+  const e = p.wallRestitution;
+  let contacts = 0;
+  for (let i = 0; i < state.count; i++) {
+    for (let a = 0; a < 3; a++) {
+      const k = 3 * i + a;
+      if (x[k] < p.domain.min[a]) {
+        x[k] = p.domain.min[a];
+        if (v[k] < 0) v[k] = -e * v[k];
+        contacts++;
+      } else if (x[k] > p.domain.max[a]) {
+        x[k] = p.domain.max[a];
+        if (v[k] > 0) v[k] = -e * v[k];
+        contacts++;
+      }
+    }
+  }
+  return contacts;
+}
+
+/** One whole reference step: neighbours, density, forces, integrate, walls. Mutates `state`. */
+export function referenceStep(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): StepRecord {
+  const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
+  const density = computeDensity(state, neighbors, c);
+  const pressure = computePressure(density, p);
+  const forces = computeAccelerations(state, density, pressure, neighbors, p, c);
+  const acceleration = new Float64Array(3 * state.count);
+  for (let i = 0; i < state.count; i++)
+    for (let a = 0; a < 3; a++) {
+      const k = 3 * i + a;
+      acceleration[k] = forces.pressure[k] + forces.viscosity[k] + p.gravity[a];
+    }
+  integrate(state, acceleration, p.timeStep);
+  const wallContacts = applyWalls(state, p);
+  return {
+    density,
+    pressure,
+    pressureAcceleration: forces.pressure,
+    viscosityAcceleration: forces.viscosity,
+    acceleration,
+    wallContacts,
+  };
+}
