@@ -17,6 +17,14 @@ export interface SphParameters {
   readonly stiffness: number;
   /** Rest pressure p0 [Pa]. */
   readonly restPressure: number;
+  /**
+   * Clamp the pressure at zero: p = max(p0 + k(ρ − ρ0), 0). Particles at a free surface miss
+   * neighbours, so their SPH density is below ρ0 and the linear equation of state gives them a
+   * negative pressure — a spurious tension that pulls the surface together (and, with a stiff k,
+   * clumps it violently). A liquid against air has no such tension, so free-surface scenes clamp.
+   * Off, the equation of state is exactly Harada et al.'s.
+   */
+  readonly clampNegativePressure: boolean;
   /** Dynamic viscosity μ [Pa·s] (Müller et al. 2003, eq. 14). */
   readonly viscosity: number;
   /** Gravity [m/s²]. */

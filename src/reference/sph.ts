@@ -62,9 +62,10 @@ export function computeDensity(state: ParticleState, neighbors: NeighborLists, c
   return density;
 }
 
-/** The linear equation of state of Harada et al. 2007: p = p0 + k(ρ − ρ0). */
+/** The linear equation of state of Harada et al. 2007, p = p0 + k(ρ − ρ0), optionally clamped at 0. */
 export function computePressure(density: Float64Array, p: SphParameters): Float64Array {
-  return density.map((rho) => p.restPressure + p.stiffness * (rho - p.restDensity));
+  const floor = p.clampNegativePressure ? 0 : -Infinity;
+  return density.map((rho) => Math.max(p.restPressure + p.stiffness * (rho - p.restDensity), floor));
 }
 
 /**

@@ -21,6 +21,7 @@ export function damBreakSetup(options: { layers?: number; hOverSpacing?: number;
     restDensity: 1000,
     stiffness: 100,
     restPressure: 0,
+    clampNegativePressure: true,
     viscosity: 0.5,
     gravity: [0, -9.81, 0],
     timeStep: 2e-4,

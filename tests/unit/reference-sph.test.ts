@@ -31,7 +31,7 @@ describe('CPU reference SPH', () => {
     const neighbors = findNeighbors(state.position, state.count, c.grid, params.smoothingRadius);
     const density = computeDensity(state, neighbors, c);
     // Stiff, with p0 > 0: large pressures make a missing symmetrisation show up.
-    const pressure = computePressure(density, { ...params, stiffness: 1000, restPressure: 50 });
+    const pressure = computePressure(density, { ...params, stiffness: 1000, restPressure: 50, clampNegativePressure: false });
     const a = computeAccelerations(state, density, pressure, neighbors, params, c);
     for (const acc of [a.pressure, a.viscosity]) {
       const total = [0, 0, 0];
@@ -51,6 +51,12 @@ describe('CPU reference SPH', () => {
     const { params, fluid } = damBreakSetup({ layers: 4, columnCells: 12 });
     const c = deriveConstants(params);
     const state = createState(fillBoxes(fluid, params.particleSpacing, 5));
+    const potential = (s: typeof state) => {
+      let e = 0;
+      for (let i = 0; i < s.count; i++) e += c.particleMass * -params.gravity[1] * s.position[3 * i + 1];
+      return e;
+    };
+    const initialPotential = potential(state);
     let last = referenceStep(state, params, c);
     for (let step = 1; step < 2000; step++) last = referenceStep(state, params, c);
     expect(state.position.every(Number.isFinite)).toBe(true);
@@ -60,17 +66,27 @@ describe('CPU reference SPH', () => {
         expect(state.position[3 * i + a]).toBeGreaterThanOrEqual(params.domain.min[a]);
         expect(state.position[3 * i + a]).toBeLessThanOrEqual(params.domain.max[a]);
       }
-    let max = 0, sum = 0;
+    // Energy: what the fluid moves with can only come from the height it lost (walls and viscosity
+    // dissipate; an explosion would create energy).
+    let kinetic = 0;
+    for (let k = 0; k < state.velocity.length; k++) kinetic += 0.5 * c.particleMass * state.velocity[k] ** 2;
+    expect(kinetic).toBeLessThan(initialPotential - potential(state));
+    let max = 0, sum = 0, compression = 0;
     for (const rho of last.density) {
       const dev = Math.abs(rho - params.restDensity) / params.restDensity;
       max = Math.max(max, dev);
       sum += dev;
+      compression = Math.max(compression, (rho - params.restDensity) / params.restDensity);
     }
     console.log(
-      `reference block, ${state.count} particles after 2,000 steps: density deviation max ${(100 * max).toFixed(2)} %, mean ${((100 * sum) / state.count).toFixed(2)} %`,
+      `reference block, ${state.count} particles after 2,000 steps: density deviation |ρ − ρ0|/ρ0 max ${(100 * max).toFixed(2)} %, ` +
+        `mean ${((100 * sum) / state.count).toFixed(2)} %, max compression ${(100 * compression).toFixed(2)} %`,
     );
-    // The block has collapsed and spread (a dam break), so the density is not exactly ρ0; it is
-    // still fluid-like: no particle is compressed by more than half.
-    expect(max).toBeLessThan(0.5);
+    // The column has collapsed into a surge (a dam break): splashed particles with few neighbours
+    // have a low SPH density, so |ρ − ρ0| is large there by construction. What must stay bounded is
+    // compression: with c = √k = 10 m/s and flow speeds up to v ≈ √(2g·2a) ≈ 1.5 m/s, a flowing
+    // region compresses by ~(v/c)² ≈ 2 % and the surge stopping at the far wall by up to v/c ≈ 15 %
+    // (acoustic impact). An unstable run compresses particles onto each other, far beyond 20 %.
+    expect(compression).toBeLessThan(0.2);
   }, 120_000);
 });

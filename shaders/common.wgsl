@@ -1,0 +1,51 @@
+// Shared by the SPH passes: the parameter struct, the kernels, the grid mapping (after dispatch.wgsl).
+// Each pass file declares `@group(0) @binding(0) var<uniform> params: SimParams;` itself; the
+// functions below read it (WGSL module-scope names may be used before their declaration).
+
+// Host layout: SIM_PARAMS in src/sim/uniforms.ts (tested against this declaration).
+struct SimParams {
+  gridOrigin: vec3f,
+  cellSize: f32,
+  gridDims: vec3u,
+  cellCount: u32,
+  domainMin: vec3f,
+  particleCount: u32,
+  domainMax: vec3f,
+  h: f32,
+  gravity: vec3f,
+  h2: f32,
+  invH: f32,
+  mass: f32,
+  restDensity: f32,
+  stiffness: f32,
+  restPressure: f32,
+  viscosity: f32,
+  dt: f32,
+  restitution: f32,
+  // The kernels in terms of q = r/h, which keeps float32 away from h⁹ ≈ 1e-20 (see kernelsForGpu).
+  poly6Scaled: f32,         // 315 / (64 π h³):   W(r)   = poly6Scaled · (1 − q²)³
+  spikyGradScaled: f32,     // −45 / (π h⁴):      ∇W(r⃗)  = spikyGradScaled · (1 − q)² · r⃗/r
+  viscLaplacianScaled: f32, // 45 / (π h⁵):       ∇²W(r) = viscLaplacianScaled · (1 − q)
+  minPressure: f32,         // 0 when negative pressure is clamped, else −FLT_MAX
+}
+
+// Poly6 density kernel (Müller et al. 2003, eq. 20), from the squared distance.
+fn poly6(r2: f32) -> f32 {
+  let x = 1.0 - r2 * params.invH * params.invH;
+  return params.poly6Scaled * x * x * x;
+}
+
+fn cellCoords(p: vec3f) -> vec3i {
+  let c = vec3i(floor((p - params.gridOrigin) / params.cellSize));
+  return clamp(c, vec3i(0), vec3i(params.gridDims) - vec3i(1));
+}
+
+fn cellIndex(c: vec3i) -> u32 {
+  let d = params.gridDims;
+  return u32(c.x) + d.x * (u32(c.y) + d.y * u32(c.z));
+}
+
+// Equation of state p = p0 + k(ρ − ρ0) (Harada et al. 2007), floored at minPressure.
+fn pressureOf(rho: f32) -> f32 {
+  return max(params.restPressure + params.stiffness * (rho - params.restDensity), params.minPressure);
+}

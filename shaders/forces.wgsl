@@ -1,0 +1,63 @@
+// 3.0 Force update, then integration and walls, as in the slides' step 3.0 (and src/reference/sph.ts):
+//   a_i = −(1/ρ_i) Σ_j m (p_i + p_j)/(2ρ_j) ∇W_spiky(r⃗_ij)   pressure (symmetrised)
+//       + (μ/ρ_i) Σ_j m (v_j − v_i)/ρ_j ∇²W_visc(r_ij)        viscosity
+//       + g
+//   v ← v + a dt,  x ← x + v dt  (semi-implicit Euler), then walls reflect v·(−e) per axis.
+// Reads the sorted state and writes the new state to the other buffer, in the same (sorted) order,
+// so no thread reads a neighbour another thread has already moved.
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> positions: array<vec4f>;      // sorted
+@group(0) @binding(2) var<storage, read> velocities: array<vec4f>;     // sorted
+@group(0) @binding(3) var<storage, read> density: array<f32>;          // sorted
+@group(0) @binding(4) var<storage, read> cellStart: array<u32>;
+@group(0) @binding(5) var<storage, read> idsIn: array<u32>;
+@group(0) @binding(6) var<storage, read_write> positionsOut: array<vec4f>;
+@group(0) @binding(7) var<storage, read_write> velocitiesOut: array<vec4f>;
+@group(0) @binding(8) var<storage, read_write> idsOut: array<u32>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let i = threadIndex(gid, workgroups);
+  if (i >= params.particleCount) { return; }
+  let xi = positions[i].xyz;
+  let vi = velocities[i].xyz;
+  let rhoI = density[i];
+  let pI = pressureOf(rhoI);
+  let c = cellCoords(xi);
+  let dims = vec3i(params.gridDims);
+  var pressureSum = vec3f(0.0);
+  var viscositySum = vec3f(0.0);
+  for (var z = max(c.z - 1, 0); z <= min(c.z + 1, dims.z - 1); z++) {
+    for (var y = max(c.y - 1, 0); y <= min(c.y + 1, dims.y - 1); y++) {
+      let first = cellStart[cellIndex(vec3i(max(c.x - 1, 0), y, z))];
+      let last = cellStart[cellIndex(vec3i(min(c.x + 1, dims.x - 1), y, z)) + 1u];
+      for (var j = first; j < last; j++) {
+        let d = xi - positions[j].xyz;
+        let r2 = dot(d, d);
+        if (r2 >= params.h2 || j == i) { continue; }
+        let r = sqrt(r2);
+        let w = 1.0 - r * params.invH;
+        let rhoJ = density[j];
+        // ∇W = spikyGradScaled (1 − q)² r⃗/r; coincident particles (r = 0) get no pressure force
+        // (the gradient of a symmetric kernel at its centre is zero), never a NaN.
+        let invR = select(0.0, 1.0 / r, r > 0.0);
+        let gradFactor = params.spikyGradScaled * w * w * invR;
+        pressureSum += (-(pI + pressureOf(rhoJ)) / (2.0 * rhoJ) * gradFactor) * d;
+        viscositySum += (velocities[j].xyz - vi) * (params.viscLaplacianScaled * w / rhoJ);
+      }
+    }
+  }
+  let a = (params.mass / rhoI) * (pressureSum + params.viscosity * viscositySum) + params.gravity;
+  var v = vi + a * params.dt;
+  var x = xi + v * params.dt;
+  // Walls, axis by axis (which handles edges and corners): put the centre back on the face and
+  // reflect the normal velocity with restitution e.
+  let below = x < params.domainMin;
+  let above = x > params.domainMax;
+  v = select(v, -params.restitution * v, (below & (v < vec3f(0.0))) | (above & (v > vec3f(0.0))));
+  x = clamp(x, params.domainMin, params.domainMax);
+  positionsOut[i] = vec4f(x, 0.0);
+  velocitiesOut[i] = vec4f(v, 0.0);
+  idsOut[i] = idsIn[i];
+}

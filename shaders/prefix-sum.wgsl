@@ -1,0 +1,42 @@
+// Exclusive prefix sum of u32 values, in place, as a hierarchy of serial chunk scans.
+//
+// Each thread scans CHUNK consecutive values serially and writes its chunk's total to the next
+// level; the host repeats this on the totals until one thread can scan them, then adds each level's
+// scanned totals back down (addChunkOffsets). No workgroup barriers: on SwiftShader a barrier-based
+// workgroup scan costs ~2 µs per element against ~60 ns for a serial one, and on a GPU the number
+// of cells is small next to the particle work, so the simple scheme is not the bottleneck.
+
+struct ScanLevel {
+  count: u32,   // values at this level
+  _pad0: u32,
+  _pad1: u32,
+  _pad2: u32,
+}
+
+override CHUNK: u32 = 128u;
+
+@group(0) @binding(0) var<uniform> level: ScanLevel;
+@group(0) @binding(1) var<storage, read_write> data: array<u32>;
+@group(0) @binding(2) var<storage, read_write> chunkTotals: array<u32>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn scanChunks(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let chunk = threadIndex(gid, workgroups);
+  let begin = chunk * CHUNK;
+  if (begin >= level.count) { return; }
+  let end = min(begin + CHUNK, level.count);
+  var sum = 0u;
+  for (var k = begin; k < end; k++) {
+    let v = data[k];
+    data[k] = sum;
+    sum += v;
+  }
+  chunkTotals[chunk] = sum;
+}
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn addChunkOffsets(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let k = threadIndex(gid, workgroups);
+  if (k >= level.count) { return; }
+  data[k] += chunkTotals[k / CHUNK];
+}

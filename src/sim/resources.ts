@@ -1,0 +1,97 @@
+import type { BufferRegistry } from '../gpu/buffer-registry.ts';
+import { SCAN_CHUNK, VEC4_BYTES } from './constants.ts';
+
+const STORAGE = GPUBufferUsage.STORAGE;
+const COPY = GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST;
+
+/** Position, velocity and id of every particle, in one order. */
+export interface ParticleStateBuffers {
+  readonly positions: GPUBuffer; // vec4f: xyz [m], w unused
+  readonly velocities: GPUBuffer; // vec4f: xyz [m/s], w unused
+  readonly ids: GPUBuffer; // u32: the particle's index in the initial fill
+}
+
+/**
+ * Buffers whose size follows the particle count N. `current` is the simulation's state: the
+ * renderer reads it, and after each step it is in the grid order of that step. `sorted` is the
+ * step's scratch copy in sorted order (the neighbour loops read it).
+ */
+export class ParticleBuffers {
+  readonly current: ParticleStateBuffers;
+  readonly sorted: ParticleStateBuffers;
+  /** Density of each particle at the start of the last step, in `current`'s order [kg/m³]. */
+  readonly density: GPUBuffer;
+  readonly cellOfParticle: GPUBuffer;
+  readonly rankInCell: GPUBuffer;
+  /** Voxel id of each sorted slot (length paddedCount; the bitonic sort uses the padding). */
+  readonly sortedKeys: GPUBuffer;
+  /** Index in `current` of the particle in each sorted slot (length paddedCount). */
+  readonly sortedSource: GPUBuffer;
+  /** N rounded up to a power of two, for the bitonic sort. */
+  readonly paddedCount: number;
+
+  constructor(
+    private readonly registry: BufferRegistry,
+    readonly count: number,
+  ) {
+    this.paddedCount = nextPowerOfTwo(count);
+    const state = (which: string): ParticleStateBuffers => ({
+      positions: registry.create({ label: `${which} positions`, size: count * VEC4_BYTES, usage: STORAGE | COPY | GPUBufferUsage.VERTEX }),
+      velocities: registry.create({ label: `${which} velocities`, size: count * VEC4_BYTES, usage: STORAGE | COPY | GPUBufferUsage.VERTEX }),
+      ids: registry.create({ label: `${which} ids`, size: count * 4, usage: STORAGE | COPY }),
+    });
+    this.current = state('current');
+    this.sorted = state('sorted');
+    this.density = registry.create({ label: 'density', size: count * 4, usage: STORAGE | COPY | GPUBufferUsage.VERTEX });
+    this.cellOfParticle = registry.create({ label: 'cell of particle', size: count * 4, usage: STORAGE });
+    this.rankInCell = registry.create({ label: 'rank in cell', size: count * 4, usage: STORAGE });
+    this.sortedKeys = registry.create({ label: 'sorted keys', size: this.paddedCount * 4, usage: STORAGE | COPY });
+    this.sortedSource = registry.create({ label: 'sorted source', size: this.paddedCount * 4, usage: STORAGE | COPY });
+  }
+
+  destroy(): void {
+    for (const s of [this.current, this.sorted]) for (const b of [s.positions, s.velocities, s.ids]) this.registry.destroy(b);
+    for (const b of [this.density, this.cellOfParticle, this.rankInCell, this.sortedKeys, this.sortedSource]) this.registry.destroy(b);
+  }
+}
+
+/**
+ * Buffers whose size follows the grid: cellStart (cellCount + 1 entries, the counts before the
+ * prefix sum) and the totals of each level of the prefix sum.
+ */
+export class GridBuffers {
+  readonly cellStart: GPUBuffer;
+  /** Sizes of the prefix sum's levels: level 0 is cellStart, level l + 1 holds level l's chunk totals. */
+  readonly scanSizes: readonly number[];
+  /** scanTotals[l] holds level l's chunk totals (the last one a single grand total). */
+  readonly scanTotals: readonly GPUBuffer[];
+
+  constructor(
+    private readonly registry: BufferRegistry,
+    readonly cellCount: number,
+  ) {
+    this.cellStart = registry.create({ label: 'cell start', size: (cellCount + 1) * 4, usage: STORAGE | COPY });
+    this.scanSizes = scanLevelSizes(cellCount + 1);
+    this.scanTotals = this.scanSizes.map((size, l) =>
+      registry.create({ label: `scan totals ${l}`, size: Math.ceil(size / SCAN_CHUNK) * 4, usage: STORAGE }),
+    );
+  }
+
+  destroy(): void {
+    this.registry.destroy(this.cellStart);
+    for (const b of this.scanTotals) this.registry.destroy(b);
+  }
+}
+
+/** Level sizes of the hierarchical scan: n, ⌈n/C⌉, ⌈n/C²⌉, … down to the first that fits one chunk. */
+export function scanLevelSizes(n: number): number[] {
+  const sizes = [n];
+  while (sizes[sizes.length - 1] > SCAN_CHUNK) sizes.push(Math.ceil(sizes[sizes.length - 1] / SCAN_CHUNK));
+  return sizes;
+}
+
+export function nextPowerOfTwo(n: number): number {
+  let p = 1;
+  while (p < n) p *= 2;
+  return p;
+}

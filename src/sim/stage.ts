@@ -1,0 +1,31 @@
+import type { GpuProfiler } from '../gpu/profiler.ts';
+import type { GridBuffers, ParticleBuffers } from './resources.ts';
+
+/** What the passes bind to: the uniform parameters and the current particle and grid buffers. */
+export interface SimResources {
+  readonly params: GPUBuffer;
+  readonly particles: ParticleBuffers;
+  readonly grid: GridBuffers;
+}
+
+/**
+ * One pass of the step: owns its pipelines, layouts and bind groups. bind() runs when buffers are
+ * (re)built, encode() every step; neither creates a pipeline.
+ */
+export interface SimStage {
+  readonly label: string;
+  bind(resources: SimResources): void;
+  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void;
+}
+
+/** Begins the stage's compute pass (timed when a profiler is recording), runs `body`, ends it. */
+export function computePass(
+  encoder: GPUCommandEncoder,
+  label: string,
+  profiler: GpuProfiler | undefined,
+  body: (pass: GPUComputePassEncoder) => void,
+): void {
+  const pass = encoder.beginComputePass({ label, timestampWrites: profiler?.passTimestamps(label) });
+  body(pass);
+  pass.end();
+}

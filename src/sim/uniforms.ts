@@ -1,0 +1,88 @@
+import { structLayout } from '../gpu/struct-layout.ts';
+import type { DerivedConstants, SphParameters } from '../physics/parameters.ts';
+
+/** Host layout of `struct SimParams` in shaders/common.wgsl. */
+export const SIM_PARAMS = structLayout('SimParams', [
+  ['gridOrigin', 'vec3f'],
+  ['cellSize', 'f32'],
+  ['gridDims', 'vec3u'],
+  ['cellCount', 'u32'],
+  ['domainMin', 'vec3f'],
+  ['particleCount', 'u32'],
+  ['domainMax', 'vec3f'],
+  ['h', 'f32'],
+  ['gravity', 'vec3f'],
+  ['h2', 'f32'],
+  ['invH', 'f32'],
+  ['mass', 'f32'],
+  ['restDensity', 'f32'],
+  ['stiffness', 'f32'],
+  ['restPressure', 'f32'],
+  ['viscosity', 'f32'],
+  ['dt', 'f32'],
+  ['restitution', 'f32'],
+  ['poly6Scaled', 'f32'],
+  ['spikyGradScaled', 'f32'],
+  ['viscLaplacianScaled', 'f32'],
+  ['minPressure', 'f32'],
+]);
+
+/** Host layout of `struct ScanLevel` in shaders/prefix-sum.wgsl. */
+export const SCAN_LEVEL = structLayout('ScanLevel', [
+  ['count', 'u32'],
+  ['_pad0', 'u32'],
+  ['_pad1', 'u32'],
+  ['_pad2', 'u32'],
+]);
+
+/** Host layout of `struct BitonicStage` in shaders/bitonic-sort.wgsl. */
+export const BITONIC_STAGE = structLayout('BitonicStage', [
+  ['j', 'u32'],
+  ['k', 'u32'],
+  ['_pad0', 'u32'],
+  ['_pad1', 'u32'],
+]);
+
+/**
+ * The kernels' factors in terms of q = r/h, for float32: the paper's forms carry h⁹ and h⁶, which
+ * for h of a few millimetres are ~1e-20 and ~1e-14 — representable, but the products run through
+ * many decades. With q the factors are O(1/h³…1/h⁵) and every bracket is O(1).
+ *   W_poly6(r)   = 315/(64π h⁹)(h² − r²)³ = [315/(64π h³)] (1 − q²)³
+ *   ∇W_spiky(r⃗)  = −45/(π h⁶)(h − r)² r̂   = [−45/(π h⁴)] (1 − q)² r̂
+ *   ∇²W_visc(r)  = 45/(π h⁶)(h − r)       = [45/(π h⁵)]  (1 − q)
+ */
+export function kernelsForGpu(h: number): { poly6Scaled: number; spikyGradScaled: number; viscLaplacianScaled: number } {
+  return {
+    poly6Scaled: 315 / (64 * Math.PI * h ** 3),
+    spikyGradScaled: -45 / (Math.PI * h ** 4),
+    viscLaplacianScaled: 45 / (Math.PI * h ** 5),
+  };
+}
+
+const FLOAT32_MAX = 3.4028234663852886e38;
+
+export function packSimParams(p: SphParameters, c: DerivedConstants, particleCount: number): ArrayBuffer {
+  const h = p.smoothingRadius;
+  return SIM_PARAMS.pack({
+    gridOrigin: c.grid.origin,
+    cellSize: c.grid.cellSize,
+    gridDims: c.grid.dims,
+    cellCount: c.grid.cellCount,
+    domainMin: p.domain.min,
+    particleCount,
+    domainMax: p.domain.max,
+    h,
+    gravity: p.gravity,
+    h2: h * h,
+    invH: 1 / h,
+    mass: c.particleMass,
+    restDensity: p.restDensity,
+    stiffness: p.stiffness,
+    restPressure: p.restPressure,
+    viscosity: p.viscosity,
+    dt: p.timeStep,
+    restitution: p.wallRestitution,
+    ...kernelsForGpu(h),
+    minPressure: p.clampNegativePressure ? 0 : -FLOAT32_MAX,
+  });
+}

@@ -1,0 +1,41 @@
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness/page.ts';
+import type { AggregateComparison, OneStepErrors } from './fixtures/gpu-step.ts';
+
+const FIXTURE = '/tests/browser/fixtures/gpu-step.ts';
+
+describe('GPU step against the CPU reference', () => {
+  const page = usePage();
+
+  // Tolerances: density 1e-4 and acceleration 1e-3 (relative) are what the issue asks; float32
+  // sums of ~30 terms of O(1) relative size reach ~1e-6 for density. The pressure acceleration
+  // is a difference of nearly equal sums, scaled by k(ρ − ρ0), which loses a further factor of
+  // ρ0/|ρ − ρ0| ≈ 10-100: ~1e-5…1e-4, still under 1e-3 with margin. Measured values are printed.
+  it('one step from rest matches (negative pressure clamped)', async () => {
+    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0 });
+    console.log('one step from rest:', JSON.stringify(e));
+    expect(e.count).toBe(4096);
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.accelerationMaxRel).toBeLessThan(1e-3);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
+  it('one step with random velocities (viscosity active, unclamped equation of state) matches', async () => {
+    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0.2, clampNegativePressure: false });
+    console.log('one step, random velocities:', JSON.stringify(e));
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.accelerationMaxRel).toBeLessThan(1e-3);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
+  for (const sort of ['counting', 'bitonic'] as const) {
+    it(`200 steps (${sort} sort): centre of mass within 1 % of the box, kinetic energy within 5 %`, async () => {
+      const r = await page().run<AggregateComparison>(FIXTURE, 'aggregateComparison', 200, sort);
+      console.log(`200 steps, ${sort}:`, JSON.stringify(r));
+      expect(r.nonFinite).toBe(0);
+      expect(r.kineticEnergyCpu).toBeGreaterThan(0);
+      expect(r.centreOfMassDistance / r.boxSize).toBeLessThan(0.01);
+      expect(Math.abs(r.kineticEnergyGpu - r.kineticEnergyCpu) / r.kineticEnergyCpu).toBeLessThan(0.05);
+    });
+  }
+});
