@@ -22,14 +22,33 @@ export async function createComputePipeline(
       compute: { module, entryPoint: options.entryPoint, constants: options.constants },
     });
   } catch (error) {
-    const info = await module.getCompilationInfo();
-    const messages = info.messages
-      .filter((m) => m.type === 'error')
-      .map((m) => `  ${m.lineNum}:${m.linePos} ${m.message}`)
-      .join('\n');
-    const reason = error instanceof Error ? error.message : String(error);
-    throw new GpuStageError(options.label, 'validation', messages ? `${reason}\n${messages}` : reason);
+    throw await compileFailure(options.label, module, error);
   }
+}
+
+/** Render-pipeline counterpart of createComputePipeline: `build` gets the compiled module. */
+export async function createRenderPipeline(
+  device: GPUDevice,
+  label: string,
+  code: string,
+  build: (module: GPUShaderModule) => GPURenderPipelineDescriptor,
+): Promise<GPURenderPipeline> {
+  const module = device.createShaderModule({ label, code });
+  try {
+    return await device.createRenderPipelineAsync({ label, ...build(module) });
+  } catch (error) {
+    throw await compileFailure(label, module, error);
+  }
+}
+
+async function compileFailure(label: string, module: GPUShaderModule, error: unknown): Promise<GpuStageError> {
+  const info = await module.getCompilationInfo();
+  const messages = info.messages
+    .filter((m) => m.type === 'error')
+    .map((m) => `  ${m.lineNum}:${m.linePos} ${m.message}`)
+    .join('\n');
+  const reason = error instanceof Error ? error.message : String(error);
+  return new GpuStageError(label, 'validation', messages ? `${reason}\n${messages}` : reason);
 }
 
 export type BindingKind = 'uniform' | 'uniform-dynamic' | 'read-only-storage' | 'storage';

@@ -4,11 +4,12 @@
  * tests/browser/uniform-layouts.test.ts reads every field back on the GPU).
  *
  * Offsets follow the WGSL alignment rules (WGSL spec, "Alignment and Size"): scalars align to 4,
- * vec2 to 8, vec3 and vec4 to 16 (a vec3 is 12 bytes, so a scalar may follow it in the same 16);
- * the struct's size is rounded up to its largest alignment.
+ * vec2 to 8, vec3 and vec4 to 16 (a vec3 is 12 bytes, so a scalar may follow it in the same 16),
+ * mat4x4f to 16 (64 bytes, column-major, as gl-matrix stores it); the struct's size is rounded up to
+ * its largest alignment.
  */
 export type WgslScalarType = 'f32' | 'u32' | 'i32';
-export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}`;
+export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f';
 
 export interface FieldLayout {
   readonly name: string;
@@ -24,11 +25,12 @@ export interface StructLayout<Name extends string> {
   readonly fields: readonly FieldLayout[];
   readonly byName: Readonly<Record<Name, FieldLayout>>;
   /** Packs values into a new ArrayBuffer of `size` bytes. Every field must be given. */
-  pack(values: Readonly<Record<Name, number | readonly number[]>>): ArrayBuffer;
+  pack(values: Readonly<Record<Name, number | ArrayLike<number>>>): ArrayBuffer;
 }
 
 export function fieldShape(type: WgslFieldType): { components: number; scalar: WgslScalarType; align: number; size: number } {
   if (type === 'f32' || type === 'u32' || type === 'i32') return { components: 1, scalar: type, align: 4, size: 4 };
+  if (type === 'mat4x4f') return { components: 16, scalar: 'f32', align: 16, size: 64 };
   const components = Number(type[3]);
   const suffix = type[4];
   const scalar: WgslScalarType = suffix === 'f' ? 'f32' : suffix === 'u' ? 'u32' : 'i32';
@@ -63,9 +65,9 @@ export function structLayout<const Name extends string>(
       const buffer = new ArrayBuffer(size);
       const view = new DataView(buffer);
       for (const field of laidOut) {
-        const value: number | readonly number[] | undefined = values[field.name as Name];
+        const value: number | ArrayLike<number> | undefined = values[field.name as Name];
         if (value === undefined) throw new Error(`${name}.${field.name} has no value`);
-        const list: readonly number[] = typeof value === 'number' ? [value] : value;
+        const list: readonly number[] = typeof value === 'number' ? [value] : Array.from(value);
         if (list.length !== field.components)
           throw new Error(`${name}.${field.name} (${field.type}) needs ${field.components} values, got ${list.length}`);
         list.forEach((v, k) => {

@@ -86,3 +86,10 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     minPressure: p.clampNegativePressure ? 0 : -FLOAT32_MAX,
   });
 }
+
+/** Every uniform struct of the simulation with the shader file that declares it (checked by tests). */
+export const SIM_UNIFORM_STRUCTS = [
+  { layout: SIM_PARAMS, shader: 'common.wgsl' },
+  { layout: SCAN_LEVEL, shader: 'prefix-sum.wgsl' },
+  { layout: BITONIC_STAGE, shader: 'bitonic-sort.wgsl' },
+] as const;

@@ -1,0 +1,72 @@
+import os from 'node:os';
+import { launchBrowser } from '../../scripts/headless/browser.ts';
+import { startDevServer } from '../../scripts/headless/server.ts';
+
+export interface HeadlessRun<T> {
+  readonly result: T;
+  readonly browserVersion: string;
+}
+
+/**
+ * Serves the app, opens `pagePath` in headless Chromium (SwiftShader, or the real GPU with `gpu`),
+ * calls `exportName(arg)` of `modulePath` in the page and returns its result. Console lines from the
+ * page are echoed as progress; page errors abort the run. Everything is closed afterwards.
+ */
+export async function runInHeadlessPage<T>(options: {
+  pagePath: string;
+  modulePath: string;
+  exportName: string;
+  arg: unknown;
+  gpu?: boolean;
+}): Promise<HeadlessRun<T>> {
+  const server = await startDevServer();
+  const browser = await launchBrowser({ gpu: options.gpu });
+  try {
+    const page = await browser.newPage();
+    const failures: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') failures.push(m.text());
+      console.log(m.text());
+    });
+    page.on('pageerror', (e) => failures.push(e instanceof Error ? e.message : String(e)));
+    await page.goto(new URL(options.pagePath, server.url).href);
+    const result = (await page.evaluate(
+      `import(${JSON.stringify(options.modulePath)}).then((m) => m[${JSON.stringify(options.exportName)}](${JSON.stringify(options.arg)}))`,
+    )) as T;
+    if (failures.length > 0) throw new Error(`the page reported errors:\n${failures.join('\n')}`);
+    return { result, browserVersion: await browser.version() };
+  } finally {
+    await browser.close().catch(() => undefined);
+    await server.close();
+  }
+}
+
+/** What a results file says about where it was measured. */
+export function machineDescription(): Record<string, unknown> {
+  return {
+    platform: `${os.platform()} ${os.release()} ${os.arch()}`,
+    cpu: os.cpus()[0]?.model ?? 'unknown',
+    cores: os.cpus().length,
+    memoryGiB: Math.round(os.totalmem() / 2 ** 30),
+    node: process.version,
+  };
+}
+
+export function slug(text: string): string {
+  return text.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '').slice(0, 60);
+}
+
+/** Minimal argv parser: --name value and --flag. */
+export function parseArgs(argv: string[]): Map<string, string | true> {
+  const args = new Map<string, string | true>();
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    if (!a.startsWith('--')) throw new Error(`unexpected argument ${a}`);
+    const next = argv[i + 1];
+    if (next !== undefined && !next.startsWith('--')) {
+      args.set(a.slice(2), next);
+      i++;
+    } else args.set(a.slice(2), true);
+  }
+  return args;
+}

@@ -1,0 +1,78 @@
+/**
+ * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --h 2 --tag name --gpu]
+ *
+ * Median GPU ms per step and per pass for each particle count and sort path, in headless Chromium
+ * (SwiftShader unless --gpu). Writes bench/results/step-<tag>-<adapter>.json and .md.
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
+import type { StepBenchConfig, StepBenchResult } from './browser/step-bench.ts';
+import type { SortMethod } from '../src/sim/simulation.ts';
+
+const args = parseArgs(process.argv.slice(2));
+const list = (key: string, fallback: string) => String(args.get(key) ?? fallback).split(',');
+const config: StepBenchConfig = {
+  counts: list('counts', '4096,16384,65536,262144').map(Number),
+  sorts: list('sorts', 'counting,bitonic') as SortMethod[],
+  hOverSpacing: Number(args.get('h') ?? 2),
+  warmupSteps: Number(args.get('warmup') ?? 5),
+  minSteps: Number(args.get('steps') ?? 5),
+  maxSteps: 50,
+  minMs: 1500,
+};
+const tag = String(args.get('tag') ?? 'current');
+
+console.log(`bench: step benchmark, N = ${config.counts.join(', ')}, sorts = ${config.sorts.join(', ')}, h = ${config.hOverSpacing} × spacing`);
+const started = Date.now();
+const { result, browserVersion } = await runInHeadlessPage<StepBenchResult>({
+  pagePath: '/bench/browser/bench-page.html',
+  modulePath: '/bench/browser/step-bench.ts',
+  exportName: 'runStepBenchmark',
+  arg: config,
+  gpu: args.has('gpu'),
+});
+
+const record = {
+  kind: 'step-benchmark',
+  tag,
+  date: new Date().toISOString(),
+  adapter: result.adapter,
+  adapterDescription: result.adapterDescription,
+  browser: browserVersion,
+  userAgent: result.userAgent,
+  machine: machineDescription(),
+  timestamps: result.timestamps,
+  config: result.config,
+  points: result.points,
+  wallSeconds: (Date.now() - started) / 1000,
+};
+
+const passes = [...new Set(result.points.flatMap((p) => Object.keys(p.perPassMs)))];
+const rows = result.points.map(
+  (p) =>
+    `| ${p.count.toLocaleString('en')} | ${p.sort} | ${p.meanNeighbours.toFixed(1)} | ${p.gpuMsPerStep?.toFixed(2) ?? '-'} | ${p.usPerParticleStep.toFixed(3)} | ` +
+    passes.map((l) => (p.perPassMs[l] !== undefined ? p.perPassMs[l].toFixed(2) : '')).join(' | ') +
+    ' |',
+);
+const ratios = config.counts
+  .map((n) => {
+    const c = result.points.find((p) => p.count === n && p.sort === 'counting');
+    const b = result.points.find((p) => p.count === n && p.sort === 'bitonic');
+    return c && b && c.gpuMsPerStep && b.gpuMsPerStep ? `N = ${n.toLocaleString('en')}: ${(b.gpuMsPerStep / c.gpuMsPerStep).toFixed(2)}×` : null;
+  })
+  .filter((s) => s !== null);
+const markdown = [
+  `Step benchmark (${tag}) on **${result.adapter}**, ${browserVersion}, ${record.date.slice(0, 10)}; h = ${config.hOverSpacing} × spacing, median of ≥ ${config.minSteps} steps, GPU timestamps.`,
+  '',
+  `| particles | sort | neighbours | ms/step | µs/particle-step | ${passes.join(' | ')} |`,
+  `|---:|---|---:|---:|---:|${passes.map(() => '---:').join('|')}|`,
+  ...rows,
+  '',
+  ratios.length > 0 ? `Bitonic / counting time per step: ${ratios.join(', ')}.` : '',
+].join('\n');
+
+mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
+const base = `step-${slug(tag)}-${slug(result.adapter)}`;
+writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify(record, null, 2) + '\n');
+writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
+console.log(`\n${markdown}\n\nbench: wrote bench/results/${base}.json and .md in ${record.wallSeconds.toFixed(0)} s`);

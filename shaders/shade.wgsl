@@ -1,0 +1,95 @@
+// Deferred shading of the fluid: reconstruct the view-space position from the smoothed depth,
+// the normal from its neighbours, and shade (Blinn-Phong, Schlick Fresnel, Beer-Lambert absorption
+// of the thickness, a refracted view of the background). Drawn as one quad over the fluid's screen
+// rectangle only (fragment culling); pixels without fluid are discarded, leaving the background.
+// VIEW selects a debug view; each is its own pipeline (override constant).
+
+override VIEW: u32 = 0u; // 0 final, 1 spheres, 2 raw depth, 3 smoothed depth, 4 normals, 5 thickness
+
+@group(0) @binding(1) var rawDepth: texture_2d<f32>;
+@group(0) @binding(2) var smoothDepth: texture_2d<f32>;
+@group(0) @binding(3) var colorTexture: texture_2d<f32>;
+@group(0) @binding(4) var thicknessTexture: texture_2d<f32>;
+@group(0) @binding(5) var<storage, read> rect: ScreenRect;
+@group(0) @binding(6) var linearSampler: sampler;
+
+@vertex
+fn vsRect(@builtin(vertex_index) vertex: u32) -> @builtin(position) vec4f {
+  let corner = vec2f(f32(vertex & 1u), f32(vertex >> 1u));
+  let pixel = vec2f(rect.origin) + corner * vec2f(rect.size);
+  let uv = pixel / render.gbufferSize;
+  return vec4f(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0);
+}
+
+fn loadDepth(texture: texture_2d<f32>, p: vec2i) -> f32 {
+  let size = vec2i(render.gbufferSize);
+  if (any(p < vec2i(0)) || any(p >= size)) { return 0.0; }
+  return textureLoad(texture, p, 0).r;
+}
+
+// Normal from the depth: of the two one-sided differences along each axis, take the one whose
+// depth changes less, so a silhouette's far side does not tilt the normal.
+fn normalAt(texture: texture_2d<f32>, p: vec2i, z: f32) -> vec3f {
+  let centre = viewPosition(vec2f(p) + 0.5, z);
+  var dx = vec3f(0.0);
+  var dy = vec3f(0.0);
+  let zr = loadDepth(texture, p + vec2i(1, 0));
+  let zl = loadDepth(texture, p - vec2i(1, 0));
+  let zu = loadDepth(texture, p + vec2i(0, 1));
+  let zd = loadDepth(texture, p - vec2i(0, 1));
+  let useRight = zr > 0.0 && (zl <= 0.0 || abs(zr - z) < abs(z - zl));
+  if (useRight) { dx = viewPosition(vec2f(p + vec2i(1, 0)) + 0.5, zr) - centre; }
+  else if (zl > 0.0) { dx = centre - viewPosition(vec2f(p - vec2i(1, 0)) + 0.5, zl); }
+  let useUp = zu > 0.0 && (zd <= 0.0 || abs(zu - z) < abs(z - zd));
+  if (useUp) { dy = viewPosition(vec2f(p + vec2i(0, 1)) + 0.5, zu) - centre; }
+  else if (zd > 0.0) { dy = centre - viewPosition(vec2f(p - vec2i(0, 1)) + 0.5, zd); }
+  // Pixel y grows downwards, so dx × dy points away from the camera: flip it towards the viewer.
+  var n = -cross(dx, dy);
+  if (dot(n, n) < 1e-30) { return vec3f(0.0, 0.0, 1.0); }
+  n = normalize(n);
+  return select(n, -n, dot(n, -centre) < 0.0);
+}
+
+fn grey(t: f32) -> vec4f {
+  return vec4f(vec3f(clamp(t, 0.0, 1.0)), 1.0);
+}
+
+@fragment
+fn fsShade(@builtin(position) fragment: vec4f) -> @location(0) vec4f {
+  // Output pixel → G-buffer pixel (they differ when the render-resolution scale is not 1).
+  let p = vec2i(fragment.xy * render.gbufferSize / render.outputSize);
+  let uv = fragment.xy / render.outputSize;
+  let raw = loadDepth(rawDepth, p);
+  if (raw <= 0.0) { discard; }
+  // Depth views: nearest fluid white, farthest dark.
+  let depthSpan = max(rect.depthRange.y - rect.depthRange.x, 1e-6);
+  if (VIEW == 2u) { return grey(1.0 - 0.85 * (raw - rect.depthRange.x) / depthSpan); }
+  let z = loadDepth(smoothDepth, p);
+  if (VIEW == 3u) { return grey(1.0 - 0.85 * (z - rect.depthRange.x) / depthSpan); }
+  // Thickness is smooth and stored at half resolution: sample it bilinearly.
+  let thickness = textureSampleLevel(thicknessTexture, linearSampler, uv, 0.0).r;
+  if (VIEW == 5u) { return grey(thickness / (40.0 * render.particleRadius)); }
+  let depthForNormal = select(z, raw, VIEW == 1u);
+  var n: vec3f;
+  if (VIEW == 1u) { n = normalAt(rawDepth, p, raw); } else { n = normalAt(smoothDepth, p, z); }
+  if (VIEW == 4u) { return vec4f(n * 0.5 + 0.5, 1.0); }
+  let base = textureLoad(colorTexture, p, 0).rgb;
+  let l = render.lightDirection;
+  let position = viewPosition(vec2f(p) + 0.5, depthForNormal);
+  let v = normalize(-position);
+  let diffuse = max(dot(n, l), 0.0);
+  if (VIEW == 1u) { return vec4f(base * (0.25 + 0.75 * diffuse), 1.0); }
+
+  // Final: refracted background through the absorbing water, reflection of the sky by Fresnel,
+  // a Blinn-Phong highlight.
+  let halfway = normalize(l + v);
+  let specular = pow(max(dot(n, halfway), 0.0), 120.0);
+  let fresnel = 0.02 + 0.98 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
+  // Each channel is absorbed in proportion to how little of it the fluid's colour has.
+  let refracted = backgroundColor(uv + n.xy * vec2f(0.03, -0.03));
+  let transmission = exp(-render.absorption * thickness * (vec3f(1.0) - base));
+  let body = mix(base * (0.3 + 0.7 * diffuse), refracted, transmission);
+  let reflected = render.backgroundTop * 1.05;
+  let color = mix(body, reflected, fresnel) + vec3f(specular * 0.8);
+  return vec4f(color, 1.0);
+}

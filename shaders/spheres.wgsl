@@ -1,0 +1,88 @@
+// 4.0 Rendering, impostor spheres: one camera-facing quad per particle (instanced, a triangle
+// strip of 4 vertices; WebGPU has no point size). The fragment shader discards outside the disc and
+// builds the sphere normal as in the slides — N.xy from the quad coordinate, N.z = sqrt(1 − r²) —
+// then writes the true depth of the sphere's surface.
+//   fsGBuffer:  linear view depth (r32float), particle colour, hardware depth (frag_depth)
+//   fsThickness: the sphere's chord length, added up (blend one + one) for absorption
+
+override COLOR_MODE: u32 = 0u;  // 0 uniform, 1 speed, 2 density deviation
+
+struct VertexOut {
+  @builtin(position) clip: vec4f,
+  @location(0) corner: vec2f,
+  @location(1) @interpolate(flat) centerView: vec3f,
+  @location(2) @interpolate(flat) color: vec3f,
+}
+
+// A perceptually ordered map from blue (0) through cyan and yellow to red (1).
+fn colorMap(t: f32) -> vec3f {
+  let x = clamp(t, 0.0, 1.0);
+  return clamp(vec3f(1.5 * x - 0.2, sin(3.14159 * x) * 0.9 + 0.1 * x, 1.0 - 1.4 * x + 0.3), vec3f(0.0), vec3f(1.0));
+}
+
+fn quadOfRadius(vertex: u32, position: vec3f, color: vec3f, radius: f32) -> VertexOut {
+  let corner = vec2f(f32(vertex & 1u), f32(vertex >> 1u)) * 2.0 - 1.0;
+  let center = (render.view * vec4f(position, 1.0)).xyz;
+  var out: VertexOut;
+  out.clip = render.projection * vec4f(center + vec3f(corner * radius, 0.0), 1.0);
+  out.corner = corner;
+  out.centerView = center;
+  out.color = color;
+  return out;
+}
+
+fn quad(vertex: u32, position: vec3f, color: vec3f) -> VertexOut {
+  return quadOfRadius(vertex, position, color, render.particleRadius);
+}
+
+// Thickness splats are wider than the spheres and fall off smoothly, so that the summed thickness
+// has no lattice pattern (it only tints; its detail does not matter, its smoothness does).
+@vertex
+fn vsThickness(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f) -> VertexOut {
+  return quadOfRadius(vertex, position.xyz, vec3f(0.0), render.particleRadius * render.thicknessScale);
+}
+
+@vertex
+fn vsUniform(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f) -> VertexOut {
+  return quad(vertex, position.xyz, render.particleColor);
+}
+
+@vertex
+fn vsSpeed(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) velocity: vec4f) -> VertexOut {
+  return quad(vertex, position.xyz, colorMap(length(velocity.xyz) / render.colorRange));
+}
+
+@vertex
+fn vsDensity(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32) -> VertexOut {
+  return quad(vertex, position.xyz, colorMap(0.5 + 0.5 * (density / render.restDensity - 1.0) / render.colorRange));
+}
+
+struct GBufferOut {
+  @location(0) depth: f32,
+  @location(1) color: vec4f,
+  @builtin(frag_depth) fragDepth: f32,
+}
+
+@fragment
+fn fsGBuffer(in: VertexOut) -> GBufferOut {
+  let r2 = dot(in.corner, in.corner);
+  if (r2 > 1.0) { discard; }
+  let normal = vec3f(in.corner, sqrt(1.0 - r2));
+  let surface = in.centerView + normal * render.particleRadius;
+  let clip = render.projection * vec4f(surface, 1.0);
+  var out: GBufferOut;
+  out.depth = -surface.z;
+  out.color = vec4f(in.color, 1.0);
+  out.fragDepth = clip.z / clip.w;
+  return out;
+}
+
+// A Gaussian splat whose integral over the screen equals the sphere's volume over its disc, so
+// the thickness of a packed layer is independent of thicknessScale.
+@fragment
+fn fsThickness(in: VertexOut) -> @location(0) f32 {
+  let r2 = dot(in.corner, in.corner);
+  if (r2 > 1.0) { discard; }
+  let s = render.thicknessScale;
+  return (4.0 / 3.0) * render.particleRadius * 3.0 / (s * s) * exp(-3.0 * r2);
+}

@@ -1,0 +1,71 @@
+import { createComputePipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import type { GBuffer } from '../gbuffer.ts';
+import { renderShaderSource } from '../shaders.ts';
+
+/**
+ * Curvature-flow smoothing of the raw depth: `iterations` explicit steps over the fluid's screen
+ * rectangle (indirect dispatch), ping-ponging flowA and flowB; the raw depth is kept for its debug
+ * view. No dispatch at all when iterations is 0.
+ */
+export class CurvatureFlowPass {
+  private groups: { rawToA: GPUBindGroup; aToB: GPUBindGroup; bToA: GPUBindGroup } | undefined;
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly layout: GPUBindGroupLayout,
+    private readonly pipeline: GPUComputePipeline,
+  ) {}
+
+  static async create(device: GPUDevice): Promise<CurvatureFlowPass> {
+    const C = GPUShaderStage.COMPUTE;
+    const layout = device.createBindGroupLayout({
+      label: 'curvature-flow',
+      entries: [
+        { binding: 0, visibility: C, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: C, texture: { sampleType: 'unfilterable-float' } },
+        { binding: 2, visibility: C, storageTexture: { access: 'write-only', format: 'r32float' } },
+        { binding: 3, visibility: C, buffer: { type: 'read-only-storage' } },
+      ],
+    });
+    const pipeline = await createComputePipeline(device, {
+      label: 'curvature-flow',
+      code: renderShaderSource('curvature-flow'),
+      entryPoint: 'main',
+      layout: device.createPipelineLayout({ label: 'curvature-flow', bindGroupLayouts: [layout] }),
+    });
+    return new CurvatureFlowPass(device, layout, pipeline);
+  }
+
+  /** Rebuilds the bind groups for a new G-buffer. */
+  bind(g: GBuffer, uniforms: GPUBuffer, rect: GPUBuffer): void {
+    const group = (from: GPUTexture, to: GPUTexture) =>
+      this.device.createBindGroup({
+        label: `curvature-flow ${from.label} → ${to.label}`,
+        layout: this.layout,
+        entries: [
+          { binding: 0, resource: { buffer: uniforms } },
+          { binding: 1, resource: from.createView() },
+          { binding: 2, resource: to.createView() },
+          { binding: 3, resource: { buffer: rect } },
+        ],
+      });
+    this.groups = { rawToA: group(g.rawDepth, g.flowA), aToB: group(g.flowA, g.flowB), bToA: group(g.flowB, g.flowA) };
+  }
+
+  /** The texture that holds the result of `iterations` steps. */
+  static result(g: GBuffer, iterations: number): GPUTexture {
+    return iterations === 0 ? g.rawDepth : iterations % 2 === 1 ? g.flowA : g.flowB;
+  }
+
+  encode(encoder: GPUCommandEncoder, iterations: number, tiles: GPUBuffer, profiler?: GpuProfiler): void {
+    if (iterations <= 0 || !this.groups) return;
+    const pass = encoder.beginComputePass({ label: 'curvature-flow', timestampWrites: profiler?.passTimestamps('curvature-flow') });
+    pass.setPipeline(this.pipeline);
+    for (let i = 0; i < iterations; i++) {
+      pass.setBindGroup(0, i === 0 ? this.groups.rawToA : i % 2 === 1 ? this.groups.aToB : this.groups.bToA);
+      pass.dispatchWorkgroupsIndirect(tiles, 0);
+    }
+    pass.end();
+  }
+}

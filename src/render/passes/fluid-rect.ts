@@ -1,0 +1,66 @@
+import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import { computeBindGroupLayout, createComputePipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { renderShaderSource } from '../shaders.ts';
+
+const CHUNK = 64;
+const WORKGROUP_SIZE = 64;
+
+/**
+ * The fluid's screen rectangle, computed on the GPU each frame (shaders/fluid-rect.wgsl): the
+ * curvature flow is dispatched indirectly over it and the shading quad covers only it.
+ */
+export class FluidRectPass {
+  readonly rect: GPUBuffer;
+  readonly tiles: GPUBuffer;
+  private readonly bounds: GPUBuffer;
+  private group?: GPUBindGroup;
+  private boundPositions?: GPUBuffer;
+  private count = 0;
+
+  private constructor(
+    private readonly device: GPUDevice,
+    registry: BufferRegistry,
+    private readonly layout: GPUBindGroupLayout,
+    private readonly reset: GPUComputePipeline,
+    private readonly reduce: GPUComputePipeline,
+    private readonly screen: GPUComputePipeline,
+    private readonly uniforms: GPUBuffer,
+  ) {
+    const S = GPUBufferUsage.STORAGE;
+    this.bounds = registry.create({ label: 'fluid bounds', size: 24, usage: S });
+    this.rect = registry.create({ label: 'fluid rect', size: 24, usage: S | GPUBufferUsage.COPY_SRC });
+    this.tiles = registry.create({ label: 'fluid tiles', size: 12, usage: S | GPUBufferUsage.INDIRECT | GPUBufferUsage.COPY_SRC });
+  }
+
+  static async create(device: GPUDevice, registry: BufferRegistry, uniforms: GPUBuffer): Promise<FluidRectPass> {
+    const layout = computeBindGroupLayout(device, 'fluid-rect', ['uniform', 'read-only-storage', 'storage', 'storage', 'storage']);
+    const pipelineLayout = device.createPipelineLayout({ label: 'fluid-rect', bindGroupLayouts: [layout] });
+    const code = renderShaderSource('fluid-rect');
+    const make = (entryPoint: string) =>
+      createComputePipeline(device, { label: 'fluid-rect', code, entryPoint, layout: pipelineLayout, constants: { CHUNK, WORKGROUP_SIZE } });
+    const [reset, reduce, screen] = await Promise.all([make('resetBounds'), make('reduceBounds'), make('screenRect')]);
+    return new FluidRectPass(device, registry, layout, reset, reduce, screen, uniforms);
+  }
+
+  encode(encoder: GPUCommandEncoder, positions: GPUBuffer, count: number, profiler?: GpuProfiler): void {
+    if (positions !== this.boundPositions) {
+      this.group = this.device.createBindGroup({
+        label: 'fluid-rect',
+        layout: this.layout,
+        entries: [this.uniforms, positions, this.bounds, this.rect, this.tiles].map((buffer, binding) => ({ binding, resource: { buffer } })),
+      });
+      this.boundPositions = positions;
+    }
+    this.count = count;
+    const pass = encoder.beginComputePass({ label: 'fluid-rect', timestampWrites: profiler?.passTimestamps('fluid-rect') });
+    pass.setBindGroup(0, this.group!);
+    pass.setPipeline(this.reset);
+    pass.dispatchWorkgroups(1);
+    pass.setPipeline(this.reduce);
+    pass.dispatchWorkgroups(Math.ceil(Math.ceil(this.count / CHUNK) / WORKGROUP_SIZE));
+    pass.setPipeline(this.screen);
+    pass.dispatchWorkgroups(1);
+    pass.end();
+  }
+}

@@ -1,0 +1,130 @@
+import { createRenderPipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { renderShaderSource } from '../shaders.ts';
+
+export type ViewMode = 'final' | 'spheres' | 'depth' | 'smoothed-depth' | 'normals' | 'thickness';
+export const VIEW_MODES: readonly ViewMode[] = ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'];
+/** VIEW override constant of shaders/shade.wgsl for each view. */
+const VIEW_INDEX: Record<ViewMode, number> = { final: 0, spheres: 1, depth: 2, 'smoothed-depth': 3, normals: 4, thickness: 5 };
+
+/** The textures and rectangle the shading pass reads. */
+export interface ShadeInputs {
+  readonly rawDepth: GPUTexture;
+  readonly smoothDepth: GPUTexture;
+  readonly color: GPUTexture;
+  readonly thickness: GPUTexture;
+  readonly rect: GPUBuffer;
+}
+
+/**
+ * The pass into the output: background gradient, tank edges, then the fluid quad over the fluid's
+ * screen rectangle with the view's shading. One fluid pipeline per view, built on first use.
+ */
+export class ShadePass {
+  private readonly fluidPipelines = new Map<ViewMode, GPURenderPipeline>();
+  private group?: GPUBindGroup;
+  private groupKey?: ShadeInputs;
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly format: GPUTextureFormat,
+    private readonly layout: GPUBindGroupLayout,
+    private readonly pipelineLayout: GPUPipelineLayout,
+    private readonly gradient: GPURenderPipeline,
+    private readonly tank: GPURenderPipeline,
+    private readonly sampler: GPUSampler,
+  ) {}
+
+  static async create(device: GPUDevice, format: GPUTextureFormat): Promise<ShadePass> {
+    const VF = GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT;
+    const texture = (binding: number, sampleType: GPUTextureSampleType = 'unfilterable-float'): GPUBindGroupLayoutEntry => ({
+      binding,
+      visibility: GPUShaderStage.FRAGMENT,
+      texture: { sampleType },
+    });
+    const layout = device.createBindGroupLayout({
+      label: 'shade',
+      entries: [
+        { binding: 0, visibility: VF | GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
+        texture(1),
+        texture(2),
+        texture(3),
+        texture(4, 'float'),
+        { binding: 5, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
+        { binding: 6, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
+      ],
+    });
+    const pipelineLayout = device.createPipelineLayout({ label: 'shade', bindGroupLayouts: [layout] });
+    const code = renderShaderSource('background');
+    const [gradient, tank] = await Promise.all([
+      createRenderPipeline(device, 'background', code, (module) => ({
+        layout: pipelineLayout,
+        vertex: { module, entryPoint: 'vsFullscreen' },
+        fragment: { module, entryPoint: 'fsGradient', targets: [{ format }] },
+      })),
+      createRenderPipeline(device, 'tank', code, (module) => ({
+        layout: pipelineLayout,
+        vertex: { module, entryPoint: 'vsTank' },
+        fragment: { module, entryPoint: 'fsTank', targets: [{ format }] },
+        primitive: { topology: 'line-list' },
+      })),
+    ]);
+    const sampler = device.createSampler({ label: 'linear', magFilter: 'linear', minFilter: 'linear' });
+    return new ShadePass(device, format, layout, pipelineLayout, gradient, tank, sampler);
+  }
+
+  async prepare(view: ViewMode): Promise<void> {
+    if (this.fluidPipelines.has(view)) return;
+    const pipeline = await createRenderPipeline(this.device, `shade (${view})`, renderShaderSource('shade'), (module) => ({
+      layout: this.pipelineLayout,
+      vertex: { module, entryPoint: 'vsRect' },
+      fragment: { module, entryPoint: 'fsShade', targets: [{ format: this.format }], constants: { VIEW: VIEW_INDEX[view] } },
+      primitive: { topology: 'triangle-strip' },
+    }));
+    this.fluidPipelines.set(view, pipeline);
+  }
+
+  encode(
+    encoder: GPUCommandEncoder,
+    output: GPUTextureView,
+    view: ViewMode,
+    uniforms: GPUBuffer,
+    inputs: ShadeInputs,
+    options: { tank: boolean },
+    profiler?: GpuProfiler,
+  ): void {
+    const pipeline = this.fluidPipelines.get(view);
+    if (!pipeline) throw new Error(`view ${view} is not prepared`);
+    if (!this.group || !this.groupKey || Object.entries(inputs).some(([k, v]) => this.groupKey![k as keyof ShadeInputs] !== v)) {
+      this.group = this.device.createBindGroup({
+        label: 'shade',
+        layout: this.layout,
+        entries: [
+          { binding: 0, resource: { buffer: uniforms } },
+          { binding: 1, resource: inputs.rawDepth.createView() },
+          { binding: 2, resource: inputs.smoothDepth.createView() },
+          { binding: 3, resource: inputs.color.createView() },
+          { binding: 4, resource: inputs.thickness.createView() },
+          { binding: 5, resource: { buffer: inputs.rect } },
+          { binding: 6, resource: this.sampler },
+        ],
+      });
+      this.groupKey = { ...inputs };
+    }
+    const pass = encoder.beginRenderPass({
+      label: 'shade',
+      colorAttachments: [{ view: output, loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      timestampWrites: profiler?.passTimestamps('shade'),
+    });
+    pass.setBindGroup(0, this.group);
+    pass.setPipeline(this.gradient);
+    pass.draw(3);
+    if (options.tank) {
+      pass.setPipeline(this.tank);
+      pass.draw(24);
+    }
+    pass.setPipeline(pipeline);
+    pass.draw(4);
+    pass.end();
+  }
+}

@@ -1,0 +1,102 @@
+import { createRenderPipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { GBuffer } from '../gbuffer.ts';
+import { renderShaderSource } from '../shaders.ts';
+import type { ParticleSource } from '../types.ts';
+
+export type ColorMode = 'uniform' | 'speed' | 'density';
+export const COLOR_MODES: readonly ColorMode[] = ['uniform', 'speed', 'density'];
+
+const POSITION: GPUVertexBufferLayout = {
+  arrayStride: 16,
+  stepMode: 'instance',
+  attributes: [{ shaderLocation: 0, offset: 0, format: 'float32x4' }],
+};
+const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
+  uniform: null,
+  speed: { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] },
+  density: { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] },
+};
+const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity' };
+
+/**
+ * Impostor spheres: the G-buffer pass (linear depth, colour, hardware depth) and the additive
+ * thickness pass. One pipeline per colour mode, built the first time the mode is used; the
+ * uniform mode binds no velocity or density buffer at all.
+ */
+export class SpheresPass {
+  private readonly gbufferPipelines = new Map<ColorMode, GPURenderPipeline>();
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly layout: GPUPipelineLayout,
+    private readonly thicknessPipeline: GPURenderPipeline,
+  ) {}
+
+  static async create(device: GPUDevice, uniformLayout: GPUBindGroupLayout): Promise<SpheresPass> {
+    const layout = device.createPipelineLayout({ label: 'spheres', bindGroupLayouts: [uniformLayout] });
+    const thickness = await createRenderPipeline(device, 'thickness', renderShaderSource('spheres'), (module) => ({
+      layout,
+      vertex: { module, entryPoint: 'vsThickness', buffers: [POSITION] },
+      fragment: {
+        module,
+        entryPoint: 'fsThickness',
+        targets: [{ format: GBuffer.THICKNESS_FORMAT, blend: { color: { srcFactor: 'one', dstFactor: 'one' }, alpha: { srcFactor: 'one', dstFactor: 'one' } } }],
+      },
+      primitive: { topology: 'triangle-strip' },
+    }));
+    return new SpheresPass(device, layout, thickness);
+  }
+
+  /** Builds the colour mode's pipeline if it is not built yet. */
+  async prepare(mode: ColorMode): Promise<void> {
+    if (this.gbufferPipelines.has(mode)) return;
+    const second = SECOND_ATTRIBUTE[mode];
+    const pipeline = await createRenderPipeline(this.device, `spheres (${mode})`, renderShaderSource('spheres'), (module) => ({
+      layout: this.layout,
+      vertex: { module, entryPoint: ENTRY[mode], buffers: second ? [POSITION, second] : [POSITION] },
+      fragment: {
+        module,
+        entryPoint: 'fsGBuffer',
+        targets: [{ format: GBuffer.DEPTH_FORMAT }, { format: GBuffer.COLOR_FORMAT }],
+      },
+      primitive: { topology: 'triangle-strip' },
+      depthStencil: { format: GBuffer.HARDWARE_DEPTH_FORMAT, depthWriteEnabled: true, depthCompare: 'less' },
+    }));
+    this.gbufferPipelines.set(mode, pipeline);
+  }
+
+  encodeGBuffer(encoder: GPUCommandEncoder, g: GBuffer, particles: ParticleSource, mode: ColorMode, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
+    const pipeline = this.gbufferPipelines.get(mode);
+    if (!pipeline) throw new Error(`colour mode ${mode} is not prepared`);
+    const pass = encoder.beginRenderPass({
+      label: 'spheres',
+      colorAttachments: [
+        { view: g.rawDepth.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] },
+        { view: g.color.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] },
+      ],
+      depthStencilAttachment: { view: g.hardwareDepth.createView(), depthLoadOp: 'clear', depthStoreOp: 'discard', depthClearValue: 1 },
+      timestampWrites: profiler?.passTimestamps('spheres'),
+    });
+    pass.setPipeline(pipeline);
+    pass.setBindGroup(0, uniforms);
+    pass.setVertexBuffer(0, particles.positions);
+    if (mode === 'speed') pass.setVertexBuffer(1, particles.velocities);
+    if (mode === 'density') pass.setVertexBuffer(1, particles.density);
+    pass.draw(4, particles.count);
+    pass.end();
+  }
+
+  encodeThickness(encoder: GPUCommandEncoder, g: GBuffer, particles: ParticleSource, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
+    const pass = encoder.beginRenderPass({
+      label: 'thickness',
+      colorAttachments: [{ view: g.thickness.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }],
+      timestampWrites: profiler?.passTimestamps('thickness'),
+    });
+    pass.setPipeline(this.thicknessPipeline);
+    pass.setBindGroup(0, uniforms);
+    pass.setVertexBuffer(0, particles.positions);
+    pass.draw(4, particles.count);
+    pass.end();
+  }
+}

@@ -1,0 +1,15 @@
+/** WGSL sources of the render passes: render-common.wgsl followed by the pass's own file. */
+import renderCommon from '../../shaders/render-common.wgsl?raw';
+import spheres from '../../shaders/spheres.wgsl?raw';
+import fluidRect from '../../shaders/fluid-rect.wgsl?raw';
+import curvatureFlow from '../../shaders/curvature-flow.wgsl?raw';
+import shade from '../../shaders/shade.wgsl?raw';
+import background from '../../shaders/background.wgsl?raw';
+
+const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background } as const;
+
+export type RenderShaderName = keyof typeof PASS_SOURCES;
+
+export function renderShaderSource(name: RenderShaderName): string {
+  return `${renderCommon}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
+}

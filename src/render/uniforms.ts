@@ -1,0 +1,34 @@
+import { structLayout } from '../gpu/struct-layout.ts';
+
+/** Host layout of `struct RenderParams` in shaders/render-common.wgsl. */
+export const RENDER_PARAMS = structLayout('RenderParams', [
+  ['view', 'mat4x4f'],
+  ['projection', 'mat4x4f'],
+  ['inverseProjection', 'mat4x4f'],
+  ['viewProjection', 'mat4x4f'],
+  ['lightDirection', 'vec3f'],
+  ['particleRadius', 'f32'],
+  ['thicknessScale', 'f32'],
+  ['absorption', 'f32'],
+  ['_pad2', 'vec2f'],
+  ['backgroundTop', 'vec3f'],
+  ['depthThreshold', 'f32'],
+  ['backgroundBottom', 'vec3f'],
+  ['flowStep', 'f32'],
+  ['particleColor', 'vec3f'],
+  ['colorRange', 'f32'],
+  ['gbufferSize', 'vec2f'],
+  ['outputSize', 'vec2f'],
+  ['restDensity', 'f32'],
+  ['cullToFluid', 'u32'],
+  ['_pad3', 'vec2f'],
+  ['domainMin', 'vec3f'],
+  ['_pad0', 'f32'],
+  ['domainMax', 'vec3f'],
+  ['_pad1', 'f32'],
+]);
+
+export type RenderParamValues = Parameters<typeof RENDER_PARAMS.pack>[0];
+
+/** Every uniform struct of the renderer with the shader file that declares it (checked by tests). */
+export const RENDER_UNIFORM_STRUCTS = [{ layout: RENDER_PARAMS, shader: 'render-common.wgsl' }] as const;

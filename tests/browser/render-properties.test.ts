@@ -1,0 +1,114 @@
+import { describe, expect, it } from 'vitest';
+import { mat4, vec3 } from 'gl-matrix';
+import { usePage } from './harness/page.ts';
+import { floatsOf, imageOf } from './harness/render.ts';
+import type { RenderRequest, RenderResult } from './fixtures/render.ts';
+import type { RenderSettings } from '../../src/render/renderer.ts';
+import { OrbitCamera, type OrbitPose } from '../../src/render/camera.ts';
+
+const FIXTURE = '/tests/browser/fixtures/render.ts';
+const a = 0.05715;
+const W = 240, H = 180;
+
+/** Pixels whose depth and whose neighbours within `margin` pixels all have fluid (away from silhouettes). */
+function interiorMask(depth: Float32Array, width: number, height: number, margin: number): boolean[] {
+  const mask = new Array<boolean>(width * height).fill(false);
+  for (let y = margin; y < height - margin; y++)
+    for (let x = margin; x < width - margin; x++) {
+      let all = true;
+      for (let dy = -margin; dy <= margin && all; dy++) for (let dx = -margin; dx <= margin && all; dx++) all = depth[(y + dy) * width + x + dx] > 0;
+      mask[y * width + x] = all;
+    }
+  return mask;
+}
+
+/** Mean |∇²z| (5-point Laplacian, in metres) over the mask: small for a smooth surface, large for bumps. */
+function roughness(depth: Float32Array, width: number, mask: boolean[]): number {
+  let sum = 0, n = 0;
+  mask.forEach((inside, i) => {
+    if (!inside) return;
+    sum += Math.abs(depth[i - 1] + depth[i + 1] + depth[i - width] + depth[i + width] - 4 * depth[i]);
+    n++;
+  });
+  return sum / n;
+}
+
+describe('screen-space rendering properties', () => {
+  const page = usePage();
+  const render = (request: RenderRequest, views: Partial<RenderSettings>[]) => page().run<RenderResult[]>(FIXTURE, 'renderViews', request, views);
+
+  it('curvature flow lowers the roughness of a flat slab of spheres monotonically', async () => {
+    const pose: OrbitPose = { target: [a, 0.01, a], distance: 0.16, yaw: 0.3, pitch: 1.2, fov: 0.8 };
+    const iterations = [0, 5, 10, 20, 40, 80];
+    const results = await render(
+      { width: W, height: H, steps: 0, scene: 'slab', pose, withDepth: true, settings: { view: 'smoothed-depth', showTank: false } },
+      iterations.map((smoothingIterations) => ({ smoothingIterations })),
+    );
+    const raw = floatsOf(results[0].rawDepth!);
+    const mask = interiorMask(raw, W, H, 4);
+    expect(mask.filter(Boolean).length).toBeGreaterThan(0.2 * W * H);
+    const values = results.map((r) => roughness(floatsOf(r.smoothDepth!), W, mask));
+    console.log('roughness by iterations:', iterations.map((it, k) => `${it}: ${values[k].toExponential(3)}`).join(', '));
+    for (let k = 1; k < values.length; k++) expect(values[k]).toBeLessThan(values[k - 1]);
+    expect(values[values.length - 1]).toBeLessThan(0.5 * values[0]);
+  });
+
+  it('background pixels stay background and silhouette depth does not bleed into them', async () => {
+    const [result] = await render(
+      { width: W, height: H, steps: 100, withDepth: true, settings: { view: 'final', showTank: false, smoothingIterations: 60 } },
+      [{}],
+    );
+    const raw = floatsOf(result.rawDepth!);
+    const smooth = floatsOf(result.smoothDepth!);
+    const image = imageOf(result);
+    const top = [0.86, 0.9, 0.95], bottom = [0.32, 0.36, 0.42]; // Renderer's background gradient
+    let background = 0, bled = 0, wrongColour = 0;
+    for (let y = 0; y < H; y++)
+      for (let x = 0; x < W; x++) {
+        const i = y * W + x;
+        if (raw[i] > 0) continue;
+        background++;
+        if (smooth[i] !== 0) bled++;
+        const t = (y + 0.5) / H;
+        for (let c = 0; c < 3; c++) {
+          const expected = 255 * (top[c] + (bottom[c] - top[c]) * t);
+          if (Math.abs(image.data[4 * i + c] - expected) > 1.5) wrongColour++;
+        }
+      }
+    expect(background).toBeGreaterThan(0.5 * W * H);
+    expect(bled).toBe(0);
+    expect(wrongColour).toBe(0);
+  });
+
+  it('normals of a still pool point up within 10°', async () => {
+    const pose: OrbitPose = { target: [a, a / 2, a], distance: 0.12, yaw: 0.4, pitch: 0.9, fov: 0.8 };
+    const [result] = await render(
+      { width: W, height: H, steps: 100, scene: 'pool', pose, withDepth: true, settings: { view: 'normals', showTank: false } },
+      [{}],
+    );
+    const image = imageOf(result);
+    const raw = floatsOf(result.rawDepth!);
+    const view = new OrbitCamera(pose).matrices(W / H).view;
+    const toWorld = mat4.invert(mat4.create(), view)!;
+    const angles: number[] = [];
+    // The central third of the image looks at the middle of the pool's surface.
+    for (let y = Math.floor(H / 3); y < (2 * H) / 3; y++)
+      for (let x = Math.floor(W / 3); x < (2 * W) / 3; x++) {
+        const i = y * W + x;
+        if (raw[i] <= 0) continue;
+        const n = [0, 1, 2].map((c) => (image.data[4 * i + c] / 255) * 2 - 1);
+        const world = vec3.transformMat4(vec3.create(), vec3.fromValues(n[0], n[1], n[2]), toWorld);
+        const origin = vec3.transformMat4(vec3.create(), vec3.create(), toWorld);
+        vec3.normalize(world, vec3.subtract(world, world, origin));
+        angles.push((Math.acos(Math.min(1, world[1])) * 180) / Math.PI);
+      }
+    angles.sort((p, q) => p - q);
+    const at = (f: number) => angles[Math.floor(f * (angles.length - 1))];
+    console.log(`pool normals vs +y: median ${at(0.5).toFixed(2)}°, 99th percentile ${at(0.99).toFixed(2)}°, max ${at(1).toFixed(2)}° over ${angles.length} pixels`);
+    expect(angles.length).toBeGreaterThan(0.05 * W * H);
+    // The surface is a lattice of spheres smoothed by 30 iterations; the normals are quantised to
+    // 8 bits (±0.5°). All but the 1 % most tilted pixels must be within 10° of vertical.
+    expect(at(0.5)).toBeLessThan(3);
+    expect(at(0.99)).toBeLessThan(10);
+  });
+});
