@@ -11,8 +11,15 @@ export default defineConfig({
     rollupOptions: {
       input: {
         index: resolve(root, 'index.html'),
+        embed: resolve(root, 'embed.html'),
+        course: resolve(root, 'course-example.html'),
       },
     },
   },
   server: { host: '127.0.0.1' },
+  resolve: {
+    // lil-gui injects its CSS into document.head, which cannot style the inside of <sph-fluid>'s
+    // shadow root; the element adopts the same stylesheet itself.
+    alias: [{ find: /^lil-gui-style/, replacement: resolve(root, 'node_modules/lil-gui/dist/lil-gui.css') }],
+  },
 });

@@ -27,6 +27,25 @@ struct SimParams {
   spikyGradScaled: f32,     // −45 / (π h⁴):      ∇W(r⃗)  = spikyGradScaled · (1 − q)² · r⃗/r
   viscLaplacianScaled: f32, // 45 / (π h⁵):       ∇²W(r) = viscLaplacianScaled · (1 − q)
   minPressure: f32,         // 0 when negative pressure is clamped, else −FLT_MAX
+  // The user's push (src/sim/interaction.ts): particles within interactionRadius of the point are
+  // pulled towards the cursor's velocity, a = strength · (1 − r/R)² · (u − v).
+  interactionPoint: vec3f,
+  interactionRadius: f32,
+  interactionVelocity: vec3f,
+  interactionStrength: f32,
+  // Piston wave maker on the x = min wall: x_w(t) = min + A (1 − cos ωt)/2.
+  pistonAmplitude: f32,
+  pistonOmega: f32,
+  _pad0: f32,
+  _pad1: f32,
+}
+
+// Simulation state that lives on the GPU between steps (written by the step's own passes).
+struct StepState {
+  pistonTime: f32,  // time modulo the piston's period [s]
+  _pad0: f32,
+  _pad1: f32,
+  _pad2: f32,
 }
 
 // Poly6 density kernel (Müller et al. 2003, eq. 20), from the squared distance.

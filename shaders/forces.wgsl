@@ -1,20 +1,25 @@
 // 3.0 Force update, then integration and walls, as in the slides' step 3.0 (and src/reference/sph.ts):
 //   a_i = −(1/ρ_i) Σ_j m (p_i + p_j)/(2ρ_j) ∇W_spiky(r⃗_ij)   pressure (symmetrised)
 //       + (μ/ρ_i) Σ_j m (v_j − v_i)/ρ_j ∇²W_visc(r_ij)        viscosity
-//       + g
-//   v ← v + a dt,  x ← x + v dt  (semi-implicit Euler), then walls reflect v·(−e) per axis.
+//       + g  (+ the user's push)
+//   v ← v + a dt,  x ← x + v dt  (semi-implicit Euler), then the walls.
 // Reads the sorted state and writes the new state to the other buffer, in the same (sorted) order,
 // so no thread reads a neighbour another thread has already moved.
+//
+// Terms a scene does not use are compiled out (override constants), not multiplied by zero.
+
+override VISCOSITY: bool = true;
+override INTERACTION: bool = false;
+override PISTON: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;      // sorted
 @group(0) @binding(2) var<storage, read> velocities: array<vec4f>;     // sorted
 @group(0) @binding(3) var<storage, read> density: array<f32>;          // sorted
 @group(0) @binding(4) var<storage, read> cellStart: array<u32>;
-@group(0) @binding(5) var<storage, read> idsIn: array<u32>;
-@group(0) @binding(6) var<storage, read_write> positionsOut: array<vec4f>;
-@group(0) @binding(7) var<storage, read_write> velocitiesOut: array<vec4f>;
-@group(0) @binding(8) var<storage, read_write> idsOut: array<u32>;
+@group(0) @binding(5) var<storage, read_write> positionsOut: array<vec4f>;
+@group(0) @binding(6) var<storage, read_write> velocitiesOut: array<vec4f>;
+@group(0) @binding(7) var<storage, read> state: StepState;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
@@ -44,20 +49,38 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
         let invR = select(0.0, 1.0 / r, r > 0.0);
         let gradFactor = params.spikyGradScaled * w * w * invR;
         pressureSum += (-(pI + pressureOf(rhoJ)) / (2.0 * rhoJ) * gradFactor) * d;
-        viscositySum += (velocities[j].xyz - vi) * (params.viscLaplacianScaled * w / rhoJ);
+        if (VISCOSITY) {
+          viscositySum += (velocities[j].xyz - vi) * (params.viscLaplacianScaled * w / rhoJ);
+        }
       }
     }
   }
-  let a = (params.mass / rhoI) * (pressureSum + params.viscosity * viscositySum) + params.gravity;
+  var a = (params.mass / rhoI) * pressureSum + params.gravity;
+  if (VISCOSITY) {
+    a += (params.mass / rhoI) * params.viscosity * viscositySum;
+  }
+  if (INTERACTION) {
+    let toPoint = length(xi - params.interactionPoint);
+    let falloff = max(1.0 - toPoint / params.interactionRadius, 0.0);
+    a += params.interactionStrength * falloff * falloff * (params.interactionVelocity - vi);
+  }
   var v = vi + a * params.dt;
   var x = xi + v * params.dt;
+
   // Walls, axis by axis (which handles edges and corners): put the centre back on the face and
-  // reflect the normal velocity with restitution e.
-  let below = x < params.domainMin;
+  // reflect the normal velocity relative to the wall with restitution e.
+  var low = params.domainMin;
+  var wallVelocity = vec3f(0.0);
+  if (PISTON) {
+    let t = state.pistonTime + params.dt;
+    low.x += params.pistonAmplitude * 0.5 * (1.0 - cos(params.pistonOmega * t));
+    wallVelocity.x = params.pistonAmplitude * 0.5 * params.pistonOmega * sin(params.pistonOmega * t);
+  }
+  let below = x < low;
   let above = x > params.domainMax;
-  v = select(v, -params.restitution * v, (below & (v < vec3f(0.0))) | (above & (v > vec3f(0.0))));
-  x = clamp(x, params.domainMin, params.domainMax);
+  v = select(v, wallVelocity - params.restitution * (v - wallVelocity), below & (v < wallVelocity));
+  v = select(v, -params.restitution * v, above & (v > vec3f(0.0)));
+  x = clamp(x, low, params.domainMax);
   positionsOut[i] = vec4f(x, 0.0);
   velocitiesOut[i] = vec4f(v, 0.0);
-  idsOut[i] = idsIn[i];
 }

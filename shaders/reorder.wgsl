@@ -1,5 +1,6 @@
 // Reorder: copy particle state into sorted order, so that the neighbour loops read contiguous
-// memory (the particles of a row of voxels are adjacent).
+// memory (the particles of a row of voxels are adjacent). The force pass writes the new state in
+// this order, so the next step's sort starts from an almost sorted list.
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> sortedSource: array<u32>;

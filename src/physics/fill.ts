@@ -1,40 +1,73 @@
-import type { Box } from './vec.ts';
+import type { Box, Vec3 } from './vec.ts';
 import { mulberry32 } from './random.ts';
 
+/** A region of fluid at rest: a box, or a ball. */
+export type FluidShape = ({ readonly kind: 'box' } & Box) | { readonly kind: 'ball'; readonly center: Vec3; readonly radius: number };
+
+export function shapeVolume(shape: FluidShape): number {
+  if (shape.kind === 'ball') return (4 / 3) * Math.PI * shape.radius ** 3;
+  return (shape.max[0] - shape.min[0]) * (shape.max[1] - shape.min[1]) * (shape.max[2] - shape.min[2]);
+}
+
+function boundsOf(shape: FluidShape): Box {
+  if (shape.kind === 'box') return shape;
+  const { center: c, radius: r } = shape;
+  return { min: [c[0] - r, c[1] - r, c[2] - r], max: [c[0] + r, c[1] + r, c[2] + r] };
+}
+
 /**
- * Fills boxes with particles on a cubic lattice of spacing s, the first layer s/2 inside each face
- * (so a block of width a holds a/s particles and touches its walls the way the fluid would), plus a
- * seeded uniform jitter of ±jitter·s per axis to break the lattice's symmetry.
+ * Fills shapes with particles on a cubic lattice of spacing s, the first layer s/2 inside each face
+ * of the shape's box (so a block of width a holds a/s particles and touches its walls the way the
+ * fluid would), plus a seeded uniform jitter of ±jitter·s per axis to break the lattice's symmetry.
+ * A ball keeps the lattice points of its bounding box whose centre lies inside it.
  *
  * Returns float32 positions (xyz per particle): the CPU reference starts from exactly the values the
  * GPU is given, so the two differ only by arithmetic, never by the initial state.
  */
-export function fillBoxes(blocks: readonly Box[], spacing: number, seed: number, jitter = 0.05): Float32Array {
+export function fillShapes(shapes: readonly FluidShape[], spacing: number, seed: number, jitter = 0.05): Float32Array {
   if (!(spacing > 0)) throw new RangeError(`particle spacing must be positive, got ${spacing}`);
   const random = mulberry32(seed);
   const out: number[] = [];
-  for (const block of blocks) {
-    const counts = [0, 1, 2].map((a) => Math.max(0, Math.floor((block.max[a] - block.min[a]) / spacing + 1e-6)));
+  for (const shape of shapes) {
+    const box = boundsOf(shape);
+    const counts = [0, 1, 2].map((a) => Math.max(0, Math.floor((box.max[a] - box.min[a]) / spacing + 1e-6)));
     for (let k = 0; k < counts[2]; k++)
       for (let j = 0; j < counts[1]; j++)
         for (let i = 0; i < counts[0]; i++) {
-          const lattice = [i, j, k];
-          for (let a = 0; a < 3; a++) {
-            const x = block.min[a] + (lattice[a] + 0.5) * spacing + (random() * 2 - 1) * jitter * spacing;
-            out.push(x);
-          }
+          const lattice = [i, j, k].map((n, a) => box.min[a] + (n + 0.5) * spacing);
+          if (shape.kind === 'ball' && Math.hypot(...lattice.map((x, a) => x - shape.center[a])) > shape.radius) continue;
+          for (let a = 0; a < 3; a++) out.push(lattice[a] + (random() * 2 - 1) * jitter * spacing);
         }
   }
   return new Float32Array(out);
 }
 
-/** How many particles fillBoxes will make (without making them). */
-export function countFill(blocks: readonly Box[], spacing: number): number {
+/** How many particles fillShapes makes at spacing s (without making them). */
+export function latticeCount(shapes: readonly FluidShape[], spacing: number): number {
   let n = 0;
-  for (const block of blocks) {
-    let c = 1;
-    for (let a = 0; a < 3; a++) c *= Math.max(0, Math.floor((block.max[a] - block.min[a]) / spacing + 1e-6));
-    n += c;
+  for (const shape of shapes) {
+    const box = boundsOf(shape);
+    const counts = [0, 1, 2].map((a) => Math.max(0, Math.floor((box.max[a] - box.min[a]) / spacing + 1e-6)));
+    if (shape.kind === 'box') {
+      n += counts[0] * counts[1] * counts[2];
+      continue;
+    }
+    for (let k = 0; k < counts[2]; k++)
+      for (let j = 0; j < counts[1]; j++)
+        for (let i = 0; i < counts[0]; i++) {
+          const d = [i, j, k].map((m, a) => box.min[a] + (m + 0.5) * spacing - shape.center[a]);
+          if (Math.hypot(d[0], d[1], d[2]) <= shape.radius) n++;
+        }
   }
   return n;
+}
+
+/** fillShapes for boxes. */
+export function fillBoxes(blocks: readonly Box[], spacing: number, seed: number, jitter = 0.05): Float32Array {
+  return fillShapes(
+    blocks.map((b) => ({ kind: 'box', min: b.min, max: b.max })),
+    spacing,
+    seed,
+    jitter,
+  );
 }

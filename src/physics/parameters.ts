@@ -35,6 +35,19 @@ export interface SphParameters {
   readonly wallRestitution: number;
   /** The box the particles' centres are kept in [m]. */
   readonly domain: Box;
+  /**
+   * A moving x = min wall (a piston wave maker): x_w(t) = min + A (1 − cos 2πt/T)/2, inside the
+   * domain (the grid covers the whole domain; the piston only moves the wall particles meet).
+   */
+  readonly piston?: { readonly amplitude: number; readonly period: number };
+}
+
+/** Position [m] and velocity [m/s] of the piston wall at time t (min-x wall when there is no piston). */
+export function pistonWall(p: SphParameters, t: number): { x: number; u: number } {
+  if (!p.piston) return { x: p.domain.min[0], u: 0 };
+  const { amplitude: A, period: T } = p.piston;
+  const w = (2 * Math.PI) / T;
+  return { x: p.domain.min[0] + (A * (1 - Math.cos(w * t))) / 2, u: ((A * w) / 2) * Math.sin(w * t) };
 }
 
 /** Everything computed once from the parameters (on the CPU) and shared by the reference and the GPU. */
@@ -87,4 +100,6 @@ export function validateParameters(p: SphParameters): void {
   if (!p.gravity.every(Number.isFinite)) throw new RangeError(`gravity must be finite, got ${p.gravity.join(', ')}`);
   const size = boxSize(p.domain);
   if (!size.every((s) => s > 0)) throw new RangeError(`domain must have positive size, got ${size.join(' × ')} m`);
+  if (p.piston && !(p.piston.amplitude >= 0 && p.piston.amplitude < size[0] && p.piston.period > 0))
+    throw new RangeError(`piston amplitude must be in [0, domain length) and its period positive, got ${p.piston.amplitude} m, ${p.piston.period} s`);
 }

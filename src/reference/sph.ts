@@ -1,5 +1,5 @@
 import { poly6, spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
-import { deriveConstants, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { deriveConstants, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 
 /**
@@ -22,6 +22,8 @@ export interface ParticleState {
   readonly position: Float64Array;
   /** xyz per particle [m/s]. */
   readonly velocity: Float64Array;
+  /** Simulated time [s] (moves the piston, if any). */
+  time: number;
 }
 
 /** What one reference step computed, for comparison with the GPU. */
@@ -43,7 +45,7 @@ export function createState(positions: ArrayLike<number>, velocities?: ArrayLike
   if (!Number.isInteger(count)) throw new RangeError('positions must hold xyz triples');
   const velocity = new Float64Array(positions.length);
   if (velocities) velocity.set(velocities);
-  return { count, position: Float64Array.from(positions), velocity };
+  return { count, position: Float64Array.from(positions), velocity, time: 0 };
 }
 
 /** ρ_i = Σ_j m W_poly6(|x_i − x_j|), over the neighbour lists (which include i itself). */
@@ -122,20 +124,24 @@ export function integrate(state: ParticleState, acceleration: Float64Array, dt: 
 }
 
 /**
- * Box walls: a centre that crossed a face is put back on it and its normal velocity is reflected
- * and scaled by the restitution e. Each axis is handled on its own, which is what makes corners
- * (two or three faces crossed in one step) come out right. Returns the number of corrections.
+ * Box walls: a centre that crossed a face is put back on it and its normal velocity relative to
+ * the wall is reflected and scaled by the restitution e. Each axis is handled on its own, which is
+ * what makes corners (two or three faces crossed in one step) come out right. The x = min wall is
+ * the piston where there is one, at its position at `time`. Returns the number of corrections.
  */
-export function applyWalls(state: ParticleState, p: SphParameters): number {
+export function applyWalls(state: ParticleState, p: SphParameters, time = state.time): number {
   const { position: x, velocity: v } = state;
   const e = p.wallRestitution;
+  const piston = pistonWall(p, time);
   let contacts = 0;
   for (let i = 0; i < state.count; i++) {
     for (let a = 0; a < 3; a++) {
       const k = 3 * i + a;
-      if (x[k] < p.domain.min[a]) {
-        x[k] = p.domain.min[a];
-        if (v[k] < 0) v[k] = -e * v[k];
+      const low = a === 0 ? piston.x : p.domain.min[a];
+      const wallSpeed = a === 0 ? piston.u : 0;
+      if (x[k] < low) {
+        x[k] = low;
+        if (v[k] < wallSpeed) v[k] = wallSpeed - e * (v[k] - wallSpeed);
         contacts++;
       } else if (x[k] > p.domain.max[a]) {
         x[k] = p.domain.max[a];
@@ -160,6 +166,7 @@ export function referenceStep(state: ParticleState, p: SphParameters, c: Derived
       acceleration[k] = forces.pressure[k] + forces.viscosity[k] + p.gravity[a];
     }
   integrate(state, acceleration, p.timeStep);
+  state.time += p.timeStep;
   const wallContacts = applyWalls(state, p);
   return {
     density,

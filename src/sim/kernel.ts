@@ -1,4 +1,5 @@
 import { bindBuffers, computeBindGroupLayout, createComputePipeline, dispatchThreads, type BindingKind } from '../gpu/compute.ts';
+import { cachedPipeline } from '../gpu/pipeline-cache.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
 import { simShaderSource, type SimShaderName } from './shaders.ts';
 
@@ -26,13 +27,20 @@ export class ComputeKernel {
       constants?: Record<string, number>;
     },
   ): Promise<ComputeKernel> {
-    const layout = computeBindGroupLayout(device, options.label, options.bindings);
-    const pipeline = await createComputePipeline(device, {
-      label: options.label,
-      code: simShaderSource(options.shader),
-      entryPoint: options.entryPoint ?? 'main',
-      layout: device.createPipelineLayout({ label: options.label, bindGroupLayouts: [layout] }),
-      constants: { WORKGROUP_SIZE, ...options.constants },
+    const constants = { WORKGROUP_SIZE, ...options.constants };
+    const code = simShaderSource(options.shader);
+    const entryPoint = options.entryPoint ?? 'main';
+    const key = JSON.stringify([options.label, entryPoint, constants, options.bindings, code]);
+    const { pipeline, layout } = await cachedPipeline(device, key, async () => {
+      const layout = computeBindGroupLayout(device, options.label, options.bindings);
+      const pipeline = await createComputePipeline(device, {
+        label: options.label,
+        code,
+        entryPoint,
+        layout: device.createPipelineLayout({ label: options.label, bindGroupLayouts: [layout] }),
+        constants,
+      });
+      return { pipeline, layout };
     });
     return new ComputeKernel(device, options.label, pipeline, layout);
   }

@@ -13,6 +13,8 @@ import gridIndex from '../../shaders/grid-index.wgsl?raw';
 import reorder from '../../shaders/reorder.wgsl?raw';
 import density from '../../shaders/density.wgsl?raw';
 import forces from '../../shaders/forces.wgsl?raw';
+import advanceTime from '../../shaders/advance-time.wgsl?raw';
+import stats from '../../shaders/stats.wgsl?raw';
 
 const PASS_SOURCES = {
   'grid-insert': gridInsert,
@@ -24,6 +26,8 @@ const PASS_SOURCES = {
   reorder,
   density,
   forces,
+  'advance-time': advanceTime,
+  stats,
 } as const;
 
 export type SimShaderName = keyof typeof PASS_SOURCES;

@@ -2,7 +2,7 @@ import { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import { deriveConstants, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { checkCapacity } from './capacity.ts';
-import { SIM_PARAMS, packSimParams } from './uniforms.ts';
+import { NO_INTERACTION, SIM_PARAMS, packSimParams, type Interaction } from './uniforms.ts';
 import { GridBuffers, ParticleBuffers } from './resources.ts';
 import type { SimResources, SimStage } from './stage.ts';
 import { GridInsertPass } from './passes/grid-insert.ts';
@@ -12,7 +12,9 @@ import { BitonicSortPass } from './passes/bitonic-sort.ts';
 import { GridIndexPass } from './passes/grid-index.ts';
 import { ReorderPass } from './passes/reorder.ts';
 import { DensityPass } from './passes/density.ts';
-import { ForcesPass } from './passes/forces.ts';
+import { ForcesPass, type ForceFeatures } from './passes/forces.ts';
+import { AdvanceTimePass } from './passes/advance-time.ts';
+import { StatsPass, type FluidStats } from './passes/stats.ts';
 
 /** How the (voxel, particle) pairs are sorted: both give the same permutation. */
 export type SortMethod = 'counting' | 'bitonic';
@@ -25,6 +27,8 @@ export interface SimulationSetup {
   /** xyz per particle [m/s]; zero when omitted. */
   readonly velocities?: Float32Array;
   readonly sort?: SortMethod;
+  /** Compile the user's push into the step (setInteraction then moves it). */
+  readonly interaction?: boolean;
 }
 
 /** The particle state read back to the CPU (tests, analysis); arrays in the GPU's current order. */
@@ -47,6 +51,11 @@ export interface GridReadback {
 
 type StageSet = { passes: SimStage[]; destroy(): void };
 
+/** Which terms the force pass is compiled with, from the parameters: a zero viscosity is left out. */
+export function forceFeatures(p: SphParameters, interaction: boolean): ForceFeatures {
+  return { viscosity: p.viscosity > 0, interaction, piston: p.piston !== undefined && p.piston.amplitude > 0 };
+}
+
 /**
  * The SPH simulation on the GPU: owns the particle buffers and the passes of one step, and encodes
  * steps into a command encoder. DOM-free: it needs only a GPUDevice, so the same code runs in a
@@ -55,10 +64,16 @@ type StageSet = { passes: SimStage[]; destroy(): void };
  * One step (all compute passes, no CPU work or readback):
  *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density → forces
  *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density → forces
+ * then advance-time in scenes with a piston.
  */
 export class Simulation {
   readonly buffers: BufferRegistry;
   private readonly paramsBuffer: GPUBuffer;
+  private readonly stepState: GPUBuffer;
+  private interaction: Interaction = NO_INTERACTION;
+  private interactionCompiled: boolean;
+  private advanceTime?: AdvanceTimePass;
+  private statsPass?: StatsPass;
   private readonly stageSets = new Map<SortMethod, StageSet>();
   private particles: ParticleBuffers;
   private grid: GridBuffers;
@@ -75,9 +90,11 @@ export class Simulation {
     this.params = setup.params;
     this.constants = deriveConstants(setup.params);
     this.sort = setup.sort ?? 'counting';
+    this.interactionCompiled = setup.interaction ?? false;
     const count = setup.positions.length / 3;
     checkCapacity(device.limits, count, this.constants.grid.cellCount);
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.stepState = this.buffers.create({ label: 'step state', size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
     this.particles = new ParticleBuffers(this.buffers, count);
     this.grid = new GridBuffers(this.buffers, this.constants.grid.cellCount);
     this.uploadParticles(setup.positions, setup.velocities);
@@ -87,6 +104,7 @@ export class Simulation {
   static async create(device: GPUDevice, setup: SimulationSetup): Promise<Simulation> {
     const sim = new Simulation(device, setup);
     await sim.stagesFor(sim.sort);
+    await sim.prepareFeatures();
     return sim;
   }
 
@@ -123,15 +141,24 @@ export class Simulation {
 
   /** Names of the passes one step encodes, in order. */
   get passLabels(): string[] {
-    return this.stageSets.get(this.sort)?.passes.map((p) => p.label) ?? [];
+    return this.passes.map((p) => p.label);
+  }
+
+  /** The force pass's compiled terms. */
+  get features(): ForceFeatures {
+    return forceFeatures(this.params, this.interactionCompiled);
   }
 
   /** Encodes one step. With a recording profiler, each pass is timed under its label. */
   encodeStep(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+    for (const pass of this.passes) pass.encode(encoder, profiler);
+    this.stepCount++;
+  }
+
+  private get passes(): SimStage[] {
     const set = this.stageSets.get(this.sort);
     if (!set) throw new Error(`the ${this.sort} sort's passes are not built: await setSortMethod() first`);
-    for (const pass of set.passes) pass.encode(encoder, profiler);
-    this.stepCount++;
+    return this.features.piston && this.advanceTime ? [...set.passes, this.advanceTime] : set.passes;
   }
 
   /** Encodes and submits `count` steps. */
@@ -144,9 +171,10 @@ export class Simulation {
 
   /**
    * New parameters. Constants are re-derived; the grid buffers are rebuilt (and the old ones
-   * destroyed) only when the voxel count changes, everything else is one uniform write.
+   * destroyed) only when the voxel count changes, a force-pass variant is compiled only when a term
+   * is switched on or off (e.g. viscosity 0 ↔ > 0), everything else is one uniform write.
    */
-  setParameters(params: SphParameters): void {
+  async setParameters(params: SphParameters): Promise<void> {
     const constants = deriveConstants(params);
     checkCapacity(this.device.limits, this.particles.count, constants.grid.cellCount);
     this.params = params;
@@ -156,6 +184,21 @@ export class Simulation {
       this.grid = new GridBuffers(this.buffers, constants.grid.cellCount);
       this.rebind();
     }
+    this.writeParams();
+    await this.prepareFeatures();
+  }
+
+  /** Compiles the user's push into the step (or out of it). */
+  async setInteractionEnabled(enabled: boolean): Promise<void> {
+    this.interactionCompiled = enabled;
+    if (!enabled) this.interaction = NO_INTERACTION;
+    this.writeParams();
+    await this.prepareFeatures();
+  }
+
+  /** Where and how the user pushes (takes effect from the next step; ignored unless enabled). */
+  setInteraction(interaction: Interaction | null): void {
+    this.interaction = interaction ?? NO_INTERACTION;
     this.writeParams();
   }
 
@@ -176,6 +219,28 @@ export class Simulation {
     }
     this.uploadParticles(positions, velocities);
     this.stepCount = 0;
+  }
+
+  /** Builds the statistics reduction (only simulations whose stats are shown need it). */
+  async enableStats(): Promise<void> {
+    if (this.statsPass) return;
+    this.statsPass = await StatsPass.create(this.device, this.buffers);
+    this.statsPass.bind(this.resources);
+  }
+
+  /** Encodes the statistics of the current state (no-op while the last readback is pending or stats are off). */
+  encodeStats(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+    this.statsPass?.encode(encoder, profiler);
+  }
+
+  /** After submit: the statistics encoded in this frame, or null. */
+  collectStats(): Promise<FluidStats | null> {
+    return this.statsPass ? this.statsPass.collect() : Promise.resolve(null);
+  }
+
+  /** Names every buffer the simulation holds and its size (for memory accounting). */
+  get liveBuffers(): { count: number; bytes: number } {
+    return { count: this.buffers.liveCount, bytes: this.buffers.liveBytes };
   }
 
   async readState(): Promise<ParticleReadback> {
@@ -213,14 +278,23 @@ export class Simulation {
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, particles: this.particles, grid: this.grid };
+    return { params: this.paramsBuffer, stepState: this.stepState, particles: this.particles, grid: this.grid };
+  }
+
+  private async prepareFeatures(): Promise<void> {
+    const features = this.features;
+    await Promise.all([...this.stageSets.values()].flatMap((set) => set.passes.filter((p) => p instanceof ForcesPass).map((p) => p.setFeatures(features))));
+    if (features.piston && !this.advanceTime) {
+      this.advanceTime = await AdvanceTimePass.create(this.device);
+      this.advanceTime.bind(this.resources);
+    }
   }
 
   private async stagesFor(sort: SortMethod): Promise<StageSet> {
     const existing = this.stageSets.get(sort);
     if (existing) return existing;
     const d = this.device;
-    const [reorder, density, forces] = await Promise.all([ReorderPass.create(d), DensityPass.create(d), ForcesPass.create(d)]);
+    const [reorder, density, forces] = await Promise.all([ReorderPass.create(d), DensityPass.create(d), ForcesPass.create(d, this.features)]);
     let set: StageSet;
     if (sort === 'counting') {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
@@ -237,10 +311,12 @@ export class Simulation {
   private rebind(): void {
     const r = this.resources;
     for (const set of this.stageSets.values()) for (const pass of set.passes) pass.bind(r);
+    this.advanceTime?.bind(r);
+    this.statsPass?.bind(r);
   }
 
   private writeParams(): void {
-    this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.particles.count));
+    this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.particles.count, this.interaction));
   }
 
   private uploadParticles(positions: Float32Array, velocities?: Float32Array): void {
@@ -257,6 +333,7 @@ export class Simulation {
     q.writeBuffer(this.particles.current.velocities, 0, vel4);
     q.writeBuffer(this.particles.current.ids, 0, ids);
     q.writeBuffer(this.particles.density, 0, new Float32Array(n));
+    q.writeBuffer(this.stepState, 0, new Float32Array(4));
   }
 
   /** Copies buffers to one staging buffer and maps it (tests and analysis; never in the frame loop). */

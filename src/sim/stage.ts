@@ -4,6 +4,8 @@ import type { GridBuffers, ParticleBuffers } from './resources.ts';
 /** What the passes bind to: the uniform parameters and the current particle and grid buffers. */
 export interface SimResources {
   readonly params: GPUBuffer;
+  /** StepState (shaders/common.wgsl): what the step keeps on the GPU between steps. */
+  readonly stepState: GPUBuffer;
   readonly particles: ParticleBuffers;
   readonly grid: GridBuffers;
 }

@@ -25,6 +25,14 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['spikyGradScaled', 'f32'],
   ['viscLaplacianScaled', 'f32'],
   ['minPressure', 'f32'],
+  ['interactionPoint', 'vec3f'],
+  ['interactionRadius', 'f32'],
+  ['interactionVelocity', 'vec3f'],
+  ['interactionStrength', 'f32'],
+  ['pistonAmplitude', 'f32'],
+  ['pistonOmega', 'f32'],
+  ['_pad0', 'f32'],
+  ['_pad1', 'f32'],
 ]);
 
 /** Host layout of `struct ScanLevel` in shaders/prefix-sum.wgsl. */
@@ -61,7 +69,19 @@ export function kernelsForGpu(h: number): { poly6Scaled: number; spikyGradScaled
 
 const FLOAT32_MAX = 3.4028234663852886e38;
 
-export function packSimParams(p: SphParameters, c: DerivedConstants, particleCount: number): ArrayBuffer {
+/** The user's push on the fluid (see shaders/forces.wgsl); strength 0 when nobody pushes. */
+export interface Interaction {
+  readonly point: readonly [number, number, number];
+  readonly velocity: readonly [number, number, number];
+  /** Radius of influence [m]. */
+  readonly radius: number;
+  /** Rate [1/s] at which particles inside take on the cursor's velocity. */
+  readonly strength: number;
+}
+
+export const NO_INTERACTION: Interaction = { point: [0, 0, 0], velocity: [0, 0, 0], radius: 1, strength: 0 };
+
+export function packSimParams(p: SphParameters, c: DerivedConstants, particleCount: number, interaction: Interaction = NO_INTERACTION): ArrayBuffer {
   const h = p.smoothingRadius;
   return SIM_PARAMS.pack({
     gridOrigin: c.grid.origin,
@@ -84,6 +104,14 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     restitution: p.wallRestitution,
     ...kernelsForGpu(h),
     minPressure: p.clampNegativePressure ? 0 : -FLOAT32_MAX,
+    interactionPoint: interaction.point,
+    interactionRadius: interaction.radius,
+    interactionVelocity: interaction.velocity,
+    interactionStrength: interaction.strength,
+    pistonAmplitude: p.piston?.amplitude ?? 0,
+    pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
+    _pad0: 0,
+    _pad1: 0,
   });
 }
 

@@ -37,6 +37,7 @@ describe('uniform struct layouts match their WGSL declarations', () => {
     expect(SIM_PARAMS.byName.cellSize.offset).toBe(12);
     expect(SIM_PARAMS.byName.cellCount.offset).toBe(28);
     expect(SIM_PARAMS.byName.invH.offset).toBe(80);
-    expect(SIM_PARAMS.size).toBe(128);
+    expect(SIM_PARAMS.byName.interactionPoint.offset).toBe(128);
+    expect(SIM_PARAMS.size).toBe(176);
   });
 });

@@ -1,0 +1,84 @@
+import type { ParamKey, ParamValues } from '../params/schema.ts';
+import { parseParams, type ParamError } from '../params/validate.ts';
+import type { FluidApp, FluidAppEvents, FrameStats } from './fluid-app.ts';
+import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
+import { attachPointer } from './pointer.ts';
+
+export interface CreateFluidOptions {
+  /** Parameter values (the same names and checks as the URL parameters), or a query string. */
+  params?: Partial<Record<ParamKey, unknown>> | string;
+  /** Attach mouse/touch input (push, orbit, zoom) to the canvas. Default true. */
+  pointer?: boolean;
+}
+
+/** The handle createFluid returns. */
+export interface FluidHandle {
+  play(): void;
+  pause(): void;
+  /** Advances exactly `count` steps in the next frame (also while paused). */
+  step(count?: number): void;
+  reset(): Promise<void>;
+  /** Applies values; resolves to the rejected ones (each names the parameter and its range). */
+  setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]>;
+  readonly params: Readonly<ParamValues>;
+  readonly isRunning: boolean;
+  /** Subscribes to 'stats', 'change', 'error' or 'reset'; returns an unsubscribe function. */
+  on<K extends keyof FluidAppEvents>(event: K, listener: (payload: FluidAppEvents[K]) => void): () => void;
+  /** Stops the frame loop and frees every GPU buffer and texture of this instance. */
+  destroy(): void;
+  /** Live GPU buffers of this instance (0 after destroy). */
+  readonly liveBuffers: number;
+  /** The values that were rejected at start (e.g. a bad option). */
+  readonly startErrors: readonly ParamError[];
+  /** The underlying app (advanced use). */
+  readonly app: FluidApp;
+}
+
+/**
+ * Starts a simulation in `canvas`. Rejects with a message a user can act on when WebGPU is missing,
+ * the device cannot hold the particle count, or a pass fails to build. Several calls on one page
+ * share one GPU device.
+ */
+export async function createFluid(canvas: HTMLCanvasElement, options: CreateFluidOptions = {}): Promise<FluidHandle> {
+  const given = typeof options.params === 'string' ? parseParams(new URLSearchParams(options.params)) : { values: options.params ?? {}, errors: [] };
+  const { values, errors } = resolveValues([given.values]);
+  const startErrors = [...given.errors, ...errors];
+  for (const e of startErrors) console.warn(e.message);
+  let app: FluidApp;
+  try {
+    app = await launchApp(canvas, values);
+  } catch (error) {
+    const message = describeStartFailure(error);
+    console.error(message);
+    throw new Error(message, { cause: error });
+  }
+  const detach = options.pointer === false ? () => undefined : attachPointer(canvas, app);
+  let destroyed = false;
+  return {
+    play: () => app.play(),
+    pause: () => app.pause(),
+    step: (count = 1) => app.step(count),
+    reset: () => app.reset(),
+    setParams: (changes) => app.setParams(changes),
+    get params() {
+      return app.params;
+    },
+    get isRunning() {
+      return app.isRunning;
+    },
+    on: (event, listener) => app.events.on(event, listener),
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      detach();
+      app.destroy();
+    },
+    get liveBuffers() {
+      return app.simulation.buffers.liveCount + app.renderer.buffers.liveCount;
+    },
+    startErrors,
+    app,
+  };
+}
+
+export type { FrameStats };

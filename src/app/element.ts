@@ -1,0 +1,277 @@
+import { PARAM_KEYS, type ParamKey, type ParamValues } from '../params/schema.ts';
+import { parseParams, toQueryString, type ParamError } from '../params/validate.ts';
+import { sceneDefaults } from '../scenes/setup.ts';
+import { CFL_WARNING, type FluidApp, type FrameStats } from './fluid-app.ts';
+import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
+import { MessageList } from './messages.ts';
+import { ControlPanel } from './panel.ts';
+import { attachPointer } from './pointer.ts';
+import { onDeviceLost } from './shared-gpu.ts';
+import { StatsOverlay } from './stats-overlay.ts';
+import { ELEMENT_CSS } from './styles.ts';
+
+export const ELEMENT_NAME = 'sph-fluid';
+
+/** Events the element dispatches (CustomEvent detail types). */
+export interface SphFluidEventMap {
+  'sph-ready': { particles: number };
+  'sph-stats': FrameStats;
+  'sph-change': { values: ParamValues; keys: ParamKey[] };
+  'sph-error': { message: string };
+}
+
+/**
+ * `<sph-fluid scene="dam-break" particles="16384" controls>`: a simulation in a page. Attributes
+ * mirror the URL parameters (same names, same checks); several instances share one GPU device; an
+ * instance scrolled off-screen stops drawing; `prefers-reduced-motion` starts it paused.
+ */
+export class SphFluidElement extends HTMLElement {
+  static get observedAttributes(): string[] {
+    return PARAM_KEYS;
+  }
+
+  /** Defaults of the embedding page, under the attributes (e.g. embed.html hides the panel). */
+  pageDefaults: Partial<ParamValues> = {};
+  /** Values from the page's URL, over the attributes; their errors are shown too. */
+  urlValues: Partial<ParamValues> = {};
+  urlErrors: ParamError[] = [];
+
+  private app?: FluidApp;
+  private starting?: Promise<void>;
+  private readonly root: ShadowRoot;
+  private readonly canvas: HTMLCanvasElement;
+  private readonly messages: MessageList;
+  private readonly stats: StatsOverlay;
+  private readonly panelContainer: HTMLElement;
+  private panel?: ControlPanel;
+  private cleanups: (() => void)[] = [];
+  private ready!: Promise<void>;
+  private resolveReady!: () => void;
+
+  constructor() {
+    super();
+    this.root = this.attachShadow({ mode: 'open' });
+    const style = document.createElement('style');
+    style.textContent = ELEMENT_CSS;
+    const container = document.createElement('div');
+    container.className = 'sph-root';
+    this.canvas = document.createElement('canvas');
+    this.messages = new MessageList(document);
+    this.stats = new StatsOverlay(document);
+    this.panelContainer = document.createElement('div');
+    this.panelContainer.className = 'sph-panel';
+    container.append(this.canvas, this.stats.element, this.panelContainer, this.messages.element);
+    this.root.append(style, container);
+    this.resetReady();
+  }
+
+  /** Resolves once the simulation runs (or has failed to start, with the reason shown). */
+  get whenReady(): Promise<void> {
+    return this.ready;
+  }
+
+  get params(): Readonly<ParamValues> | undefined {
+    return this.app?.params;
+  }
+
+  get fluid(): FluidApp | undefined {
+    return this.app;
+  }
+
+  /** Texts of the messages shown now. */
+  get messageTexts(): string[] {
+    return this.messages.texts;
+  }
+
+  play(): void {
+    this.app?.play();
+    this.syncPanel();
+  }
+  pause(): void {
+    this.app?.pause();
+    this.syncPanel();
+  }
+  step(count = 1): void {
+    this.app?.step(count);
+  }
+  reset(): Promise<void> {
+    return this.app ? this.app.reset() : Promise.resolve();
+  }
+
+  /** Applies values; each invalid one is rejected with a message naming it and its range. */
+  async setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]> {
+    if (!this.app) return [{ key: '', message: 'the simulation is not running' }];
+    const errors = await this.app.setParams(changes);
+    for (const e of errors) this.messages.show(e.message, { severity: 'warning' });
+    this.syncPanel();
+    return errors;
+  }
+
+  /** A link that reproduces the current setup. */
+  link(base = location.href): string {
+    if (!this.app) return base;
+    const url = new URL(base);
+    url.search = toQueryString(this.app.params, sceneDefaults(this.app.params.scene));
+    return url.href;
+  }
+
+  connectedCallback(): void {
+    // Focusable, for the keyboard shortcuts (set here: a constructor may not add attributes).
+    if (!this.hasAttribute('tabindex')) this.tabIndex = 0;
+    this.starting ??= this.start();
+  }
+
+  disconnectedCallback(): void {
+    this.stop();
+  }
+
+  attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
+    if (!this.app) return;
+    const key = name as ParamKey;
+    void this.setParams({ [key]: value ?? sceneDefaults(this.app.params.scene)[key] });
+  }
+
+  private resetReady(): void {
+    this.ready = new Promise((resolve) => (this.resolveReady = resolve));
+  }
+
+  private attributeValues(): { values: Partial<Record<ParamKey, unknown>>; errors: ParamError[] } {
+    const entries: [string, string][] = [];
+    for (const attribute of [...this.attributes]) if (attribute.name !== 'tabindex' && attribute.name !== 'style' && attribute.name !== 'class' && attribute.name !== 'id') entries.push([attribute.name, attribute.value]);
+    return parseParams(entries);
+  }
+
+  private async start(): Promise<void> {
+    const attributes = this.attributeValues();
+    const reducedMotion = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+    const motion: Partial<ParamValues> = reducedMotion ? { paused: true } : {};
+    const { values, errors } = resolveValues([this.pageDefaults, motion, attributes.values, this.urlValues]);
+    for (const e of [...attributes.errors, ...this.urlErrors, ...errors]) this.messages.show(e.message, { severity: 'warning' });
+    if (reducedMotion && values.paused) this.messages.show('Started paused because the system asks for reduced motion; press play to run.', { severity: 'info', console: false });
+    try {
+      this.app = await launchApp(this.canvas, values);
+    } catch (error) {
+      const message = describeStartFailure(error);
+      this.messages.show(message);
+      this.dispatch('sph-error', { message });
+      this.starting = undefined;
+      this.resolveReady();
+      return;
+    }
+    if (!this.isConnected) {
+      this.stop();
+      return;
+    }
+    this.wire(this.app);
+    this.resolveReady();
+    this.dispatch('sph-ready', { particles: this.app.simulation.particleCount });
+  }
+
+  private wire(app: FluidApp): void {
+    this.stats.element.hidden = !app.params.stats;
+    this.panelContainer.hidden = !app.params.controls;
+    this.panel = new ControlPanel(this.panelContainer, app.params, {
+      change: (key, value) => void this.setParams({ [key]: value }),
+      playPause: () => (app.isRunning ? this.pause() : this.play()),
+      step: () => this.step(),
+      reset: () => void this.reset(),
+      copyLink: () => void this.copyLink(),
+    });
+    this.cleanups.push(
+      app.events.on('stats', (s) => {
+        this.stats.update(s);
+        if (s.cfl !== null && s.cfl > CFL_WARNING) {
+          this.messages.show(`The time step dt = ${app.params.dt} s gives a CFL number of ${s.cfl.toFixed(2)} (> ${CFL_WARNING}) at k = ${app.params.k} m²/s²: the simulation may explode. Lower dt or k.`, {
+            severity: 'warning',
+            key: 'cfl',
+          });
+        } else this.messages.clear('cfl');
+        this.dispatch('sph-stats', s);
+      }),
+      app.events.on('change', (c) => {
+        this.stats.element.hidden = !c.values.stats;
+        this.panelContainer.hidden = !c.values.controls;
+        this.syncPanel();
+        this.dispatch('sph-change', c);
+      }),
+      app.events.on('error', (e) => {
+        this.messages.show(e.message);
+        this.dispatch('sph-error', { message: e.message });
+      }),
+      attachPointer(this.canvas, app),
+      onDeviceLost((message) => {
+        const values = this.app?.params;
+        // Stop drawing into a dead device; the values are kept for the restart.
+        this.stop();
+        if (values) this.urlValues = { ...values };
+        this.messages.show(message, { action: { label: 'Restart', run: () => void this.restart() } });
+        this.dispatch('sph-error', { message });
+      }),
+      this.keyboard(),
+    );
+    if (typeof IntersectionObserver === 'function') {
+      const observer = new IntersectionObserver((entries) => app.setVisible(entries.some((e) => e.isIntersecting)));
+      observer.observe(this);
+      this.cleanups.push(() => observer.disconnect());
+    }
+  }
+
+  /** Space: play/pause, →: one step, R: reset (when the element has focus). */
+  private keyboard(): () => void {
+    const listener = (event: KeyboardEvent) => {
+      if (event.target !== this || event.ctrlKey || event.metaKey || event.altKey) return;
+      if (event.key === ' ') {
+        event.preventDefault();
+        if (this.app?.isRunning) this.pause();
+        else this.play();
+      } else if (event.key === 'ArrowRight') {
+        event.preventDefault();
+        this.pause();
+        this.step();
+      } else if (event.key === 'r' || event.key === 'R') void this.reset();
+    };
+    this.addEventListener('keydown', listener);
+    return () => this.removeEventListener('keydown', listener);
+  }
+
+  private async copyLink(): Promise<void> {
+    const link = this.link();
+    try {
+      await navigator.clipboard.writeText(link);
+      this.messages.show(`Link copied: ${link}`, { severity: 'info', key: 'link', console: false });
+    } catch {
+      this.messages.show(`Copy this link: ${link}`, { severity: 'info', key: 'link', console: false });
+    }
+  }
+
+  private async restart(): Promise<void> {
+    const values = this.app?.params;
+    this.stop();
+    if (values) this.urlValues = { ...values };
+    this.urlErrors = [];
+    this.resetReady();
+    this.starting = this.start();
+    await this.starting;
+  }
+
+  private stop(): void {
+    for (const cleanup of this.cleanups.splice(0)) cleanup();
+    this.panel?.destroy();
+    this.panel = undefined;
+    this.app?.destroy();
+    this.app = undefined;
+    this.starting = undefined;
+  }
+
+  private syncPanel(): void {
+    if (this.app) this.panel?.update(this.app.params, this.app.isRunning);
+  }
+
+  private dispatch<K extends keyof SphFluidEventMap>(type: K, detail: SphFluidEventMap[K]): void {
+    this.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
+  }
+}
+
+export function defineSphFluid(name = ELEMENT_NAME): void {
+  if (!customElements.get(name)) customElements.define(name, SphFluidElement);
+}

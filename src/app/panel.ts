@@ -1,0 +1,71 @@
+import GUI, { type Controller } from 'lil-gui';
+import { PARAMS, PARAM_KEYS, type ParamGroup, type ParamKey, type ParamSpec, type ParamValues } from '../params/schema.ts';
+
+const GROUP_TITLES: Record<ParamGroup, string> = { scene: 'Scene', fluid: 'Fluid', time: 'Time stepping', render: 'Rendering', page: 'Page' };
+
+export interface PanelActions {
+  change(key: ParamKey, value: unknown): void;
+  playPause(): void;
+  step(): void;
+  reset(): void;
+  copyLink(): void;
+}
+
+/**
+ * The control panel (lil-gui), generated from the parameter schema: one controller per parameter,
+ * sliders where the range is short, number fields otherwise (a value out of range is rejected with
+ * a message naming the range, never clamped). Compact and collapsible.
+ */
+export class ControlPanel {
+  private readonly gui: GUI;
+  private readonly model: Record<string, unknown>;
+  private readonly controllers = new Map<ParamKey, Controller>();
+  private readonly playController: Controller;
+
+  constructor(container: HTMLElement, values: ParamValues, private readonly actions: PanelActions) {
+    this.gui = new GUI({ container, title: 'SPH fluid', injectStyles: false, width: 280 });
+    this.model = { ...values, playPause: () => actions.playPause(), step: () => actions.step(), reset: () => actions.reset(), copyLink: () => actions.copyLink() };
+    this.playController = this.gui.add(this.model, 'playPause').name(values.paused ? 'play (space)' : 'pause (space)');
+    this.gui.add(this.model, 'step').name('step (→)');
+    this.gui.add(this.model, 'reset').name('reset (R)');
+    this.gui.add(this.model, 'copyLink').name('copy link to this setup');
+    const folders = new Map<ParamGroup, GUI>();
+    for (const key of PARAM_KEYS) {
+      const spec: ParamSpec = PARAMS[key];
+      let folder = folders.get(spec.group);
+      if (!folder) folders.set(spec.group, (folder = this.gui.addFolder(GROUP_TITLES[spec.group])));
+      let controller: Controller;
+      if (spec.kind === 'enum') controller = folder.add(this.model, key, [...spec.options]);
+      else if (spec.kind === 'boolean') controller = folder.add(this.model, key);
+      else if (spec.step !== undefined && (spec.max - spec.min) / spec.step <= 2000) controller = folder.add(this.model, key, spec.min, spec.max, spec.step);
+      else controller = folder.add(this.model, key);
+      controller.name(spec.kind === 'number' && spec.unit ? `${spec.label} [${spec.unit}]` : spec.label);
+      controller.domElement.title = spec.help;
+      controller.domElement.dataset.param = key;
+      controller.onFinishChange((value: unknown) => actions.change(key, value));
+      this.controllers.set(key, controller);
+    }
+    folders.get('page')?.close();
+    folders.get('render')?.close();
+  }
+
+  /** Shows current values (after a change from the URL, the API, a reset or a rejected input). */
+  update(values: Readonly<ParamValues>, running: boolean): void {
+    for (const key of PARAM_KEYS) {
+      if (this.model[key] !== values[key]) {
+        this.model[key] = values[key];
+        this.controllers.get(key)?.updateDisplay();
+      }
+    }
+    this.playController.name(running ? 'pause (space)' : 'play (space)');
+  }
+
+  /** Hides the controllers of parameters that do not apply. */
+  showOnly(applies: (key: ParamKey) => boolean): void {
+    for (const [key, c] of this.controllers) c.show(applies(key));
+  }
+
+  destroy(): void {
+    this.gui.destroy();
+  }
+}

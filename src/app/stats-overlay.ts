@@ -1,0 +1,51 @@
+import { CFL_WARNING, type FrameStats } from './fluid-app.ts';
+
+const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
+
+/** The statistics overlay: one line per figure, the per-pass breakdown on demand (click). */
+export class StatsOverlay {
+  readonly element: HTMLElement;
+  private readonly lines: HTMLElement;
+  private readonly breakdown: HTMLElement;
+  private expanded = false;
+  private smoothedFps = 0;
+
+  constructor(doc: Document) {
+    this.element = doc.createElement('div');
+    this.element.className = 'sph-stats';
+    this.element.title = 'click for the per-pass GPU times';
+    this.lines = doc.createElement('div');
+    this.breakdown = doc.createElement('div');
+    this.breakdown.className = 'sph-breakdown';
+    this.breakdown.hidden = true;
+    this.element.append(this.lines, this.breakdown);
+    this.element.addEventListener('click', () => {
+      this.expanded = !this.expanded;
+      this.breakdown.hidden = !this.expanded;
+    });
+  }
+
+  update(s: FrameStats): void {
+    this.smoothedFps = this.smoothedFps === 0 ? s.fps : 0.9 * this.smoothedFps + 0.1 * s.fps;
+    const rows = [
+      `${s.particles.toLocaleString('en')} particles · ${s.stepsPerFrame} steps/frame`,
+      `${this.smoothedFps.toFixed(0)} fps · frame ${s.frameMs.toFixed(1)} ms`,
+      `step ${s.stepMs !== null ? `${s.stepMs.toFixed(2)} ms` : '–'} · render ${s.renderMs !== null ? `${s.renderMs.toFixed(2)} ms` : '–'} (GPU)`,
+      `t = ${s.simTime.toFixed(3)} s`,
+    ];
+    if (s.fluid) {
+      rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
+      rows.push(`density: max compression ${pct(s.fluid.maxCompression)}, mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)}`);
+      if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
+    }
+    if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cfl > CFL_WARNING ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
+    this.lines.replaceChildren(...rows.map((text) => this.row(text)));
+    if (this.expanded) this.breakdown.replaceChildren(...s.passes.map((p) => this.row(`${p.label} ${p.ms.toFixed(3)} ms`)));
+  }
+
+  private row(text: string): HTMLElement {
+    const div = this.element.ownerDocument.createElement('div');
+    div.textContent = text;
+    return div;
+  }
+}

@@ -1,0 +1,144 @@
+import type { SceneId } from '../scenes/types.ts';
+import type { SortMethod } from '../sim/simulation.ts';
+import type { ColorMode } from '../render/passes/spheres.ts';
+import type { ViewMode } from '../render/passes/shade.ts';
+
+/**
+ * The one parameter schema: name, type, unit, default, range, label and help of every control.
+ * The UI panel, URL parsing and validation, the custom element's attributes, the README's table and
+ * every error message are generated from it; nothing repeats a range or a default by hand.
+ */
+export interface ParamValues {
+  scene: SceneId;
+  particles: number;
+  seed: number;
+  h: number;
+  density: number;
+  k: number;
+  p0: number;
+  viscosity: number;
+  gravity: number;
+  restitution: number;
+  clamp: boolean;
+  dt: number;
+  substeps: number;
+  sort: SortMethod;
+  paused: boolean;
+  iterations: number;
+  color: ColorMode;
+  view: ViewMode;
+  radius: number;
+  scale: number;
+  absorption: number;
+  cull: boolean;
+  interaction: boolean;
+  stats: boolean;
+  controls: boolean;
+}
+
+export type ParamKey = keyof ParamValues;
+
+/** What changing a parameter rebuilds: the particles, the sim's uniforms, the renderer, or only the page. */
+export type ParamEffect = 'reset' | 'physics' | 'sort' | 'render' | 'page';
+export type ParamGroup = 'scene' | 'fluid' | 'time' | 'render' | 'page';
+
+interface SpecBase {
+  readonly label: string;
+  readonly help: string;
+  readonly group: ParamGroup;
+  readonly effect: ParamEffect;
+}
+export interface NumberSpec extends SpecBase {
+  readonly kind: 'number';
+  readonly integer?: boolean;
+  readonly unit: string;
+  readonly default: number;
+  readonly min: number;
+  readonly max: number;
+  readonly step?: number;
+}
+export interface EnumSpec<T extends string> extends SpecBase {
+  readonly kind: 'enum';
+  readonly options: readonly T[];
+  readonly default: T;
+}
+export interface BooleanSpec extends SpecBase {
+  readonly kind: 'boolean';
+  readonly default: boolean;
+}
+export type SpecOf<T> = [T] extends [boolean] ? BooleanSpec : [T] extends [number] ? NumberSpec : [T] extends [string] ? EnumSpec<T> : never;
+export type ParamSpec = NumberSpec | EnumSpec<string> | BooleanSpec;
+
+export const SCENE_IDS: readonly SceneId[] = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank'];
+
+export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
+  scene: { kind: 'enum', options: SCENE_IDS, default: 'dam-break', label: 'scene', help: 'Which setup to simulate.', group: 'scene', effect: 'reset' },
+  particles: {
+    kind: 'number', integer: true, unit: '', default: 16384, min: 64, max: 4_194_304, step: 1,
+    label: 'particles', help: 'Target particle count; the fluid is filled on a lattice whose spacing gives about this many.', group: 'scene', effect: 'reset',
+  },
+  seed: { kind: 'number', integer: true, unit: '', default: 1, min: 0, max: 4_294_967_295, step: 1, label: 'seed', help: 'Seed of the initial jitter.', group: 'scene', effect: 'reset' },
+  h: {
+    kind: 'number', unit: '× spacing', default: 2, min: 1.2, max: 4, step: 0.05,
+    label: 'smoothing radius h', help: 'Kernel support radius, in multiples of the particle spacing (2 gives ~33 neighbours, 1.7 ~20).', group: 'fluid', effect: 'reset',
+  },
+  density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
+  k: {
+    kind: 'number', unit: 'm²/s²', default: 200, min: 0.01, max: 1e6, step: 1,
+    label: 'stiffness k', help: 'p = p0 + k(ρ − ρ0); the speed of sound is √k. Stiffer is less compressible and needs a smaller dt.', group: 'fluid', effect: 'physics',
+  },
+  p0: { kind: 'number', unit: 'Pa', default: 0, min: -1e6, max: 1e6, step: 1, label: 'rest pressure p0', help: 'Pressure at rest density.', group: 'fluid', effect: 'physics' },
+  viscosity: {
+    kind: 'number', unit: 'Pa·s', default: 0.2, min: 0, max: 1000, step: 0.01,
+    label: 'viscosity μ', help: 'Dynamic viscosity (Müller et al. 2003). 0 turns the viscosity term off.', group: 'fluid', effect: 'physics',
+  },
+  gravity: { kind: 'number', unit: 'm/s²', default: 9.81, min: -100, max: 100, step: 0.01, label: 'gravity g', help: 'Downward acceleration.', group: 'fluid', effect: 'physics' },
+  restitution: {
+    kind: 'number', unit: '', default: 0.3, min: 0, max: 1, step: 0.01,
+    label: 'wall restitution', help: 'Fraction of the normal velocity kept when a particle bounces off a wall.', group: 'fluid', effect: 'physics',
+  },
+  clamp: {
+    kind: 'boolean', default: true, label: 'clamp negative pressure',
+    help: 'p = max(p, 0): no spurious tension at the free surface. Off: the plain equation of state.', group: 'fluid', effect: 'physics',
+  },
+  dt: { kind: 'number', unit: 's', default: 1e-4, min: 1e-6, max: 1 / 30, step: 1e-5, label: 'time step dt', help: 'Simulated time per step.', group: 'time', effect: 'physics' },
+  substeps: {
+    kind: 'number', integer: true, unit: 'steps/frame', default: 10, min: 1, max: 1000, step: 1,
+    label: 'steps per frame', help: 'Simulation steps per displayed frame.', group: 'time', effect: 'page',
+  },
+  sort: { kind: 'enum', options: ['counting', 'bitonic'], default: 'counting', label: 'grid sort', help: 'Counting sort (O(N)) or bitonic merge sort (as in the slides).', group: 'time', effect: 'sort' },
+  paused: { kind: 'boolean', default: false, label: 'paused', help: 'Start paused.', group: 'time', effect: 'page' },
+  iterations: {
+    kind: 'number', integer: true, unit: '', default: 30, min: 0, max: 100, step: 1,
+    label: 'curvature-flow iterations', help: 'Smoothing steps of the depth (van der Laan et al. 2009); 0 shows the spheres.', group: 'render', effect: 'render',
+  },
+  color: { kind: 'enum', options: ['uniform', 'speed', 'density'], default: 'uniform', label: 'colour', help: 'Uniform water, or coloured by speed or density deviation.', group: 'render', effect: 'render' },
+  view: {
+    kind: 'enum', options: ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'], default: 'final',
+    label: 'view', help: 'Final image or one of the debug views.', group: 'render', effect: 'render',
+  },
+  radius: { kind: 'number', unit: '× spacing', default: 0.9, min: 0.2, max: 3, step: 0.05, label: 'sphere radius', help: 'Rendered sphere radius.', group: 'render', effect: 'render' },
+  scale: { kind: 'number', unit: '', default: 1, min: 0.25, max: 1, step: 0.05, label: 'resolution scale', help: 'Render resolution relative to the canvas.', group: 'render', effect: 'render' },
+  absorption: { kind: 'number', unit: '1/m', default: 120, min: 0, max: 2000, step: 1, label: 'absorption', help: 'How strongly thick water tints the view (0: no thickness pass).', group: 'render', effect: 'render' },
+  cull: { kind: 'boolean', default: true, label: 'cull to fluid', help: 'Screen passes cover only the fluid\'s screen rectangle.', group: 'render', effect: 'render' },
+  interaction: {
+    kind: 'boolean', default: true, label: 'push with the pointer',
+    help: 'Drag on the fluid to push it (orbit with the right button, Shift+drag or two fingers).', group: 'page', effect: 'physics',
+  },
+  stats: { kind: 'boolean', default: true, label: 'stats', help: 'Show the statistics overlay.', group: 'page', effect: 'page' },
+  controls: { kind: 'boolean', default: true, label: 'controls', help: 'Show the control panel.', group: 'page', effect: 'page' },
+};
+
+export const PARAM_KEYS = Object.keys(PARAMS) as ParamKey[];
+
+export function schemaDefaults(): ParamValues {
+  return Object.fromEntries(PARAM_KEYS.map((k) => [k, PARAMS[k].default])) as unknown as ParamValues;
+}
+
+/** "0.01 … 1e+06 m²/s²", or the options of an enum, for messages and docs. */
+export function describeRange(key: ParamKey): string {
+  const spec: ParamSpec = PARAMS[key];
+  if (spec.kind === 'number') return `${spec.integer ? 'a whole number ' : ''}${spec.min} … ${spec.max}${spec.unit ? ` ${spec.unit}` : ''}`;
+  if (spec.kind === 'enum') return `one of ${spec.options.join(', ')}`;
+  return 'true or false (1/0, yes/no, on/off)';
+}

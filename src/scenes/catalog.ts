@@ -1,0 +1,66 @@
+import type { SceneDescriptor, SceneId } from './types.ts';
+
+/** Column width of Martin & Moyce (1952): 2¼ in. */
+export const MARTIN_MOYCE_A = 0.05715;
+const a = MARTIN_MOYCE_A;
+
+/**
+ * The scenes. Lengths in metres; all at the scale of the Martin & Moyce experiment (a = 5.7 cm), so
+ * speeds are ~1 m/s and k = 200 m²/s² (c ≈ 14 m/s ≥ 10 |v|max) keeps the density within ~1 %.
+ */
+export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
+  'dam-break': {
+    id: 'dam-break',
+    title: 'Dam break',
+    description: 'A column a wide and 2a high collapses along a tank (Martin & Moyce 1952, a = 5.715 cm).',
+    domain: { min: [0, 0, 0], max: [5 * a, 3 * a, a / 2] },
+    fluid: [{ kind: 'box', min: [0, 0, 0], max: [a, 2 * a, a / 2] }],
+    camera: { yaw: 0.45, pitch: 0.3 },
+    defaults: {},
+    reference: 'martin-moyce-1952',
+  },
+  'double-dam-break': {
+    id: 'double-dam-break',
+    title: 'Double dam break',
+    description: 'Two columns at both ends of the tank collapse and collide in the middle.',
+    domain: { min: [0, 0, 0], max: [5 * a, 3 * a, a] },
+    fluid: [
+      { kind: 'box', min: [0, 0, 0], max: [a, 2 * a, a] },
+      { kind: 'box', min: [4 * a, 0, 0], max: [5 * a, 2 * a, a] },
+    ],
+    camera: { yaw: 0.5, pitch: 0.35 },
+    defaults: { particles: 32768 },
+  },
+  drop: {
+    id: 'drop',
+    title: 'Drop into a pool',
+    description: 'A ball of water falls into a shallow pool.',
+    domain: { min: [0, 0, 0], max: [3 * a, 3 * a, 3 * a] },
+    fluid: [
+      { kind: 'box', min: [0, 0, 0], max: [3 * a, 0.6 * a, 3 * a] },
+      { kind: 'ball', center: [1.5 * a, 2.1 * a, 1.5 * a], radius: 0.55 * a },
+    ],
+    camera: { yaw: 0.6, pitch: 0.5 },
+    defaults: { particles: 32768, viscosity: 0.1 },
+  },
+  hydrostatic: {
+    id: 'hydrostatic',
+    title: 'Hydrostatic tank',
+    description: 'Still water of depth 2a settles under gravity: the pressure should grow as ρ0 g (H − y).',
+    domain: { min: [0, 0, 0], max: [a, 2.5 * a, a / 2] },
+    fluid: [{ kind: 'box', min: [0, 0, 0], max: [a, 2 * a, a / 2] }],
+    camera: { yaw: 0.5, pitch: 0.25 },
+    defaults: { particles: 8192, viscosity: 0.5 },
+    reference: 'hydrostatic',
+  },
+  'wave-tank': {
+    id: 'wave-tank',
+    title: 'Wave tank',
+    description: 'A piston at the left end makes waves that run along shallow water and break on the far wall.',
+    domain: { min: [0, 0, 0], max: [8 * a, 2 * a, a] },
+    fluid: [{ kind: 'box', min: [0, 0, 0], max: [8 * a, 0.7 * a, a] }],
+    camera: { yaw: 0.35, pitch: 0.4 },
+    defaults: { particles: 32768, viscosity: 0.05 },
+    piston: { amplitude: 0.6 * a, period: 0.6 },
+  },
+};

@@ -1,0 +1,27 @@
+import type { FluidShape } from '../physics/fill.ts';
+import type { Box } from '../physics/vec.ts';
+import type { ParamValues } from '../params/schema.ts';
+
+export type SceneId = 'dam-break' | 'double-dam-break' | 'drop' | 'hydrostatic' | 'wave-tank';
+
+/**
+ * A scene as plain data: the tank, the fluid at rest, the camera, the parameter values that differ
+ * from the schema's defaults, and what of the machinery it uses. Scenes hold no GPU objects.
+ */
+export interface SceneDescriptor {
+  readonly id: SceneId;
+  readonly title: string;
+  readonly description: string;
+  /** The tank: particle centres are kept inside it [m]. */
+  readonly domain: Box;
+  /** The fluid at t = 0, at rest. */
+  readonly fluid: readonly FluidShape[];
+  /** Camera direction (radians); the distance frames the tank. */
+  readonly camera: { readonly yaw: number; readonly pitch: number };
+  /** Parameter defaults of this scene (the schema's apply to the rest). */
+  readonly defaults: Partial<ParamValues>;
+  /** A wall that moves: the x = min wall oscillates as x(t) = min + A(1 − cos 2πt/T)/2 (a piston wave maker). */
+  readonly piston?: { readonly amplitude: number; readonly period: number };
+  /** The measured reference this scene can be checked against (see the report). */
+  readonly reference?: 'martin-moyce-1952' | 'hydrostatic';
+}
