@@ -25,7 +25,7 @@ const tag = String(args.get('tag') ?? 'current');
 console.log(`bench: step benchmark, N = ${config.counts.join(', ')}, sorts = ${config.sorts.join(', ')}, h = ${config.hOverSpacing} × spacing`);
 const started = Date.now();
 const { result, browserVersion } = await runInHeadlessPage<StepBenchResult>({
-  pagePath: '/bench/browser/bench-page.html',
+  pagePath: '/scripts/headless/page.html',
   modulePath: '/bench/browser/step-bench.ts',
   exportName: 'runStepBenchmark',
   arg: config,

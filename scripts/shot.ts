@@ -1,0 +1,65 @@
+/**
+ * npm run shot -- --scene dam-break --steps 300 --view final --out shot.png
+ *                 [--width 1280 --height 720] [--yaw 0.4 --pitch 0.3 --distance 0.5 --fov 0.8]
+ *                 [--<any parameter> value, e.g. --particles 32768 --k 400] [--gpu]
+ *
+ * Renders a still headless (SwiftShader unless --gpu), deterministically: seeded fill, a fixed
+ * number of steps, then one frame. Parameters are the URL parameters, checked the same way.
+ */
+import { writeFileSync } from 'node:fs';
+import { PNG } from 'pngjs';
+import { PARAM_KEYS, describeRange, type ParamKey } from '../src/params/schema.ts';
+import { checkValue } from '../src/params/validate.ts';
+import { sceneDefaults } from '../src/scenes/setup.ts';
+import { parseArgs, runInHeadlessPage } from '../bench/lib/headless.ts';
+import type { ShotRequest, ShotResult } from './browser/shot.ts';
+
+const TOOL_FLAGS = new Set(['steps', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu']);
+
+function fail(message: string): never {
+  console.error(`shot: ${message}`);
+  process.exit(2);
+}
+
+const args = parseArgs(process.argv.slice(2));
+const scene = checkValue('scene', args.get('scene') ?? 'dam-break');
+if (!scene.ok) fail(scene.error.message);
+const values = { ...sceneDefaults(scene.value), paused: true };
+for (const [flag, raw] of args) {
+  if (TOOL_FLAGS.has(flag) || flag === 'scene') continue;
+  if (!(PARAM_KEYS as string[]).includes(flag)) fail(`unknown option --${flag}; options: ${[...TOOL_FLAGS].join(', ')} and the parameters ${PARAM_KEYS.join(', ')}`);
+  const checked = checkValue(flag as ParamKey, raw === true ? 'true' : raw);
+  if (!checked.ok) fail(checked.error.message);
+  (values as Record<string, unknown>)[flag] = checked.value;
+}
+const number = (flag: string, fallback: number, min: number, max: number, integer = false) => {
+  const raw = args.get(flag);
+  if (raw === undefined) return fallback;
+  const v = Number(raw);
+  if (!Number.isFinite(v) || v < min || v > max || (integer && !Number.isInteger(v))) fail(`--${flag} ${String(raw)} must be ${integer ? 'a whole number ' : ''}in ${min} … ${max}`);
+  return v;
+};
+const camera: ShotRequest['camera'] = {};
+for (const flag of ['yaw', 'pitch', 'distance', 'fov'] as const) if (args.has(flag)) camera[flag] = number(flag, 0, -100, 100);
+const request: ShotRequest = {
+  values,
+  steps: number('steps', 300, 0, 1_000_000, true),
+  width: number('width', 1280, 16, 8192, true),
+  height: number('height', 720, 16, 8192, true),
+  camera,
+};
+const out = String(args.get('out') ?? 'shot.png');
+
+console.log(`shot: ${values.scene}, ${request.steps} steps, view ${values.view}, ${request.width}×${request.height} → ${out}`);
+console.log(`shot: parameters accept the URL names; e.g. --k takes ${describeRange('k')}`);
+const { result } = await runInHeadlessPage<ShotResult>({
+  pagePath: '/scripts/headless/page.html',
+  modulePath: '/scripts/browser/shot.ts',
+  exportName: 'renderShot',
+  arg: request,
+  gpu: args.has('gpu'),
+});
+const png = new PNG({ width: request.width, height: request.height });
+png.data = Buffer.from(result.rgba, 'base64');
+writeFileSync(out, PNG.sync.write(png));
+console.log(`shot: wrote ${out} (${result.particles.toLocaleString('en')} particles, t = ${result.simTime.toFixed(4)} s, ${result.adapter})`);
