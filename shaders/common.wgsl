@@ -20,7 +20,7 @@ struct SimParams {
   stiffness: f32,
   restPressure: f32,
   viscosity: f32,
-  dt: f32,
+  maxDt: f32,               // fixed stepping: every step's dt; adaptive: the largest dt allowed
   restitution: f32,
   // The kernels in terms of q = r/h, which keeps float32 away from h⁹ ≈ 1e-20 (see kernelsForGpu).
   poly6Scaled: f32,         // 315 / (64 π h³):   W(r)   = poly6Scaled · (1 − q²)³
@@ -36,16 +36,30 @@ struct SimParams {
   // Piston wave maker on the x = min wall: x_w(t) = min + A (1 − cos ωt)/2.
   pistonAmplitude: f32,
   pistonOmega: f32,
-  _pad0: f32,
-  _pad1: f32,
+  soundSpeed: f32,          // c = √k, of the equation of state (adaptive dt)
+  kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
 }
 
-// Simulation state that lives on the GPU between steps (written by the step's own passes).
+// Simulation state that lives on the GPU between steps (written by the step's own passes, read
+// back asynchronously by the host; never waited for inside a step). Host layout: STEP_STATE.
 struct StepState {
-  pistonTime: f32,  // time modulo the piston's period [s]
-  _pad0: f32,
-  _pad1: f32,
-  _pad2: f32,
+  dt: f32,                 // the dt of the next step
+  time: f32,               // simulated time [s], a compensated (Kahan) sum of the steps' dt
+  timeCompensation: f32,
+  pistonTime: f32,         // time modulo the piston's period [s]
+  steps: u32,
+  escaped: atomic<u32>,    // particles found more than h outside the box and put back
+  nonFinite: u32,          // set when a step produced a NaN or Inf speed or acceleration
+  limitedBy: u32,          // which limit set dt: 0 sound, 1 viscosity, 2 force, 3 maximum, 4 minimum
+}
+
+// Position and velocity of the x = min wall at time t (the piston; PISTON passes only).
+fn pistonPosition(t: f32) -> f32 {
+  return params.domainMin.x + params.pistonAmplitude * 0.5 * (1.0 - cos(params.pistonOmega * t));
+}
+
+fn pistonVelocity(t: f32) -> f32 {
+  return params.pistonAmplitude * 0.5 * params.pistonOmega * sin(params.pistonOmega * t);
 }
 
 // Poly6 density kernel (Müller et al. 2003, eq. 20), from the squared distance.

@@ -7,10 +7,14 @@
 // so no thread reads a neighbour another thread has already moved.
 //
 // Terms a scene does not use are compiled out (override constants), not multiplied by zero.
+// The step's dt comes from the GPU-side StepState (fixed, or computed by the timestep pass); |a| is
+// left in velocity.w for the next adaptive dt; particles that got further than h out of the box are
+// counted (an exploding run shows there first).
 
 override VISCOSITY: bool = true;
 override INTERACTION: bool = false;
 override PISTON: bool = false;
+override GHOST_WALLS: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;      // sorted
@@ -19,7 +23,8 @@ override PISTON: bool = false;
 @group(0) @binding(4) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(5) var<storage, read_write> positionsOut: array<vec4f>;
 @group(0) @binding(6) var<storage, read_write> velocitiesOut: array<vec4f>;
-@group(0) @binding(7) var<storage, read> state: StepState;
+@group(0) @binding(7) var<storage, read_write> state: StepState;
+@group(0) @binding(8) var<uniform> walls: WallTable;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
@@ -55,6 +60,13 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
       }
     }
   }
+  let dt = state.dt;
+  var xMin = params.domainMin.x;
+  if (PISTON) { xMin = pistonPosition(state.pistonTime); }
+  if (GHOST_WALLS) {
+    // Mirror ghosts (ρ_j = ρ_i, p_j = p_i): −Σ m (2 p_i)/(2ρ_i) ∇W / ρ_i = −(m p_i/ρ_i²) F(d) n̂.
+    pressureSum -= (pI / rhoI) * ghostTerms(xi, xMin).force;
+  }
   var a = (params.mass / rhoI) * pressureSum + params.gravity;
   if (VISCOSITY) {
     a += (params.mass / rhoI) * params.viscosity * viscositySum;
@@ -64,23 +76,25 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     let falloff = max(1.0 - toPoint / params.interactionRadius, 0.0);
     a += params.interactionStrength * falloff * falloff * (params.interactionVelocity - vi);
   }
-  var v = vi + a * params.dt;
-  var x = xi + v * params.dt;
+  var v = vi + a * dt;
+  var x = xi + v * dt;
 
   // Walls, axis by axis (which handles edges and corners): put the centre back on the face and
-  // reflect the normal velocity relative to the wall with restitution e.
+  // reflect the normal velocity relative to the wall with restitution e. The piston is where it
+  // will be at the end of this step.
   var low = params.domainMin;
   var wallVelocity = vec3f(0.0);
   if (PISTON) {
-    let t = state.pistonTime + params.dt;
-    low.x += params.pistonAmplitude * 0.5 * (1.0 - cos(params.pistonOmega * t));
-    wallVelocity.x = params.pistonAmplitude * 0.5 * params.pistonOmega * sin(params.pistonOmega * t);
+    let t = state.pistonTime + dt;
+    low.x = pistonPosition(t);
+    wallVelocity.x = pistonVelocity(t);
   }
   let below = x < low;
   let above = x > params.domainMax;
   v = select(v, wallVelocity - params.restitution * (v - wallVelocity), below & (v < wallVelocity));
   v = select(v, -params.restitution * v, above & (v > vec3f(0.0)));
-  x = clamp(x, low, params.domainMax);
-  positionsOut[i] = vec4f(x, 0.0);
-  velocitiesOut[i] = vec4f(v, 0.0);
+  let inside = clamp(x, low, params.domainMax);
+  if (any(abs(x - inside) > vec3f(params.h))) { atomicAdd(&state.escaped, 1u); }
+  positionsOut[i] = vec4f(inside, 0.0);
+  velocitiesOut[i] = vec4f(v, length(a));
 }

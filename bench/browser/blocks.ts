@@ -34,6 +34,8 @@ export function benchBlock(count: number, hOverSpacing: number): { params: SphPa
       gravity: [0, -9.81, 0],
       timeStep: 1e-4,
       wallRestitution: 0.3,
+      wallModel: 'reflect',
+      timeStepping: 'fixed',
       domain: { min: [0, 0, 0], max: [4 * a, 3 * a, depth] },
     },
     fluid: [{ min: [0, 0, 0], max: [a, 2 * a, depth] }],

@@ -5,11 +5,11 @@
  *
  * Offsets follow the WGSL alignment rules (WGSL spec, "Alignment and Size"): scalars align to 4,
  * vec2 to 8, vec3 and vec4 to 16 (a vec3 is 12 bytes, so a scalar may follow it in the same 16),
- * mat4x4f to 16 (64 bytes, column-major, as gl-matrix stores it); the struct's size is rounded up to
- * its largest alignment.
+ * mat4x4f to 16 (64 bytes, column-major, as gl-matrix stores it), array<vec4f, N> to 16 (16N bytes);
+ * the struct's size is rounded up to its largest alignment.
  */
 export type WgslScalarType = 'f32' | 'u32' | 'i32';
-export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f';
+export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f' | `array<vec4f, ${number}>`;
 
 export interface FieldLayout {
   readonly name: string;
@@ -31,6 +31,11 @@ export interface StructLayout<Name extends string> {
 export function fieldShape(type: WgslFieldType): { components: number; scalar: WgslScalarType; align: number; size: number } {
   if (type === 'f32' || type === 'u32' || type === 'i32') return { components: 1, scalar: type, align: 4, size: 4 };
   if (type === 'mat4x4f') return { components: 16, scalar: 'f32', align: 16, size: 64 };
+  const array = /^array<vec4f, (\d+)>$/.exec(type);
+  if (array) {
+    const n = Number(array[1]);
+    return { components: 4 * n, scalar: 'f32', align: 16, size: 16 * n };
+  }
   const components = Number(type[3]);
   const suffix = type[4];
   const scalar: WgslScalarType = suffix === 'f' ? 'f32' : suffix === 'u' ? 'u32' : 'i32';

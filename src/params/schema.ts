@@ -20,6 +20,8 @@ export interface ParamValues {
   gravity: number;
   restitution: number;
   clamp: boolean;
+  walls: 'reflect' | 'ghost';
+  adaptive: boolean;
   dt: number;
   substeps: number;
   sort: SortMethod;
@@ -101,7 +103,19 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     kind: 'boolean', default: true, label: 'clamp negative pressure',
     help: 'p = max(p, 0): no spurious tension at the free surface. Off: the plain equation of state.', group: 'fluid', effect: 'physics',
   },
-  dt: { kind: 'number', unit: 's', default: 1e-4, min: 1e-6, max: 1 / 30, step: 1e-5, label: 'time step dt', help: 'Simulated time per step.', group: 'time', effect: 'physics' },
+  walls: {
+    kind: 'enum', options: ['reflect', 'ghost'], default: 'ghost', label: 'walls',
+    help: 'reflect: walls only bounce particles back (no density contribution); ghost: also the density and pressure of virtual particles behind each wall.',
+    group: 'fluid', effect: 'physics',
+  },
+  adaptive: {
+    kind: 'boolean', default: true, label: 'adaptive time step',
+    help: 'dt = min(0.4 h/(c + |v|max), 0.125 h²/ν, 0.25 √(h/|a|max)) each step, at most dt. Off: every step is dt.', group: 'time', effect: 'physics',
+  },
+  dt: {
+    kind: 'number', unit: 's', default: 2e-4, min: 1e-6, max: 1 / 30, step: 1e-5,
+    label: 'time step dt', help: 'Fixed stepping: simulated time per step. Adaptive: the largest step allowed.', group: 'time', effect: 'physics',
+  },
   substeps: {
     kind: 'number', integer: true, unit: 'steps/frame', default: 10, min: 1, max: 1000, step: 1,
     label: 'steps per frame', help: 'Simulation steps per displayed frame.', group: 'time', effect: 'page',

@@ -1,6 +1,7 @@
 import { boxSize, type Box, type Vec3 } from './vec.ts';
 import { kernelCoefficients, poly6, type KernelCoefficients } from './kernels.ts';
 import { gridForDomain, type GridSpec } from './grid.ts';
+import { wallTable, type WallTable } from './walls.ts';
 
 /**
  * The physical parameters of one SPH run, in SI units. This is what the CPU reference and the GPU
@@ -29,10 +30,18 @@ export interface SphParameters {
   readonly viscosity: number;
   /** Gravity [m/s²]. */
   readonly gravity: Vec3;
-  /** Time step dt [s]. */
+  /** Time step dt [s] with fixed stepping; the largest dt with adaptive stepping. */
   readonly timeStep: number;
+  /** 'fixed': every step is timeStep; 'adaptive': dt from the CFL, viscous and force limits each step (src/physics/timestep.ts). */
+  readonly timeStepping: 'fixed' | 'adaptive';
   /** Fraction of the normal velocity kept when a particle bounces off a wall (0 = inelastic, 1 = elastic). */
   readonly wallRestitution: number;
+  /**
+   * How walls act besides reflecting velocities: 'reflect' only (the slides' approach: walls have
+   * no density contribution), or 'ghost' (also the density and pressure of a ghost lattice behind
+   * each wall, src/physics/walls.ts: the slides' "virtual particles").
+   */
+  readonly wallModel: 'reflect' | 'ghost';
   /** The box the particles' centres are kept in [m]. */
   readonly domain: Box;
   /**
@@ -55,6 +64,8 @@ export interface DerivedConstants {
   readonly kernel: KernelCoefficients;
   readonly particleMass: number;
   readonly grid: GridSpec;
+  /** The ghost-wall table (wallModel 'ghost' only). */
+  readonly walls?: WallTable;
 }
 
 /**
@@ -79,6 +90,7 @@ export function deriveConstants(p: SphParameters): DerivedConstants {
     kernel: kernelCoefficients(p.smoothingRadius),
     particleMass: particleMass(p.particleSpacing, p.smoothingRadius, p.restDensity),
     grid: gridForDomain(p.domain, p.smoothingRadius),
+    walls: p.wallModel === 'ghost' ? wallTable(p.particleSpacing, p.smoothingRadius) : undefined,
   };
 }
 
@@ -95,6 +107,8 @@ export function validateParameters(p: SphParameters): void {
     if (!(v >= 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a finite number ≥ 0, got ${v}`);
   }
   if (!Number.isFinite(p.restPressure)) throw new RangeError(`restPressure must be finite, got ${p.restPressure}`);
+  if (p.timeStepping !== 'fixed' && p.timeStepping !== 'adaptive') throw new RangeError(`timeStepping must be 'fixed' or 'adaptive', got ${String(p.timeStepping)}`);
+  if (p.wallModel !== 'reflect' && p.wallModel !== 'ghost') throw new RangeError(`wallModel must be 'reflect' or 'ghost', got ${String(p.wallModel)}`);
   if (!(p.wallRestitution >= 0 && p.wallRestitution <= 1))
     throw new RangeError(`wallRestitution must be in [0, 1], got ${p.wallRestitution}`);
   if (!p.gravity.every(Number.isFinite)) throw new RangeError(`gravity must be finite, got ${p.gravity.join(', ')}`);

@@ -1,4 +1,5 @@
 import { poly6, spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
+import { ghostTerms, type WallDistance } from '../physics/walls.ts';
 import { deriveConstants, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 
@@ -48,10 +49,30 @@ export function createState(positions: ArrayLike<number>, velocities?: ArrayLike
   return { count, position: Float64Array.from(positions), velocity, time: 0 };
 }
 
-/** ρ_i = Σ_j m W_poly6(|x_i − x_j|), over the neighbour lists (which include i itself). */
-export function computeDensity(state: ParticleState, neighbors: NeighborLists, c: DerivedConstants): Float64Array {
+/**
+ * The six walls as (axis, position, inward sign) at `time` (the x = min wall is the piston, if any),
+ * for the ghost-wall terms.
+ */
+export function wallPlanes(p: SphParameters, time: number): { axis: number; position: number; inward: 1 | -1 }[] {
+  const piston = pistonWall(p, time).x;
+  return [0, 1, 2].flatMap((axis) => [
+    { axis, position: axis === 0 ? piston : p.domain.min[axis], inward: 1 as const },
+    { axis, position: p.domain.max[axis], inward: -1 as const },
+  ]);
+}
+
+function wallDistances(walls: ReturnType<typeof wallPlanes>, x: Float64Array, i: number): WallDistance[] {
+  return walls.map((w) => ({ axis: w.axis, inward: w.inward, d: (x[3 * i + w.axis] - w.position) * w.inward }));
+}
+
+/**
+ * ρ_i = Σ_j m W_poly6(|x_i − x_j|), over the neighbour lists (which include i itself), plus the
+ * ghost walls' m D(d) for each wall closer than h when wallModel is 'ghost'.
+ */
+export function computeDensity(state: ParticleState, neighbors: NeighborLists, c: DerivedConstants, p?: SphParameters): Float64Array {
   const { position: x, count } = state;
   const density = new Float64Array(count);
+  const walls = c.walls && p ? wallPlanes(p, state.time) : [];
   for (let i = 0; i < count; i++) {
     let sum = 0;
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
@@ -59,6 +80,7 @@ export function computeDensity(state: ParticleState, neighbors: NeighborLists, c
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
       sum += poly6(dx * dx + dy * dy + dz * dz, c.kernel);
     }
+    if (walls.length > 0) sum += ghostTerms(c.walls!, wallDistances(walls, x, i)).density;
     density[i] = c.particleMass * sum;
   }
   return density;
@@ -91,6 +113,7 @@ export function computeAccelerations(
 ): { pressure: Float64Array; viscosity: Float64Array } {
   const { position: x, velocity: v, count } = state;
   const m = c.particleMass;
+  const walls = c.walls ? wallPlanes(p, state.time) : [];
   const aPressure = new Float64Array(3 * count);
   const aViscosity = new Float64Array(3 * count);
   for (let i = 0; i < count; i++) {
@@ -108,6 +131,11 @@ export function computeAccelerations(
     }
     const invRho = 1 / density[i];
     aPressure[3 * i] = px * invRho; aPressure[3 * i + 1] = py * invRho; aPressure[3 * i + 2] = pz * invRho;
+    // Ghost walls: mirror particles at ρ_i, p_i: −Σ m (p_i + p_i)/(2ρ_i) ∇W / ρ_i = −(m p_i/ρ_i²) Σ F n̂.
+    if (walls.length > 0) {
+      const f = ghostTerms(c.walls!, wallDistances(walls, x, i)).force;
+      for (let a = 0; a < 3; a++) aPressure[3 * i + a] += -m * pressure[i] * invRho * invRho * f[a];
+    }
     const mu = p.viscosity * invRho;
     aViscosity[3 * i] = vx * mu; aViscosity[3 * i + 1] = vy * mu; aViscosity[3 * i + 2] = vz * mu;
   }
@@ -156,7 +184,7 @@ export function applyWalls(state: ParticleState, p: SphParameters, time = state.
 /** One whole reference step: neighbours, density, forces, integrate, walls. Mutates `state`. */
 export function referenceStep(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): StepRecord {
   const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
-  const density = computeDensity(state, neighbors, c);
+  const density = computeDensity(state, neighbors, c, p);
   const pressure = computePressure(density, p);
   const forces = computeAccelerations(state, density, pressure, neighbors, p, c);
   const acceleration = new Float64Array(3 * state.count);

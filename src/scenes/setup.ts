@@ -49,6 +49,8 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     gravity: [0, -v.gravity, 0],
     timeStep: v.dt,
     wallRestitution: v.restitution,
+    wallModel: v.walls,
+    timeStepping: v.adaptive ? 'adaptive' : 'fixed',
     domain: scene.domain,
     piston: scene.piston,
   };

@@ -13,7 +13,8 @@ import gridIndex from '../../shaders/grid-index.wgsl?raw';
 import reorder from '../../shaders/reorder.wgsl?raw';
 import density from '../../shaders/density.wgsl?raw';
 import forces from '../../shaders/forces.wgsl?raw';
-import advanceTime from '../../shaders/advance-time.wgsl?raw';
+import timestep from '../../shaders/timestep.wgsl?raw';
+import ghostWalls from '../../shaders/ghost-walls.wgsl?raw';
 import stats from '../../shaders/stats.wgsl?raw';
 
 const PASS_SOURCES = {
@@ -26,7 +27,7 @@ const PASS_SOURCES = {
   reorder,
   density,
   forces,
-  'advance-time': advanceTime,
+  timestep,
   stats,
 } as const;
 
@@ -35,7 +36,10 @@ export type SimShaderName = keyof typeof PASS_SOURCES;
 /** Passes that do not bind SimParams, and so compile without common.wgsl. */
 const GENERIC: ReadonlySet<SimShaderName> = new Set(['prefix-sum', 'bitonic-sort']);
 
+/** Passes that also include the ghost-wall table and its sampling functions. */
+const WITH_WALLS: ReadonlySet<SimShaderName> = new Set(['density', 'forces']);
+
 export function simShaderSource(name: SimShaderName): string {
-  const parts = GENERIC.has(name) ? [dispatch] : [dispatch, common];
+  const parts = GENERIC.has(name) ? [dispatch] : WITH_WALLS.has(name) ? [dispatch, common, ghostWalls] : [dispatch, common];
   return `${parts.join('\n')}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
 }

@@ -2,7 +2,9 @@ import { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import { deriveConstants, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { checkCapacity } from './capacity.ts';
-import { NO_INTERACTION, SIM_PARAMS, packSimParams, type Interaction } from './uniforms.ts';
+import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { stepFeatures, type StepFeatures } from './features.ts';
+import { initialTimeStep } from '../physics/timestep.ts';
 import { GridBuffers, ParticleBuffers } from './resources.ts';
 import type { SimResources, SimStage } from './stage.ts';
 import { GridInsertPass } from './passes/grid-insert.ts';
@@ -12,8 +14,8 @@ import { BitonicSortPass } from './passes/bitonic-sort.ts';
 import { GridIndexPass } from './passes/grid-index.ts';
 import { ReorderPass } from './passes/reorder.ts';
 import { DensityPass } from './passes/density.ts';
-import { ForcesPass, type ForceFeatures } from './passes/forces.ts';
-import { AdvanceTimePass } from './passes/advance-time.ts';
+import { ForcesPass } from './passes/forces.ts';
+import { TimestepPass } from './passes/timestep.ts';
 import { StatsPass, type FluidStats } from './passes/stats.ts';
 
 /** How the (voxel, particle) pairs are sorted: both give the same permutation. */
@@ -41,6 +43,7 @@ export interface ParticleReadback {
   readonly ids: Uint32Array;
   /** Density at the start of the last step. */
   readonly density: Float32Array;
+  readonly step: StepStateReadback;
 }
 
 export interface GridReadback {
@@ -51,9 +54,21 @@ export interface GridReadback {
 
 type StageSet = { passes: SimStage[]; destroy(): void };
 
-/** Which terms the force pass is compiled with, from the parameters: a zero viscosity is left out. */
-export function forceFeatures(p: SphParameters, interaction: boolean): ForceFeatures {
-  return { viscosity: p.viscosity > 0, interaction, piston: p.piston !== undefined && p.piston.amplitude > 0 };
+/** What the GPU keeps between steps, read back (StepState in shaders/common.wgsl). */
+export interface StepStateReadback {
+  readonly dt: number;
+  readonly time: number;
+  readonly steps: number;
+  readonly escaped: number;
+  readonly nonFinite: number;
+  readonly limitedBy: number;
+}
+
+export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
+  const view = new DataView(bytes);
+  const f = (name: keyof typeof STEP_STATE.byName) => view.getFloat32(STEP_STATE.byName[name].offset, true);
+  const u = (name: keyof typeof STEP_STATE.byName) => view.getUint32(STEP_STATE.byName[name].offset, true);
+  return { dt: f('dt'), time: f('time'), steps: u('steps'), escaped: u('escaped'), nonFinite: u('nonFinite'), limitedBy: u('limitedBy') };
 }
 
 /**
@@ -64,15 +79,16 @@ export function forceFeatures(p: SphParameters, interaction: boolean): ForceFeat
  * One step (all compute passes, no CPU work or readback):
  *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density → forces
  *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density → forces
- * then advance-time in scenes with a piston.
+ * then timestep (the clock, and with adaptive stepping the next dt from GPU max-reductions).
  */
 export class Simulation {
   readonly buffers: BufferRegistry;
   private readonly paramsBuffer: GPUBuffer;
   private readonly stepState: GPUBuffer;
+  private readonly wallsBuffer: GPUBuffer;
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
-  private advanceTime?: AdvanceTimePass;
+  private timestep?: TimestepPass;
   private statsPass?: StatsPass;
   private readonly stageSets = new Map<SortMethod, StageSet>();
   private particles: ParticleBuffers;
@@ -94,7 +110,8 @@ export class Simulation {
     const count = setup.positions.length / 3;
     checkCapacity(device.limits, count, this.constants.grid.cellCount);
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-    this.stepState = this.buffers.create({ label: 'step state', size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
+    this.stepState = this.buffers.create({ label: 'step state', size: STEP_STATE.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
+    this.wallsBuffer = this.buffers.create({ label: 'wall table', size: WALL_TABLE.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.particles = new ParticleBuffers(this.buffers, count);
     this.grid = new GridBuffers(this.buffers, this.constants.grid.cellCount);
     this.uploadParticles(setup.positions, setup.velocities);
@@ -103,8 +120,9 @@ export class Simulation {
 
   static async create(device: GPUDevice, setup: SimulationSetup): Promise<Simulation> {
     const sim = new Simulation(device, setup);
+    sim.timestep = await TimestepPass.create(device, sim.buffers, sim.features);
+    sim.timestep.bind(sim.resources);
     await sim.stagesFor(sim.sort);
-    await sim.prepareFeatures();
     return sim;
   }
 
@@ -144,9 +162,9 @@ export class Simulation {
     return this.passes.map((p) => p.label);
   }
 
-  /** The force pass's compiled terms. */
-  get features(): ForceFeatures {
-    return forceFeatures(this.params, this.interactionCompiled);
+  /** The terms and passes the step is built with. */
+  get features(): StepFeatures {
+    return stepFeatures(this.params, this.interactionCompiled);
   }
 
   /** Encodes one step. With a recording profiler, each pass is timed under its label. */
@@ -157,8 +175,8 @@ export class Simulation {
 
   private get passes(): SimStage[] {
     const set = this.stageSets.get(this.sort);
-    if (!set) throw new Error(`the ${this.sort} sort's passes are not built: await setSortMethod() first`);
-    return this.features.piston && this.advanceTime ? [...set.passes, this.advanceTime] : set.passes;
+    if (!set || !this.timestep) throw new Error(`the ${this.sort} sort's passes are not built: await setSortMethod() first`);
+    return [...set.passes, this.timestep];
   }
 
   /** Encodes and submits `count` steps. */
@@ -185,6 +203,7 @@ export class Simulation {
       this.rebind();
     }
     this.writeParams();
+    this.writeTimeStep();
     await this.prepareFeatures();
   }
 
@@ -245,11 +264,12 @@ export class Simulation {
 
   async readState(): Promise<ParticleReadback> {
     const p = this.particles;
-    const [positions, velocities, ids, density] = await this.readBuffers([
+    const [positions, velocities, ids, density, step] = await this.readBuffers([
       p.current.positions,
       p.current.velocities,
       p.current.ids,
       p.density,
+      this.stepState,
     ]);
     return {
       count: p.count,
@@ -257,7 +277,14 @@ export class Simulation {
       velocities: new Float32Array(velocities),
       ids: new Uint32Array(ids),
       density: new Float32Array(density),
+      step: decodeStepState(step),
     };
+  }
+
+  /** Just the GPU-side step state (dt, time, counters). */
+  async readStepState(): Promise<StepStateReadback> {
+    const [bytes] = await this.readBuffers([this.stepState]);
+    return decodeStepState(bytes);
   }
 
   /** The last step's sorted keys and indices (first N entries) and voxel starts. */
@@ -272,29 +299,28 @@ export class Simulation {
   }
 
   destroy(): void {
+    this.timestep?.destroy();
     for (const set of this.stageSets.values()) set.destroy();
     this.stageSets.clear();
     this.buffers.destroyAll();
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, stepState: this.stepState, particles: this.particles, grid: this.grid };
+    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid };
   }
 
+  /** Selects (compiling on first use) the variants of every pass for the current features. */
   private async prepareFeatures(): Promise<void> {
-    const features = this.features;
-    await Promise.all([...this.stageSets.values()].flatMap((set) => set.passes.filter((p) => p instanceof ForcesPass).map((p) => p.setFeatures(features))));
-    if (features.piston && !this.advanceTime) {
-      this.advanceTime = await AdvanceTimePass.create(this.device);
-      this.advanceTime.bind(this.resources);
-    }
+    const f = this.features;
+    const featured = [...this.stageSets.values()].flatMap((set) => set.passes).filter((p) => p instanceof ForcesPass || p instanceof DensityPass);
+    await Promise.all([...featured.map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
   }
 
   private async stagesFor(sort: SortMethod): Promise<StageSet> {
     const existing = this.stageSets.get(sort);
     if (existing) return existing;
     const d = this.device;
-    const [reorder, density, forces] = await Promise.all([ReorderPass.create(d), DensityPass.create(d), ForcesPass.create(d, this.features)]);
+    const [reorder, density, forces] = await Promise.all([ReorderPass.create(d), DensityPass.create(d, this.features), ForcesPass.create(d, this.features)]);
     let set: StageSet;
     if (sort === 'counting') {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
@@ -311,12 +337,22 @@ export class Simulation {
   private rebind(): void {
     const r = this.resources;
     for (const set of this.stageSets.values()) for (const pass of set.passes) pass.bind(r);
-    this.advanceTime?.bind(r);
+    this.timestep?.bind(r);
     this.statsPass?.bind(r);
   }
 
   private writeParams(): void {
     this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.particles.count, this.interaction));
+    if (this.constants.walls) this.device.queue.writeBuffer(this.wallsBuffer, 0, packWallTable(this.constants.walls));
+  }
+
+  /**
+   * The dt field of the GPU step state: the fixed dt, or with adaptive stepping a safe first dt
+   * (nothing moves yet: sound, viscosity and gravity limits) from which the GPU takes over.
+   */
+  private writeTimeStep(): void {
+    const dt = this.params.timeStepping === 'fixed' ? this.params.timeStep : initialTimeStep(this.params);
+    this.device.queue.writeBuffer(this.stepState, STEP_STATE.byName.dt.offset, new Float32Array([dt]));
   }
 
   private uploadParticles(positions: Float32Array, velocities?: Float32Array): void {
@@ -333,7 +369,8 @@ export class Simulation {
     q.writeBuffer(this.particles.current.velocities, 0, vel4);
     q.writeBuffer(this.particles.current.ids, 0, ids);
     q.writeBuffer(this.particles.density, 0, new Float32Array(n));
-    q.writeBuffer(this.stepState, 0, new Float32Array(4));
+    q.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
+    this.writeTimeStep();
   }
 
   /** Copies buffers to one staging buffer and maps it (tests and analysis; never in the frame loop). */

@@ -1,5 +1,6 @@
 import { structLayout } from '../gpu/struct-layout.ts';
 import type { DerivedConstants, SphParameters } from '../physics/parameters.ts';
+import type { WallTable } from '../physics/walls.ts';
 
 /** Host layout of `struct SimParams` in shaders/common.wgsl. */
 export const SIM_PARAMS = structLayout('SimParams', [
@@ -19,7 +20,7 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['stiffness', 'f32'],
   ['restPressure', 'f32'],
   ['viscosity', 'f32'],
-  ['dt', 'f32'],
+  ['maxDt', 'f32'],
   ['restitution', 'f32'],
   ['poly6Scaled', 'f32'],
   ['spikyGradScaled', 'f32'],
@@ -31,8 +32,29 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['interactionStrength', 'f32'],
   ['pistonAmplitude', 'f32'],
   ['pistonOmega', 'f32'],
-  ['_pad0', 'f32'],
-  ['_pad1', 'f32'],
+  ['soundSpeed', 'f32'],
+  ['kinematicViscosity', 'f32'],
+]);
+
+/** Host layout of `struct StepState` in shaders/common.wgsl (a storage buffer the host reads back). */
+export const STEP_STATE = structLayout('StepState', [
+  ['dt', 'f32'],
+  ['time', 'f32'],
+  ['timeCompensation', 'f32'],
+  ['pistonTime', 'f32'],
+  ['steps', 'u32'],
+  ['escaped', 'u32'],
+  ['nonFinite', 'u32'],
+  ['limitedBy', 'u32'],
+]);
+
+/** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
+export const WALL_TABLE = structLayout('WallTable', [
+  ['range', 'vec4f'],
+  ['density', 'array<vec4f, 16>'],
+  ['force', 'array<vec4f, 16>'],
+  ['quadrantDensity', 'array<vec4f, 1024>'],
+  ['quadrantForce', 'array<vec4f, 1024>'],
 ]);
 
 /** Host layout of `struct ScanLevel` in shaders/prefix-sum.wgsl. */
@@ -69,6 +91,17 @@ export function kernelsForGpu(h: number): { poly6Scaled: number; spikyGradScaled
 
 const FLOAT32_MAX = 3.4028234663852886e38;
 
+/** The ghost-wall table (src/physics/walls.ts) as WallTable. */
+export function packWallTable(table: WallTable): ArrayBuffer {
+  return WALL_TABLE.pack({
+    range: [table.d0, 1 / (table.h - table.d0), 0, 0],
+    density: table.density,
+    force: table.force,
+    quadrantDensity: table.quadrantDensity,
+    quadrantForce: table.quadrantForce,
+  });
+}
+
 /** The user's push on the fluid (see shaders/forces.wgsl); strength 0 when nobody pushes. */
 export interface Interaction {
   readonly point: readonly [number, number, number];
@@ -100,7 +133,7 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     stiffness: p.stiffness,
     restPressure: p.restPressure,
     viscosity: p.viscosity,
-    dt: p.timeStep,
+    maxDt: p.timeStep,
     restitution: p.wallRestitution,
     ...kernelsForGpu(h),
     minPressure: p.clampNegativePressure ? 0 : -FLOAT32_MAX,
@@ -110,8 +143,8 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     interactionStrength: interaction.strength,
     pistonAmplitude: p.piston?.amplitude ?? 0,
     pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
-    _pad0: 0,
-    _pad1: 0,
+    soundSpeed: Math.sqrt(p.stiffness),
+    kinematicViscosity: p.viscosity / p.restDensity,
   });
 }
 
@@ -120,4 +153,6 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: SIM_PARAMS, shader: 'common.wgsl' },
   { layout: SCAN_LEVEL, shader: 'prefix-sum.wgsl' },
   { layout: BITONIC_STAGE, shader: 'bitonic-sort.wgsl' },
+  { layout: STEP_STATE, shader: 'common.wgsl' },
+  { layout: WALL_TABLE, shader: 'ghost-walls.wgsl' },
 ] as const;

@@ -28,6 +28,14 @@ describe('GPU step against the CPU reference', () => {
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
   });
 
+  it('one step with ghost walls (density and pressure of the virtual particles) matches', async () => {
+    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0.1, wallModel: 'ghost' });
+    console.log('one step, ghost walls:', JSON.stringify(e));
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.accelerationMaxRel).toBeLessThan(1e-3);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
   for (const sort of ['counting', 'bitonic'] as const) {
     it(`200 steps (${sort} sort): centre of mass within 1 % of the box, kinetic energy within 5 %`, async () => {
       const r = await page().run<AggregateComparison>(FIXTURE, 'aggregateComparison', 200, sort);

@@ -23,7 +23,7 @@ describe('simulation lifecycle', () => {
 
   it('reports a GPU time for every pass of the step', async () => {
     const { labels, timed } = await page().run<{ labels: string[]; timed: { label: string; ms: number }[] | null }>(FIXTURE, 'passTimings');
-    expect(labels).toEqual(['grid-insert', 'prefix-sum', 'counting-scatter', 'reorder', 'density', 'forces']);
+    expect(labels).toEqual(['grid-insert', 'prefix-sum', 'counting-scatter', 'reorder', 'density', 'forces', 'timestep']);
     expect(timed).not.toBeNull(); // SwiftShader has timestamp-query
     expect(timed!.map((t) => t.label)).toEqual(labels);
     for (const t of timed!) expect(t.ms).toBeGreaterThan(0);

@@ -26,6 +26,8 @@ export function damBreakSetup(options: { layers?: number; hOverSpacing?: number;
     gravity: [0, -9.81, 0],
     timeStep: 2e-4,
     wallRestitution: 0.3,
+      wallModel: 'reflect',
+      timeStepping: 'fixed',
     domain: { min: [0, 0, 0], max: [4 * a, 3 * a, depth] },
   };
   return { params, fluid: [{ min: [0, 0, 0], max: [a, 2 * a, depth] }] };

@@ -11,6 +11,8 @@ const SPEC: Record<string, { align: number; size: number }> = {
   vec3f: { align: 16, size: 12 }, vec3u: { align: 16, size: 12 }, vec3i: { align: 16, size: 12 },
   vec4f: { align: 16, size: 16 }, vec4u: { align: 16, size: 16 }, vec4i: { align: 16, size: 16 },
   mat4x4f: { align: 16, size: 64 },
+  'array<vec4f, 16>': { align: 16, size: 256 },
+  'array<vec4f, 1024>': { align: 16, size: 16384 },
 };
 
 describe('uniform struct layouts match their WGSL declarations', () => {

@@ -1,0 +1,75 @@
+/**
+ * Render benchmark, run in a page by `npm run bench:render`: per-pass GPU time of one frame of the
+ * dam break (after the column has collapsed, so the fluid covers part of the screen), with and
+ * without culling the screen passes to the fluid's rectangle.
+ */
+import { acquireGpu, adapterLabel } from '../../src/gpu/device.ts';
+import { GpuProfiler } from '../../src/gpu/profiler.ts';
+import { sceneDefaults, buildScene } from '../../src/scenes/setup.ts';
+import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
+import { Renderer } from '../../src/render/renderer.ts';
+import { Simulation } from '../../src/sim/simulation.ts';
+
+export interface RenderBenchConfig {
+  counts: number[];
+  width: number;
+  height: number;
+  iterations: number[];
+  frames: number;
+  settleSteps: number;
+}
+
+export interface RenderBenchPoint {
+  particles: number;
+  iterations: number;
+  cull: boolean;
+  frameMs: number;
+  perPassMs: Record<string, number>;
+}
+
+const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
+
+export async function runRenderBenchmark(config: RenderBenchConfig): Promise<{ adapter: string; points: RenderBenchPoint[] }> {
+  const gpu = await acquireGpu(navigator.gpu);
+  const { device } = gpu;
+  const profiler = new GpuProfiler(device);
+  const points: RenderBenchPoint[] = [];
+  const format: GPUTextureFormat = 'rgba8unorm';
+  const target = device.createTexture({ size: [config.width, config.height], format, usage: GPUTextureUsage.RENDER_ATTACHMENT });
+  for (const particles of config.counts) {
+    const values = { ...sceneDefaults('dam-break'), particles };
+    const setup = buildScene('dam-break', values);
+    const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions });
+    sim.step(config.settleSteps);
+    await device.queue.onSubmittedWorkDone();
+    const renderer = await Renderer.create(device, format, { particleRadius: values.radius * setup.params.particleSpacing });
+    renderer.resize(config.width, config.height);
+    const { domain } = setup.scene;
+    const camera = new OrbitCamera(framingPose(domain.min, domain.max, setup.scene.camera.yaw, setup.scene.camera.pitch)).matrices(config.width / config.height);
+    for (const iterations of config.iterations)
+      for (const cull of [true, false]) {
+        await renderer.setSettings({ smoothingIterations: iterations, cullToFluid: cull });
+        const totals: number[] = [];
+        const perPass = new Map<string, number[]>();
+        for (let f = 0; f < config.frames; f++) {
+          const encoder = device.createCommandEncoder();
+          profiler.begin();
+          renderer.encode(encoder, target.createView(), { particles: sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity }, profiler);
+          profiler.resolve(encoder);
+          device.queue.submit([encoder.finish()]);
+          const timings = (await profiler.collect()) ?? [];
+          totals.push(timings.reduce((s, t) => s + t.ms, 0));
+          for (const t of timings) perPass.set(t.label, [...(perPass.get(t.label) ?? []), t.ms]);
+        }
+        const point = { particles: sim.particleCount, iterations, cull, frameMs: median(totals), perPassMs: Object.fromEntries([...perPass].map(([k, v]) => [k, median(v)])) };
+        points.push(point);
+        console.log(`bench: render N=${point.particles} iterations=${iterations} cull=${cull}: ${point.frameMs.toFixed(2)} ms/frame ${JSON.stringify(point.perPassMs)}`);
+      }
+    renderer.destroy();
+    sim.destroy();
+  }
+  target.destroy();
+  profiler.destroy();
+  device.destroy();
+  return { adapter: adapterLabel(gpu.adapterDescription), points };
+}

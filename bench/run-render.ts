@@ -1,0 +1,44 @@
+/**
+ * npm run bench:render [-- --counts 16384,65536 --width 1920 --height 1080 --iterations 0,30 --gpu]
+ *
+ * Per-pass GPU time of rendering one frame, with and without fragment culling to the fluid's
+ * screen rectangle. Writes bench/results/render-<adapter>.json and .md.
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
+import type { RenderBenchConfig, RenderBenchPoint } from './browser/render-bench.ts';
+
+const args = parseArgs(process.argv.slice(2));
+const list = (key: string, fallback: string) => String(args.get(key) ?? fallback).split(',').map(Number);
+const config: RenderBenchConfig = {
+  counts: list('counts', '16384,65536'),
+  width: Number(args.get('width') ?? 1920),
+  height: Number(args.get('height') ?? 1080),
+  iterations: list('iterations', '0,30'),
+  frames: Number(args.get('frames') ?? 3),
+  settleSteps: Number(args.get('settle') ?? 800),
+};
+console.log(`bench: render benchmark ${config.width}×${config.height}, N = ${config.counts.join(', ')}, iterations ${config.iterations.join(', ')}`);
+const { result, browserVersion } = await runInHeadlessPage<{ adapter: string; points: RenderBenchPoint[] }>({
+  pagePath: '/scripts/headless/page.html',
+  modulePath: '/bench/browser/render-bench.ts',
+  exportName: 'runRenderBenchmark',
+  arg: config,
+  gpu: args.has('gpu'),
+});
+const passes = [...new Set(result.points.flatMap((p) => Object.keys(p.perPassMs)))];
+const rows = result.points.map(
+  (p) => `| ${p.particles.toLocaleString('en')} | ${p.iterations} | ${p.cull ? 'on' : 'off'} | ${p.frameMs.toFixed(2)} | ${passes.map((l) => p.perPassMs[l]?.toFixed(2) ?? '').join(' | ')} |`,
+);
+const markdown = [
+  `Render benchmark on **${result.adapter}**, ${browserVersion}, ${new Date().toISOString().slice(0, 10)}: dam break after ${config.settleSteps} steps, ${config.width}×${config.height}, median of ${config.frames} frames.`,
+  '',
+  `| particles | curvature iterations | cull to fluid | ms/frame | ${passes.join(' | ')} |`,
+  `|---:|---:|---|---:|${passes.map(() => '---:').join('|')}|`,
+  ...rows,
+].join('\n');
+mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
+const base = `render-${slug(result.adapter)}`;
+writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify({ kind: 'render-benchmark', date: new Date().toISOString(), adapter: result.adapter, browser: browserVersion, machine: machineDescription(), config, points: result.points }, null, 2) + '\n');
+writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
+console.log(`\n${markdown}\n\nbench: wrote bench/results/${base}.json and .md`);

@@ -1,0 +1,53 @@
+import type { SphParameters } from './parameters.ts';
+
+/**
+ * Adaptive time step of explicit weakly compressible SPH:
+ *   dt = min(λc h/(c + |v|max),  λν h²/ν,  λf √(h/|a|max)),  bounded by [MIN_TIME_STEP, dtMax]
+ * with the speed of sound of the equation of state, c² = dp/dρ = k for p = p0 + k(ρ − ρ0), and the
+ * kinematic viscosity ν = μ/ρ0.
+ *
+ * The factors are the usual ones of the SPH literature:
+ * - λc = 0.4, the acoustic CFL condition (Monaghan 1992, "Smoothed particle hydrodynamics",
+ *   Annu. Rev. Astron. Astrophys. 30; 0.3-0.4 is stable for WCSPH with a symplectic integrator);
+ * - λν = 0.125, the viscous diffusion limit (Morris, Fox & Zhu 1997, J. Comput. Phys. 136);
+ * - λf = 0.25, the body-force limit (Monaghan 1989; Morris et al. 1997).
+ * The same formula runs on the GPU (shaders/timestep.wgsl) from GPU-side max-reductions.
+ */
+export const CFL_FACTOR = 0.4;
+export const VISCOUS_FACTOR = 0.125;
+export const FORCE_FACTOR = 0.25;
+/** Below this dt a run is not going to get anywhere; the step is floored and the page warns. */
+export const MIN_TIME_STEP = 1e-7;
+
+export type TimeStepLimit = 'sound' | 'viscosity' | 'force' | 'maximum' | 'minimum';
+export const TIME_STEP_LIMITS: readonly TimeStepLimit[] = ['sound', 'viscosity', 'force', 'maximum', 'minimum'];
+
+export function soundSpeed(p: SphParameters): number {
+  return Math.sqrt(p.stiffness);
+}
+
+export function adaptiveTimeStep(p: SphParameters, maxSpeed: number, maxAcceleration: number): { dt: number; limitedBy: TimeStepLimit } {
+  const h = p.smoothingRadius;
+  const candidates: [number, TimeStepLimit][] = [
+    [(CFL_FACTOR * h) / (soundSpeed(p) + maxSpeed), 'sound'],
+    [p.viscosity > 0 ? (VISCOUS_FACTOR * h * h) / (p.viscosity / p.restDensity) : Infinity, 'viscosity'],
+    [maxAcceleration > 0 ? FORCE_FACTOR * Math.sqrt(h / maxAcceleration) : Infinity, 'force'],
+    [p.timeStep, 'maximum'],
+  ];
+  let [dt, limitedBy] = candidates.reduce((best, c) => (c[0] < best[0] ? c : best));
+  if (dt < MIN_TIME_STEP) [dt, limitedBy] = [MIN_TIME_STEP, 'minimum'];
+  return { dt, limitedBy };
+}
+
+/**
+ * The acoustic CFL number dt (c + |v|)/h of a fixed dt; above CFL_FACTOR the step is outside the
+ * stable range and the page says so.
+ */
+export function cflNumber(p: SphParameters, dt: number, maxSpeed = 0): number {
+  return (dt * (soundSpeed(p) + maxSpeed)) / p.smoothingRadius;
+}
+
+/** The first dt of a run (nothing moves yet): the sound, viscosity and gravity limits. */
+export function initialTimeStep(p: SphParameters): number {
+  return adaptiveTimeStep(p, 0, Math.hypot(...p.gravity)).dt;
+}

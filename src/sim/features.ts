@@ -1,0 +1,28 @@
+import type { SphParameters } from '../physics/parameters.ts';
+
+/**
+ * The terms and passes a step is built with, derived from the parameters: what a scene does not
+ * use is not compiled (override constants) or not encoded at all.
+ */
+export interface StepFeatures {
+  /** The viscosity sum (off when μ = 0). */
+  readonly viscosity: boolean;
+  /** The user's push. */
+  readonly interaction: boolean;
+  /** A moving x = min wall. */
+  readonly piston: boolean;
+  /** The ghost-wall density and pressure terms. */
+  readonly ghostWalls: boolean;
+  /** dt chosen on the GPU each step (the timestep pass reduces |v| and |a|). */
+  readonly adaptive: boolean;
+}
+
+export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatures {
+  return {
+    viscosity: p.viscosity > 0,
+    interaction,
+    piston: p.piston !== undefined && p.piston.amplitude > 0,
+    ghostWalls: p.wallModel === 'ghost',
+    adaptive: p.timeStepping === 'adaptive',
+  };
+}

@@ -1,0 +1,42 @@
+import { ComputeKernel } from './kernel.ts';
+import type { BindingKind } from '../gpu/compute.ts';
+import type { SimShaderName } from './shaders.ts';
+
+/**
+ * One kernel compiled in several variants (override constants switching terms on or off); each
+ * variant is compiled the first time it is selected, and every compiled one is kept bound.
+ */
+export class KernelVariants<Flags extends Record<string, boolean>> {
+  private readonly kernels = new Map<string, ComputeKernel>();
+  private current?: ComputeKernel;
+  private buffers?: (GPUBuffer | { buffer: GPUBuffer; size: number })[][];
+
+  constructor(
+    private readonly device: GPUDevice,
+    private readonly options: { label: string; shader: SimShaderName; entryPoint?: string; bindings: readonly BindingKind[]; constants?: Record<string, number> },
+  ) {}
+
+  /** Makes `flags`' variant the current one (compiling it if new). */
+  async select(flags: Flags): Promise<void> {
+    const key = JSON.stringify(flags);
+    let kernel = this.kernels.get(key);
+    if (!kernel) {
+      const constants: Record<string, number> = { ...this.options.constants };
+      for (const [name, on] of Object.entries(flags)) constants[name] = on ? 1 : 0;
+      kernel = await ComputeKernel.create(this.device, { ...this.options, constants });
+      if (this.buffers) kernel.bind(...this.buffers);
+      this.kernels.set(key, kernel);
+    }
+    this.current = kernel;
+  }
+
+  bind(...buffers: (GPUBuffer | { buffer: GPUBuffer; size: number })[][]): void {
+    this.buffers = buffers;
+    for (const kernel of this.kernels.values()) kernel.bind(...buffers);
+  }
+
+  dispatch(pass: GPUComputePassEncoder, threads: number, group = 0): void {
+    if (!this.current) throw new Error(`${this.options.label}: no variant selected`);
+    this.current.dispatch(pass, threads, group);
+  }
+}
