@@ -38,6 +38,10 @@ struct SimParams {
   pistonOmega: f32,
   soundSpeed: f32,          // c = √k, of the equation of state (adaptive dt)
   kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
+  artificialViscosity: f32, // α c h of Monaghan's artificial viscosity
+  _pad0: f32,
+  _pad1: f32,
+  _pad2: f32,
 }
 
 // Simulation state that lives on the GPU between steps (written by the step's own passes, read

@@ -1,6 +1,7 @@
 // 3.0 Force update, then integration and walls, as in the slides' step 3.0 (and src/reference/sph.ts):
 //   a_i = −(1/ρ_i) Σ_j m (p_i + p_j)/(2ρ_j) ∇W_spiky(r⃗_ij)   pressure (symmetrised)
 //       + (μ/ρ_i) Σ_j m (v_j − v_i)/ρ_j ∇²W_visc(r_ij)        viscosity
+//       − Σ_j m Π_ij ∇W_spiky(r⃗_ij)                            artificial viscosity (Monaghan 1992)
 //       + g  (+ the user's push)
 //   v ← v + a dt,  x ← x + v dt  (semi-implicit Euler), then the walls.
 // Reads the sorted state and writes the new state to the other buffer, in the same (sorted) order,
@@ -15,6 +16,7 @@ override VISCOSITY: bool = true;
 override INTERACTION: bool = false;
 override PISTON: bool = false;
 override GHOST_WALLS: bool = false;
+override ARTIFICIAL_VISCOSITY: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;      // sorted
@@ -38,6 +40,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let dims = vec3i(params.gridDims);
   var pressureSum = vec3f(0.0);
   var viscositySum = vec3f(0.0);
+  var artificialSum = vec3f(0.0);
   for (var z = max(c.z - 1, 0); z <= min(c.z + 1, dims.z - 1); z++) {
     for (var y = max(c.y - 1, 0); y <= min(c.y + 1, dims.y - 1); y++) {
       let first = cellStart[cellIndex(vec3i(max(c.x - 1, 0), y, z))];
@@ -54,8 +57,17 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
         let invR = select(0.0, 1.0 / r, r > 0.0);
         let gradFactor = params.spikyGradScaled * w * w * invR;
         pressureSum += (-(pI + pressureOf(rhoJ)) / (2.0 * rhoJ) * gradFactor) * d;
+        let vj = velocities[j].xyz;
         if (VISCOSITY) {
-          viscositySum += (velocities[j].xyz - vi) * (params.viscLaplacianScaled * w / rhoJ);
+          viscositySum += (vj - vi) * (params.viscLaplacianScaled * w / rhoJ);
+        }
+        if (ARTIFICIAL_VISCOSITY) {
+          // Π_ij = −α c h (v_ij·r_ij)/((r² + 0.01h²) ρ̄_ij) for approaching pairs only.
+          let approach = dot(vi - vj, d);
+          if (approach < 0.0) {
+            let pi = -params.artificialViscosity * approach / ((r2 + 0.01 * params.h2) * 0.5 * (rhoI + rhoJ));
+            artificialSum -= (pi * gradFactor) * d;
+          }
         }
       }
     }
@@ -68,6 +80,9 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     pressureSum -= (pI / rhoI) * ghostTerms(xi, xMin).force;
   }
   var a = (params.mass / rhoI) * pressureSum + params.gravity;
+  if (ARTIFICIAL_VISCOSITY) {
+    a += params.mass * artificialSum;
+  }
   if (VISCOSITY) {
     a += (params.mass / rhoI) * params.viscosity * viscositySum;
   }

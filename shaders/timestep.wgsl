@@ -10,7 +10,7 @@ override PISTON: bool = false;
 override CHUNK: u32 = 256u;
 
 const CFL_FACTOR: f32 = 0.4;
-const VISCOUS_FACTOR: f32 = 0.125;
+const VISCOUS_FACTOR: f32 = 0.05;
 const FORCE_FACTOR: f32 = 0.25;
 const MIN_DT: f32 = 1e-7;
 

@@ -31,6 +31,7 @@ export function benchBlock(count: number, hOverSpacing: number): { params: SphPa
       restPressure: 0,
       clampNegativePressure: true,
       viscosity: 0.2,
+      artificialViscosity: 0.02,
       gravity: [0, -9.81, 0],
       timeStep: 1e-4,
       wallRestitution: 0.3,

@@ -1,7 +1,7 @@
 import { PARAM_KEYS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { parseParams, toQueryString, type ParamError } from '../params/validate.ts';
 import { sceneDefaults } from '../scenes/setup.ts';
-import { CFL_WARNING, type FluidApp, type FrameStats } from './fluid-app.ts';
+import type { AppWarning, FluidApp, FrameStats } from './fluid-app.ts';
 import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
 import { MessageList } from './messages.ts';
 import { ControlPanel } from './panel.ts';
@@ -18,6 +18,7 @@ export interface SphFluidEventMap {
   'sph-stats': FrameStats;
   'sph-change': { values: ParamValues; keys: ParamKey[] };
   'sph-error': { message: string };
+  'sph-warning': AppWarning;
 }
 
 /**
@@ -180,14 +181,9 @@ export class SphFluidElement extends HTMLElement {
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
-        if (s.cfl !== null && s.cfl > CFL_WARNING) {
-          this.messages.show(`The time step dt = ${app.params.dt} s gives a CFL number of ${s.cfl.toFixed(2)} (> ${CFL_WARNING}) at k = ${app.params.k} m²/s²: the simulation may explode. Lower dt or k.`, {
-            severity: 'warning',
-            key: 'cfl',
-          });
-        } else this.messages.clear('cfl');
         this.dispatch('sph-stats', s);
       }),
+      app.events.on('warning', (w) => this.showWarning(w)),
       app.events.on('change', (c) => {
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
@@ -209,11 +205,19 @@ export class SphFluidElement extends HTMLElement {
       }),
       this.keyboard(),
     );
+    for (const w of app.warnings) this.showWarning(w);
     if (typeof IntersectionObserver === 'function') {
       const observer = new IntersectionObserver((entries) => app.setVisible(entries.some((e) => e.isIntersecting)));
       observer.observe(this);
       this.cleanups.push(() => observer.disconnect());
     }
+  }
+
+  /** The app deduplicates its warnings; a null message clears the one with that key. */
+  private showWarning(w: AppWarning): void {
+    if (w.message === null) this.messages.clear(w.key);
+    else this.messages.show(w.message, { severity: 'warning', key: w.key });
+    this.dispatch('sph-warning', w);
   }
 
   /** Space: play/pause, →: one step, R: reset (when the element has focus). */

@@ -9,7 +9,10 @@ import { buildScene, sceneDefaults, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { Interaction } from '../sim/uniforms.ts';
+import { CFL_FACTOR, cflNumber, initialTimeStep, soundSpeed, type TimeStepLimit } from '../physics/timestep.ts';
 import { Emitter } from './emitter.ts';
+import { StabilityGuard } from './stability-guard.ts';
+import { StepScheduler } from './step-scheduler.ts';
 
 /** What the stats overlay shows, once per frame whose GPU results have come back. */
 export interface FrameStats {
@@ -23,22 +26,36 @@ export interface FrameStats {
   readonly passes: readonly PassTiming[];
   readonly particles: number;
   readonly stepsPerFrame: number;
-  /** Simulated time since the last reset [s]. */
+  /** Simulated time since the last reset [s] (the GPU's clock). */
   readonly simTime: number;
+  /** The current dt [s] and, with adaptive stepping, which limit set it. */
+  readonly dt: number;
+  readonly limitedBy: TimeStepLimit | null;
+  /** Simulated seconds per wall second over the last frames (1: real time). */
+  readonly speed: number;
+  /** Particles put back after getting more than h out of the box since the last reset. */
+  readonly escaped: number;
   readonly fluid: FluidStats | null;
   /** CFL number dt·(c + |v|max)/h of the current dt, c = √k. */
   readonly cfl: number | null;
+}
+
+/** A warning that stays until the condition is gone (message null clears it). */
+export interface AppWarning {
+  readonly key: 'cfl' | 'unstable' | 'escaped' | 'dt-floor';
+  readonly message: string | null;
 }
 
 export interface FluidAppEvents {
   stats: FrameStats;
   change: { values: ParamValues; keys: ParamKey[] };
   error: { message: string; error?: unknown };
+  warning: AppWarning;
   reset: { particles: number };
 }
 
 /** CFL numbers above this are flagged (explicit SPH is stable for dt ≤ ~0.4 h/c). */
-export const CFL_WARNING = 0.4;
+export const CFL_WARNING = CFL_FACTOR;
 
 /**
  * Frames submitted but not finished on the GPU before the loop waits: without the limit a slow GPU
@@ -67,9 +84,27 @@ export class FluidApp {
   private profiler: GpuProfiler;
   private lastFluidStats: FluidStats | null = null;
   private framesInFlight = 0;
+  private frameIndex = 0;
+  private lastGpuDone = 0;
+  private dtEstimate: number;
+  private readonly scheduler: StepScheduler;
+  private readonly guard = new StabilityGuard();
+  private readonly speedWindow: { wall: number; sim: number }[] = [];
+  private escapedReported = 0;
+  private readonly activeWarnings = new Map<AppWarning['key'], string>();
   private queue: Promise<unknown> = Promise.resolve();
   private readonly context: GPUCanvasContext;
   private readonly format: GPUTextureFormat;
+
+  private warn(warning: AppWarning): void {
+    if (warning.message === null) {
+      if (!this.activeWarnings.delete(warning.key)) return;
+    } else {
+      if (this.activeWarnings.get(warning.key) === warning.message) return;
+      this.activeWarnings.set(warning.key, warning.message);
+    }
+    this.events.emit('warning', warning);
+  }
 
   private constructor(
     readonly canvas: HTMLCanvasElement,
@@ -88,6 +123,8 @@ export class FluidApp {
     this.format = format;
     this.profiler = new GpuProfiler(gpu.device);
     this.camera = new OrbitCamera(scenePose(setup));
+    this.scheduler = new StepScheduler(values.substeps);
+    this.dtEstimate = this.expectedDt();
   }
 
   static async create(canvas: HTMLCanvasElement, gpu: GpuContext, values: ParamValues): Promise<FluidApp> {
@@ -104,7 +141,9 @@ export class FluidApp {
     });
     const renderer = await Renderer.create(gpu.device, format, renderSettings(values, setup));
     const app = new FluidApp(canvas, gpu, values, setup, simulation, renderer, context, format);
-    if (values.stats) await simulation.enableStats();
+    // The statistics reduction also feeds the NaN guard and the dt estimate: always built.
+    await simulation.enableStats();
+    app.checkTimeStep();
     app.frameHandle = requestAnimationFrame((t) => app.frame(t));
     return app;
   }
@@ -115,6 +154,11 @@ export class FluidApp {
 
   get isRunning(): boolean {
     return this.running;
+  }
+
+  /** The warnings in force now (a listener attached late sees these first). */
+  get warnings(): AppWarning[] {
+    return [...this.activeWarnings].map(([key, message]) => ({ key, message }));
   }
 
   get scene(): SceneSetup {
@@ -145,9 +189,8 @@ export class FluidApp {
       this.setup = buildScene(this.values.scene, this.values);
       await this.simulation.setParameters(this.setup.params);
       this.simulation.setParticles(this.setup.positions);
-      this.simTime = 0;
+      this.afterReset();
       this.pendingSteps = 0;
-      this.lastFluidStats = null;
       await this.renderer.setSettings(renderSettings(this.values, this.setup));
       this.events.emit('reset', { particles: this.simulation.particleCount });
     });
@@ -213,20 +256,55 @@ export class FluidApp {
     if (keys.includes('sort')) await this.simulation.setSortMethod(next.sort);
     if (keys.includes('interaction')) await this.simulation.setInteractionEnabled(next.interaction);
     if (keys.includes('stats') && next.stats) await this.simulation.enableStats();
+    if (keys.includes('substeps')) this.scheduler.setMaxSteps(next.substeps);
     if (effects.has('reset')) {
       this.setup = buildScene(next.scene, next);
       await this.simulation.setParameters(this.setup.params);
       this.simulation.setParticles(this.setup.positions);
-      this.simTime = 0;
-      this.lastFluidStats = null;
+      this.afterReset();
       if (previous.scene !== next.scene) this.camera.pose = scenePose(this.setup);
       this.events.emit('reset', { particles: this.simulation.particleCount });
     } else if (effects.has('physics')) {
       this.setup = { ...this.setup, params: buildScene(next.scene, next).params };
       await this.simulation.setParameters(this.setup.params);
+      this.dtEstimate = this.expectedDt();
     }
     await this.renderer.setSettings(renderSettings(next, this.setup));
+    this.checkTimeStep();
     this.events.emit('change', { values: next, keys });
+  }
+
+  private afterReset(): void {
+    this.simTime = 0;
+    this.lastFluidStats = null;
+    this.guard.clear();
+    this.speedWindow.length = 0;
+    this.escapedReported = 0;
+    this.dtEstimate = this.expectedDt();
+    this.warn({ key: 'unstable', message: null });
+    this.warn({ key: 'escaped', message: null });
+  }
+
+  /** dt before the GPU reports one: the fixed dt, or the adaptive first step. */
+  private expectedDt(): number {
+    const p = this.setup.params;
+    return p.timeStepping === 'fixed' ? p.timeStep : initialTimeStep(p);
+  }
+
+  /** Flags a fixed dt above the acoustic CFL bound 0.4 h/c at once, before anything explodes. */
+  private checkTimeStep(): void {
+    const p = this.setup.params;
+    const cfl = cflNumber(p, p.timeStep);
+    if (p.timeStepping === 'fixed' && cfl > CFL_FACTOR) {
+      const bound = (CFL_FACTOR * p.smoothingRadius) / soundSpeed(p);
+      this.warn({
+        key: 'cfl',
+        message:
+          `The fixed time step dt = ${p.timeStep.toPrecision(3)} s is above the stable limit 0.4 h/c = ${bound.toPrecision(3)} s ` +
+          `for k = ${p.stiffness} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
+          'Lower dt or k, or turn on the adaptive time step.',
+      });
+    } else this.warn({ key: 'cfl', message: null });
   }
 
   /** Runs parameter changes one after another, so a reset never races a rebuild. */
@@ -261,13 +339,20 @@ export class FluidApp {
     const device = this.gpu.device;
     const encoder = device.createCommandEncoder({ label: 'frame' });
     const timed = this.values.stats;
+    const frame = ++this.frameIndex;
     if (timed) this.profiler.begin();
-    const steps = this.pendingSteps > 0 ? this.pendingSteps : this.running ? this.values.substeps : 0;
+    const steps =
+      this.pendingSteps > 0
+        ? this.pendingSteps
+        : this.running
+          ? this.scheduler.steps({ realtime: this.values.realtime, wallFrameMs: frameMs, dt: this.dtEstimate })
+          : 0;
     this.pendingSteps = 0;
     // Only the first step of a frame is timed: the profiler has a fixed number of slots per frame.
     for (let s = 0; s < steps; s++) this.simulation.encodeStep(encoder, timed && s === 0 ? this.profiler : undefined);
-    this.simTime += steps * this.setup.params.timeStep;
-    if (timed) this.simulation.encodeStats(encoder);
+    const statsEncoded = this.simulation.encodeStats(encoder);
+    const slot = statsEncoded && steps > 0 ? this.guard.checkpointSlot(frame) : null;
+    if (slot !== null) this.simulation.encodeCheckpoint(encoder, slot);
     this.renderer.encode(
       encoder,
       this.context.getCurrentTexture().createView(),
@@ -280,20 +365,42 @@ export class FluidApp {
       timed ? this.profiler : undefined,
     );
     if (timed) this.profiler.resolve(encoder);
+    const submitted = performance.now();
     device.queue.submit([encoder.finish()]);
     this.framesInFlight++;
-    void device.queue.onSubmittedWorkDone().finally(() => this.framesInFlight--);
-    if (timed) void this.report(frameMs, steps);
+    void device.queue.onSubmittedWorkDone().then(() => {
+      const done = performance.now();
+      // The GPU's share of this frame: from when it could start on it to when it finished.
+      this.scheduler.frameDone(done - Math.max(submitted, this.lastGpuDone), steps);
+      this.lastGpuDone = done;
+    }).finally(() => this.framesInFlight--);
+    void this.report(frame, frameMs, steps, statsEncoded, timed);
   }
 
-  private async report(frameMs: number, steps: number): Promise<void> {
+  private async report(frame: number, frameMs: number, steps: number, statsEncoded: boolean, timed: boolean): Promise<void> {
     const stepLabels = new Set(this.simulation.passLabels);
-    const [timings, fluid] = await Promise.all([this.profiler.collect(), this.simulation.collectStats()]);
+    const [timings, fluid] = await Promise.all([timed ? this.profiler.collect() : Promise.resolve(null), statsEncoded ? this.simulation.collectStats() : Promise.resolve(null)]);
     if (this.destroyed) return;
-    if (fluid) this.lastFluidStats = fluid;
+    if (fluid) {
+      this.lastFluidStats = fluid;
+      if (this.guardCheck(frame, fluid)) return;
+      this.simTime = fluid.step.time;
+      if (fluid.step.dt > 0) this.dtEstimate = fluid.step.dt;
+      this.noteSpeed(fluid.step.time);
+      if (fluid.step.escaped > this.escapedReported) {
+        this.escapedReported = fluid.step.escaped;
+        this.warn({ key: 'escaped', message: `${fluid.step.escaped} particles got more than h out of the tank and were put back (a sign of an unstable step).` });
+      }
+      this.warn({
+        key: 'dt-floor',
+        message: fluid.step.limitedBy === 'minimum' ? 'The adaptive time step is at its floor of 1e-7 s: the simulation is barely advancing. Lower k or the viscosity.' : null,
+      });
+    }
+    if (!timed) return;
     const sum = (filter: (t: PassTiming) => boolean) => (timings ? timings.filter(filter).reduce((s, t) => s + t.ms, 0) : null);
     const p = this.setup.params;
     const vmax = this.lastFluidStats?.maxSpeed;
+    const dt = this.lastFluidStats?.step.dt ?? this.dtEstimate;
     this.events.emit('stats', {
       fps: frameMs > 0 ? 1000 / frameMs : 0,
       frameMs,
@@ -303,9 +410,77 @@ export class FluidApp {
       particles: this.simulation.particleCount,
       stepsPerFrame: steps,
       simTime: this.simTime,
+      dt,
+      limitedBy: p.timeStepping === 'adaptive' ? (this.lastFluidStats?.step.limitedBy ?? null) : null,
+      speed: this.currentSpeed(),
+      escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,
-      cfl: vmax !== undefined ? (p.timeStep * (Math.sqrt(p.stiffness) + vmax)) / p.smoothingRadius : null,
+      cfl: vmax !== undefined ? cflNumber(p, dt, vmax) : null,
     });
+  }
+
+  /**
+   * A blown-up state — NaN/Inf, or particles faster than ten times the speed of sound plus the
+   * free-fall speed across the tank (an explicit step past its stability limit does this long
+   * before it overflows, since the walls keep every particle in the box) — is replaced by the last
+   * good checkpoint and the time step halved (the fixed dt, or the adaptive one's maximum), with a
+   * warning; with no good checkpoint yet, the scene starts over. Returns true when it intervened.
+   */
+  private guardCheck(frame: number, fluid: FluidStats): boolean {
+    const p = this.setup.params;
+    const height = p.domain.max[1] - p.domain.min[1];
+    const speedLimit = 10 * (soundSpeed(p) + Math.sqrt(2 * Math.hypot(...p.gravity) * height));
+    const reason =
+      fluid.nonFinite > 0 || fluid.step.nonFinite > 0
+        ? 'NaN/Inf'
+        : fluid.maxSpeed > speedLimit
+          ? `particles at ${fluid.maxSpeed.toPrecision(3)} m/s, over ten times the speed of sound`
+          : null;
+    const restore = this.guard.report(frame, reason !== null);
+    if (restore === undefined) return false;
+    const dt = this.values.dt;
+    const smaller = Math.max(PARAMS.dt.min, dt / 2);
+    const at = fluid.step.time.toFixed(4);
+    void this.serialise(async () => {
+      if (restore !== null && this.simulation.restoreCheckpoint(restore)) {
+        this.values = { ...this.values, dt: smaller };
+        this.setup = { ...this.setup, params: buildScene(this.values.scene, this.values).params };
+        await this.simulation.setParameters(this.setup.params);
+        this.guard.clear();
+        this.dtEstimate = this.expectedDt();
+        this.warn({
+          key: 'unstable',
+          message: `The simulation became unstable (${reason}) near t = ${at} s. The last good state was restored and dt halved to ${smaller.toPrecision(3)} s.`,
+        });
+      } else {
+        this.values = { ...this.values, dt: smaller };
+        this.setup = buildScene(this.values.scene, this.values);
+        await this.simulation.setParameters(this.setup.params);
+        this.simulation.setParticles(this.setup.positions);
+        this.afterReset();
+        this.warn({
+          key: 'unstable',
+          message: `The simulation became unstable (${reason}) near t = ${at} s before a good state was saved. It was restarted with dt halved to ${smaller.toPrecision(3)} s.`,
+        });
+      }
+      this.checkTimeStep();
+      this.events.emit('change', { values: this.values, keys: ['dt'] });
+    });
+    return true;
+  }
+
+  /** Simulated seconds per wall second over about the last second. */
+  private noteSpeed(simTime: number): void {
+    const now = performance.now();
+    this.speedWindow.push({ wall: now, sim: simTime });
+    while (this.speedWindow.length > 2 && now - this.speedWindow[0].wall > 1000) this.speedWindow.shift();
+  }
+
+  private currentSpeed(): number {
+    const w = this.speedWindow;
+    if (w.length < 2) return 0;
+    const a = w[0], b = w[w.length - 1];
+    return b.wall > a.wall ? (b.sim - a.sim) / ((b.wall - a.wall) / 1000) : 0;
   }
 
   private resizeToCanvas(): void {

@@ -31,13 +31,15 @@ export class StatsOverlay {
       `${s.particles.toLocaleString('en')} particles · ${s.stepsPerFrame} steps/frame`,
       `${this.smoothedFps.toFixed(0)} fps · frame ${s.frameMs.toFixed(1)} ms`,
       `step ${s.stepMs !== null ? `${s.stepMs.toFixed(2)} ms` : '–'} · render ${s.renderMs !== null ? `${s.renderMs.toFixed(2)} ms` : '–'} (GPU)`,
-      `t = ${s.simTime.toFixed(3)} s`,
+      `t = ${s.simTime.toFixed(3)} s · ${s.speed > 0 ? `${s.speed >= 0.995 ? 'real time' : `×${s.speed.toPrecision(2)} real time`}` : ''}`,
+      `dt = ${(s.dt * 1000).toPrecision(3)} ms${s.limitedBy ? ` (adaptive, ${s.limitedBy} limit)` : ' (fixed)'}`,
     ];
     if (s.fluid) {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
-      rows.push(`density: max compression ${pct(s.fluid.maxCompression)}, mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)}`);
+      rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
     }
+    if (s.escaped > 0) rows.push(`⚠ ${s.escaped} particles put back into the tank`);
     if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cfl > CFL_WARNING ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
     this.lines.replaceChildren(...rows.map((text) => this.row(text)));
     if (this.expanded) this.breakdown.replaceChildren(...s.passes.map((p) => this.row(`${p.label} ${p.ms.toFixed(3)} ms`)));

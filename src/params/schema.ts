@@ -17,6 +17,7 @@ export interface ParamValues {
   k: number;
   p0: number;
   viscosity: number;
+  av: number;
   gravity: number;
   restitution: number;
   clamp: boolean;
@@ -24,6 +25,7 @@ export interface ParamValues {
   adaptive: boolean;
   dt: number;
   substeps: number;
+  realtime: boolean;
   sort: SortMethod;
   paused: boolean;
   iterations: number;
@@ -94,6 +96,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     kind: 'number', unit: 'Pa·s', default: 0.2, min: 0, max: 1000, step: 0.01,
     label: 'viscosity μ', help: 'Dynamic viscosity (Müller et al. 2003). 0 turns the viscosity term off.', group: 'fluid', effect: 'physics',
   },
+  av: {
+    kind: 'number', unit: '', default: 0.02, min: 0, max: 1, step: 0.005,
+    label: 'artificial viscosity α', help: "Monaghan's artificial viscosity between approaching particles; keeps the scheme from gaining energy when μ is small (0: off).",
+    group: 'fluid', effect: 'physics',
+  },
   gravity: { kind: 'number', unit: 'm/s²', default: 9.81, min: -100, max: 100, step: 0.01, label: 'gravity g', help: 'Downward acceleration.', group: 'fluid', effect: 'physics' },
   restitution: {
     kind: 'number', unit: '', default: 0.3, min: 0, max: 1, step: 0.01,
@@ -117,8 +124,13 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     label: 'time step dt', help: 'Fixed stepping: simulated time per step. Adaptive: the largest step allowed.', group: 'time', effect: 'physics',
   },
   substeps: {
-    kind: 'number', integer: true, unit: 'steps/frame', default: 10, min: 1, max: 1000, step: 1,
-    label: 'steps per frame', help: 'Simulation steps per displayed frame.', group: 'time', effect: 'page',
+    kind: 'number', integer: true, unit: 'steps/frame', default: 200, min: 1, max: 1000, step: 1,
+    label: 'steps per frame', help: 'With real time: the most steps a frame may run. Without: exactly this many per frame.', group: 'time', effect: 'page',
+  },
+  realtime: {
+    kind: 'boolean', default: true, label: 'real time',
+    help: 'Run as many steps per frame as keep simulated time with wall time, as far as the GPU keeps 30 fps; off: a fixed number of steps per frame.',
+    group: 'time', effect: 'page',
   },
   sort: { kind: 'enum', options: ['counting', 'bitonic'], default: 'counting', label: 'grid sort', help: 'Counting sort (O(N)) or bitonic merge sort (as in the slides).', group: 'time', effect: 'sort' },
   paused: { kind: 'boolean', default: false, label: 'paused', help: 'Start paused.', group: 'time', effect: 'page' },

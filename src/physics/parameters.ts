@@ -28,6 +28,14 @@ export interface SphParameters {
   readonly clampNegativePressure: boolean;
   /** Dynamic viscosity μ [Pa·s] (Müller et al. 2003, eq. 14). */
   readonly viscosity: number;
+  /**
+   * Monaghan's artificial viscosity α (Monaghan 1992, eq. 4.1), acting only between approaching
+   * particles. Müller's scheme computes density with poly6 but the pressure force with the spiky
+   * gradient; the two do not derive from one energy, and without any dissipation an inviscid flow
+   * gains energy (measured: +85 % of the released potential energy in 0.08 s of a dam break, at
+   * any dt). α ≈ 0.02 is enough to make it dissipative again; 0 switches it off.
+   */
+  readonly artificialViscosity: number;
   /** Gravity [m/s²]. */
   readonly gravity: Vec3;
   /** Time step dt [s] with fixed stepping; the largest dt with adaptive stepping. */
@@ -101,7 +109,7 @@ export function validateParameters(p: SphParameters): void {
     const v = p[key] as number;
     if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a positive finite number, got ${v}`);
   }
-  const nonNegative: (keyof SphParameters)[] = ['stiffness', 'viscosity'];
+  const nonNegative: (keyof SphParameters)[] = ['stiffness', 'viscosity', 'artificialViscosity'];
   for (const key of nonNegative) {
     const v = p[key] as number;
     if (!(v >= 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a finite number ≥ 0, got ${v}`);

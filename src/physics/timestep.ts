@@ -9,12 +9,15 @@ import type { SphParameters } from './parameters.ts';
  * The factors are the usual ones of the SPH literature:
  * - λc = 0.4, the acoustic CFL condition (Monaghan 1992, "Smoothed particle hydrodynamics",
  *   Annu. Rev. Astron. Astrophys. 30; 0.3-0.4 is stable for WCSPH with a symplectic integrator);
- * - λν = 0.125, the viscous diffusion limit (Morris, Fox & Zhu 1997, J. Comput. Phys. 136);
+ * - λν = 0.05, the viscous diffusion limit. Morris, Fox & Zhu (1997, J. Comput. Phys. 136) give
+ *   0.125 for their operator; Müller's viscosity kernel is stiffer: its discrete Laplacian has
+ *   row sum Σ_j V_j ∇²W ≈ ∫ 45/(πh⁶)(h − r) dV = 15/h², so its largest eigenvalue is ≈ 30/h² and
+ *   explicit Euler needs dt·ν·30/h² ≤ 2, dt ≤ 0.067 h²/ν (measured: 0.125 gains energy at μ = 100 Pa·s);
  * - λf = 0.25, the body-force limit (Monaghan 1989; Morris et al. 1997).
  * The same formula runs on the GPU (shaders/timestep.wgsl) from GPU-side max-reductions.
  */
 export const CFL_FACTOR = 0.4;
-export const VISCOUS_FACTOR = 0.125;
+export const VISCOUS_FACTOR = 0.05;
 export const FORCE_FACTOR = 0.25;
 /** Below this dt a run is not going to get anywhere; the step is floored and the page warns. */
 export const MIN_TIME_STEP = 1e-7;

@@ -13,7 +13,9 @@ import { findNeighbors, type NeighborLists } from './neighbors.ts';
  *   pressure    p_i = p0 + k (ρ_i − ρ0)
  *   pressure    a_i = −(1/ρ_i) Σ_j m_j (p_i + p_j) / (2 ρ_j) ∇W_spiky(r_ij)
  *   viscosity   a_i = (μ/ρ_i) Σ_j m_j (v_j − v_i) / ρ_j ∇²W_visc(r_ij)
- *   total       a_i = pressure + viscosity + g
+ *   artificial  a_i = −Σ_j m_j Π_ij ∇W_spiky(r_ij),  Π_ij = −α c h (v_ij·r_ij) / ((r² + 0.01h²) ρ̄_ij)
+ *               for approaching pairs (v_ij·r_ij < 0), else 0  (Monaghan 1992; c = √k)
+ *   total       a_i = pressure + viscosity + artificial + g
  *   integrate   v ← v + a dt,  x ← x + v dt                   (semi-implicit Euler)
  */
 
@@ -35,6 +37,8 @@ export interface StepRecord {
   readonly pressureAcceleration: Float64Array;
   /** Acceleration from the viscosity term alone, xyz per particle. */
   readonly viscosityAcceleration: Float64Array;
+  /** Acceleration from the artificial viscosity alone, xyz per particle. */
+  readonly artificialAcceleration: Float64Array;
   /** Total acceleration (pressure + viscosity + gravity), xyz per particle. */
   readonly acceleration: Float64Array;
   /** How many particles the walls put back this step (a component is counted once per axis). */
@@ -110,14 +114,16 @@ export function computeAccelerations(
   neighbors: NeighborLists,
   p: SphParameters,
   c: DerivedConstants,
-): { pressure: Float64Array; viscosity: Float64Array } {
+): { pressure: Float64Array; viscosity: Float64Array; artificial: Float64Array } {
   const { position: x, velocity: v, count } = state;
   const m = c.particleMass;
   const walls = c.walls ? wallPlanes(p, state.time) : [];
   const aPressure = new Float64Array(3 * count);
   const aViscosity = new Float64Array(3 * count);
+  const aArtificial = new Float64Array(3 * count);
+  const alphaCH = p.artificialViscosity * Math.sqrt(p.stiffness) * p.smoothingRadius;
   for (let i = 0; i < count; i++) {
-    let px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0;
+    let px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0, ax = 0, ay = 0, az = 0;
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
       const j = neighbors.indices[s];
       if (j === i) continue;
@@ -126,6 +132,12 @@ export function computeAccelerations(
       // −m_j (p_i + p_j)/(2ρ_j) ∇W(r⃗_ij), with ∇W = g·r⃗_ij (g < 0: the gradient points from i to j).
       const fp = (-m * (pressure[i] + pressure[j]) / (2 * density[j])) * spikyGradFactor(r, c.kernel);
       px += fp * dx; py += fp * dy; pz += fp * dz;
+      const approach = (v[3 * i] - v[3 * j]) * dx + (v[3 * i + 1] - v[3 * j + 1]) * dy + (v[3 * i + 2] - v[3 * j + 2]) * dz;
+      if (alphaCH > 0 && approach < 0) {
+        const pi = (-alphaCH * approach) / ((r * r + 0.01 * c.kernel.h2) * 0.5 * (density[i] + density[j]));
+        const fa = -m * pi * spikyGradFactor(r, c.kernel);
+        ax += fa * dx; ay += fa * dy; az += fa * dz;
+      }
       const fv = (m / density[j]) * viscosityLaplacian(r, c.kernel);
       vx += fv * (v[3 * j] - v[3 * i]); vy += fv * (v[3 * j + 1] - v[3 * i + 1]); vz += fv * (v[3 * j + 2] - v[3 * i + 2]);
     }
@@ -138,8 +150,9 @@ export function computeAccelerations(
     }
     const mu = p.viscosity * invRho;
     aViscosity[3 * i] = vx * mu; aViscosity[3 * i + 1] = vy * mu; aViscosity[3 * i + 2] = vz * mu;
+    aArtificial[3 * i] = ax; aArtificial[3 * i + 1] = ay; aArtificial[3 * i + 2] = az;
   }
-  return { pressure: aPressure, viscosity: aViscosity };
+  return { pressure: aPressure, viscosity: aViscosity, artificial: aArtificial };
 }
 
 /** Semi-implicit (symplectic) Euler: the new velocity moves the particle. */
@@ -191,7 +204,7 @@ export function referenceStep(state: ParticleState, p: SphParameters, c: Derived
   for (let i = 0; i < state.count; i++)
     for (let a = 0; a < 3; a++) {
       const k = 3 * i + a;
-      acceleration[k] = forces.pressure[k] + forces.viscosity[k] + p.gravity[a];
+      acceleration[k] = forces.pressure[k] + forces.viscosity[k] + forces.artificial[k] + p.gravity[a];
     }
   integrate(state, acceleration, p.timeStep);
   state.time += p.timeStep;
@@ -201,6 +214,7 @@ export function referenceStep(state: ParticleState, p: SphParameters, c: Derived
     pressure,
     pressureAcceleration: forces.pressure,
     viscosityAcceleration: forces.viscosity,
+    artificialAcceleration: forces.artificial,
     acceleration,
     wallContacts,
   };

@@ -46,6 +46,7 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     restPressure: v.p0,
     clampNegativePressure: v.clamp,
     viscosity: v.viscosity,
+    artificialViscosity: v.av,
     gravity: [0, -v.gravity, 0],
     timeStep: v.dt,
     wallRestitution: v.restitution,

@@ -15,6 +15,8 @@ export interface StepFeatures {
   readonly ghostWalls: boolean;
   /** dt chosen on the GPU each step (the timestep pass reduces |v| and |a|). */
   readonly adaptive: boolean;
+  /** Monaghan's artificial viscosity (off when α = 0). */
+  readonly artificialViscosity: boolean;
 }
 
 export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatures {
@@ -24,5 +26,6 @@ export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatur
     piston: p.piston !== undefined && p.piston.amplitude > 0,
     ghostWalls: p.wallModel === 'ghost',
     adaptive: p.timeStepping === 'adaptive',
+    artificialViscosity: p.artificialViscosity > 0,
   };
 }

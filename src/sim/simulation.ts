@@ -3,6 +3,7 @@ import type { GpuProfiler } from '../gpu/profiler.ts';
 import { deriveConstants, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { checkCapacity } from './capacity.ts';
 import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { decodeStepState, type StepStateReadback } from './step-state.ts';
 import { stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
 import { GridBuffers, ParticleBuffers } from './resources.ts';
@@ -17,6 +18,8 @@ import { DensityPass } from './passes/density.ts';
 import { ForcesPass } from './passes/forces.ts';
 import { TimestepPass } from './passes/timestep.ts';
 import { StatsPass, type FluidStats } from './passes/stats.ts';
+
+export type { StepStateReadback };
 
 /** How the (voxel, particle) pairs are sorted: both give the same permutation. */
 export type SortMethod = 'counting' | 'bitonic';
@@ -54,22 +57,6 @@ export interface GridReadback {
 
 type StageSet = { passes: SimStage[]; destroy(): void };
 
-/** What the GPU keeps between steps, read back (StepState in shaders/common.wgsl). */
-export interface StepStateReadback {
-  readonly dt: number;
-  readonly time: number;
-  readonly steps: number;
-  readonly escaped: number;
-  readonly nonFinite: number;
-  readonly limitedBy: number;
-}
-
-export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
-  const view = new DataView(bytes);
-  const f = (name: keyof typeof STEP_STATE.byName) => view.getFloat32(STEP_STATE.byName[name].offset, true);
-  const u = (name: keyof typeof STEP_STATE.byName) => view.getUint32(STEP_STATE.byName[name].offset, true);
-  return { dt: f('dt'), time: f('time'), steps: u('steps'), escaped: u('escaped'), nonFinite: u('nonFinite'), limitedBy: u('limitedBy') };
-}
 
 /**
  * The SPH simulation on the GPU: owns the particle buffers and the passes of one step, and encodes
@@ -90,6 +77,8 @@ export class Simulation {
   private interactionCompiled: boolean;
   private timestep?: TimestepPass;
   private statsPass?: StatsPass;
+  /** GPU copies of the state (for the stability guard to restore), by slot. */
+  private checkpoints = new Map<number, GPUBuffer[]>();
   private readonly stageSets = new Map<SortMethod, StageSet>();
   private particles: ParticleBuffers;
   private grid: GridBuffers;
@@ -229,6 +218,7 @@ export class Simulation {
   /** Replaces all particles. Buffers are rebuilt (old ones destroyed) when the count changes. */
   setParticles(positions: Float32Array, velocities?: Float32Array): void {
     const count = positions.length / 3;
+    this.dropCheckpoints();
     if (count !== this.particles.count) {
       checkCapacity(this.device.limits, count, this.constants.grid.cellCount);
       this.particles.destroy();
@@ -247,9 +237,41 @@ export class Simulation {
     this.statsPass.bind(this.resources);
   }
 
-  /** Encodes the statistics of the current state (no-op while the last readback is pending or stats are off). */
-  encodeStats(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
-    this.statsPass?.encode(encoder, profiler);
+  /** Encodes the statistics of the current state; false while the last readback is pending or stats are off. */
+  encodeStats(encoder: GPUCommandEncoder, profiler?: GpuProfiler): boolean {
+    return this.statsPass?.encode(encoder, profiler) ?? false;
+  }
+
+  /** Encodes a GPU copy of the whole state (particles and step state) into checkpoint `slot`. */
+  encodeCheckpoint(encoder: GPUCommandEncoder, slot: number): void {
+    const sources = this.checkpointSources();
+    let copies = this.checkpoints.get(slot);
+    if (!copies) {
+      copies = sources.map((b, i) => this.buffers.create({ label: `checkpoint ${slot}.${i}`, size: b.size, usage: GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST }));
+      this.checkpoints.set(slot, copies);
+    }
+    sources.forEach((b, i) => encoder.copyBufferToBuffer(b, 0, copies![i], 0, b.size));
+  }
+
+  /** Puts the state of checkpoint `slot` back (false when there is none). */
+  restoreCheckpoint(slot: number): boolean {
+    const copies = this.checkpoints.get(slot);
+    if (!copies) return false;
+    const encoder = this.device.createCommandEncoder({ label: 'restore checkpoint' });
+    this.checkpointSources().forEach((b, i) => encoder.copyBufferToBuffer(copies[i], 0, b, 0, b.size));
+    this.device.queue.submit([encoder.finish()]);
+    this.writeTimeStep();
+    return true;
+  }
+
+  private checkpointSources(): GPUBuffer[] {
+    const p = this.particles;
+    return [p.current.positions, p.current.velocities, p.current.ids, p.density, this.stepState];
+  }
+
+  private dropCheckpoints(): void {
+    for (const copies of this.checkpoints.values()) for (const b of copies) this.buffers.destroy(b);
+    this.checkpoints.clear();
   }
 
   /** After submit: the statistics encoded in this frame, or null. */

@@ -34,6 +34,10 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['pistonOmega', 'f32'],
   ['soundSpeed', 'f32'],
   ['kinematicViscosity', 'f32'],
+  ['artificialViscosity', 'f32'],
+  ['_pad0', 'f32'],
+  ['_pad1', 'f32'],
+  ['_pad2', 'f32'],
 ]);
 
 /** Host layout of `struct StepState` in shaders/common.wgsl (a storage buffer the host reads back). */
@@ -145,6 +149,10 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
     soundSpeed: Math.sqrt(p.stiffness),
     kinematicViscosity: p.viscosity / p.restDensity,
+    artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
+    _pad0: 0,
+    _pad1: 0,
+    _pad2: 0,
   });
 }
 

@@ -14,30 +14,39 @@ async function bluePixels(page: TestPage, selector: string): Promise<number> {
 }
 
 describe('demo page', () => {
-  const page = usePage('/index.html?particles=2048&substeps=4');
+  const page = usePage('/index.html?particles=2048&substeps=4&realtime=0');
 
-  it('starts, and a change of gravity to 0 through the panel keeps the centre of mass in place', async () => {
+  it('starts, and gravity typed into the panel changes how the centre of mass falls', async () => {
     const p = page();
     const started = await p.run<{ particles: number }>(FIXTURE, 'ready', '#fluid');
     expect(started.particles).toBeGreaterThan(1500);
-    // Type 0 into the gravity field of the panel (inside the element's shadow root), then Enter.
-    const input = await p.page.$('#fluid >>> [data-param="gravity"] input');
-    expect(input).not.toBeNull();
-    await input!.click({ count: 3 });
-    await input!.type('0');
-    await input!.press('Enter');
-    await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { params?: { gravity: number } }).params?.gravity === 0);
-    // Reset to rest, so only gravity could move the fluid.
-    await p.page.keyboard.press('r');
-    await p.run(FIXTURE, 'frames', '#fluid', 2);
-    const before = await p.run<number[]>(FIXTURE, 'centreOfMass', '#fluid');
-    await p.run(FIXTURE, 'frames', '#fluid', 20);
-    const after = await p.run<number[]>(FIXTURE, 'centreOfMass', '#fluid');
-    const moved = Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]);
-    // With g = 9.81 the centre of mass would fall g t²/2 ≈ 0.3 mm in these 80 steps of 0.1 ms
-    // (15× the bound); with g = 0 only the initial jitter's pressure noise moves it, symmetrically.
-    expect(moved).toBeLessThan(2e-5);
-    expect(await p.run<number>(FIXTURE, 'steps', '#fluid')).toBeGreaterThan(40);
+    /** Types a value into the panel's gravity field (inside the element's shadow root), resets, and measures the fall. */
+    const fallWith = async (gravity: string) => {
+      const input = await p.page.$('#fluid >>> [data-param="gravity"] input');
+      expect(input).not.toBeNull();
+      await input!.click({ count: 3 });
+      await input!.type(gravity);
+      await input!.press('Enter');
+      await p.page.waitForFunction((g) => (document.getElementById('fluid') as unknown as { params?: { gravity: number } }).params?.gravity === g, {}, Number(gravity));
+      await p.page.keyboard.press('r'); // back to rest: only the new gravity acts from here
+      await p.run(FIXTURE, 'frames', '#fluid', 2);
+      const before = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
+      await p.run(FIXTURE, 'frames', '#fluid', 20);
+      const after = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
+      return { dy: after.com[1] - before.com[1], t0: before.time, t1: after.time };
+    };
+    const still = await fallWith('0');
+    const falling = await fallWith('9.81');
+    // A column filled at rest density has no pressure yet, so it first falls freely: the floor
+    // only pushes back once the compression has built up (it takes ~H/c ≈ 8 ms to cross the column).
+    // Over these 80 steps (~16 ms) the centre of mass falls within a few % of g t²/2, and the
+    // drift both runs share (the walls settling the jittered lattice, ~0.03 mm) cancels in the
+    // difference. Measured: 0.5 % short of free fall.
+    const expected = 0.5 * 9.81 * (falling.t1 ** 2 - falling.t0 ** 2);
+    const difference = still.dy - falling.dy;
+    console.log(`gravity test: Δy(g=0) = ${still.dy.toExponential(3)} m, Δy(g=9.81) = ${falling.dy.toExponential(3)} m over t = ${falling.t0.toFixed(4)}…${falling.t1.toFixed(4)} s; free fall would be ${expected.toExponential(3)} m`);
+    expect(falling.t1 - falling.t0).toBeGreaterThan(0.005);
+    expect(Math.abs(difference - expected) / expected).toBeLessThan(0.1);
   });
 
   it('pause and step advance exactly one step', async () => {
@@ -147,5 +156,25 @@ describe('errors the user can act on', () => {
     const r = await p.run<{ messages: string[] }>(FIXTURE, 'ready', '#fluid', 0);
     expect(r.messages.join('\n')).toMatch(/does not expose WebGPU.*Chrome or Edge 113/);
     expect(p.errors.splice(0).some((e) => e.includes('does not expose WebGPU'))).toBe(true);
+  });
+});
+
+describe('a fixed time step above the CFL bound', () => {
+  const page = usePage('/index.html?particles=1024&adaptive=0&dt=0.0333&k=200&realtime=0&substeps=2');
+
+  it('is flagged at once, and when it blows up the last good state comes back with a smaller dt', async () => {
+    const p = page();
+    const started = await p.run<{ messages: string[] }>(FIXTURE, 'ready', '#fluid', 1);
+    expect(started.messages.join('\n')).toMatch(/fixed time step dt = 0.0333 s is above the stable limit 0.4 h\/c/);
+    // It explodes within a few frames; the guard halves dt until it holds (never a frozen or NaN canvas).
+    await p.page.waitForFunction(
+      () => (document.getElementById('fluid') as unknown as { messageTexts: string[] }).messageTexts.some((m) => m.includes('became unstable')),
+      { timeout: 120_000 },
+    );
+    const h = await p.run<{ finite: boolean; dt: number; param: number }>(FIXTURE, 'health', '#fluid');
+    expect(h.param).toBeLessThan(0.0333);
+    await p.run(FIXTURE, 'frames', '#fluid', 2);
+    expect(await bluePixels(p, '#fluid')).toBeGreaterThan(200);
+    p.errors.splice(0);
   });
 });

@@ -28,8 +28,8 @@ describe('GPU step against the CPU reference', () => {
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
   });
 
-  it('one step with ghost walls (density and pressure of the virtual particles) matches', async () => {
-    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0.1, wallModel: 'ghost' });
+  it('one step with ghost walls (density and pressure of the virtual particles) and artificial viscosity matches', async () => {
+    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0.1, wallModel: 'ghost', artificialViscosity: 0.05 });
     console.log('one step, ghost walls:', JSON.stringify(e));
     expect(e.densityMaxRel).toBeLessThan(1e-4);
     expect(e.accelerationMaxRel).toBeLessThan(1e-3);

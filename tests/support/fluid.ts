@@ -23,6 +23,7 @@ export function damBreakSetup(options: { layers?: number; hOverSpacing?: number;
     restPressure: 0,
     clampNegativePressure: true,
     viscosity: 0.5,
+    artificialViscosity: 0,
     gravity: [0, -9.81, 0],
     timeStep: 2e-4,
     wallRestitution: 0.3,

@@ -40,6 +40,6 @@ describe('uniform struct layouts match their WGSL declarations', () => {
     expect(SIM_PARAMS.byName.cellCount.offset).toBe(28);
     expect(SIM_PARAMS.byName.invH.offset).toBe(80);
     expect(SIM_PARAMS.byName.interactionPoint.offset).toBe(128);
-    expect(SIM_PARAMS.size).toBe(176);
+    expect(SIM_PARAMS.size).toBe(192);
   });
 });

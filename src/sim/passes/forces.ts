@@ -3,7 +3,7 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type ForceFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean };
+type ForceFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean };
 
 /**
  * 3.0 Forces (pressure, viscosity, gravity, ghost walls, the user's push), then integration and
@@ -31,7 +31,13 @@ export class ForcesPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({ VISCOSITY: f.viscosity, INTERACTION: f.interaction, PISTON: f.piston, GHOST_WALLS: f.ghostWalls });
+    return this.kernels.select({
+      VISCOSITY: f.viscosity,
+      INTERACTION: f.interaction,
+      PISTON: f.piston,
+      GHOST_WALLS: f.ghostWalls,
+      ARTIFICIAL_VISCOSITY: f.artificialViscosity,
+    });
   }
 
   bind(r: SimResources): void {

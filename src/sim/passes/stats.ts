@@ -2,6 +2,8 @@ import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { ComputeKernel } from '../kernel.ts';
 import { computePass, type SimResources } from '../stage.ts';
+import { STEP_STATE } from '../uniforms.ts';
+import { decodeStepState, type StepStateReadback } from '../step-state.ts';
 
 const CHUNK = 256;
 
@@ -14,6 +16,8 @@ export interface FluidStats {
   readonly meanDeviation: number;
   /** Particles with a NaN or infinity in their state. */
   readonly nonFinite: number;
+  /** The GPU-side step state at the same moment (dt, time, counters). */
+  readonly step: StepStateReadback;
 }
 
 /**
@@ -36,7 +40,7 @@ export class StatsPass {
     private readonly final: ComputeKernel,
   ) {
     this.result = registry.create({ label: 'fluid stats', size: 16, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
-    this.readback = registry.create({ label: 'fluid stats readback', size: 16, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+    this.readback = registry.create({ label: 'fluid stats readback', size: 16 + STEP_STATE.size, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
   }
 
   static async create(device: GPUDevice, registry: BufferRegistry): Promise<StatsPass> {
@@ -61,17 +65,19 @@ export class StatsPass {
     this.final.bind(buffers);
   }
 
-  /** Encodes the reduction and its copy, unless the last readback is still pending. */
-  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+  /** Encodes the reduction and its copy, unless the last readback is still pending; says whether it did. */
+  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): boolean {
     this.encoded = false;
-    if (this.pending || !this.resources) return;
+    if (this.pending || !this.resources) return false;
     const count = this.resources.particles.count;
     computePass(encoder, this.label, profiler, (pass) => {
       this.partial.dispatch(pass, Math.ceil(count / CHUNK));
       this.final.dispatch(pass, 1);
     });
     encoder.copyBufferToBuffer(this.result, 0, this.readback, 0, 16);
+    encoder.copyBufferToBuffer(this.resources.stepState, 0, this.readback, 16, STEP_STATE.size);
     this.encoded = true;
+    return true;
   }
 
   /** After submit: the stats of this frame, or null if this frame did not encode them. */
@@ -83,9 +89,9 @@ export class StatsPass {
       await this.readback.mapAsync(GPUMapMode.READ);
       const bytes = this.readback.getMappedRange().slice(0);
       this.readback.unmap();
-      const f = new Float32Array(bytes);
-      const u = new Uint32Array(bytes);
-      return { maxSpeed: f[0], maxCompression: f[1], meanDeviation: f[2], nonFinite: u[3] };
+      const f = new Float32Array(bytes, 0, 4);
+      const u = new Uint32Array(bytes, 0, 4);
+      return { maxSpeed: f[0], maxCompression: f[1], meanDeviation: f[2], nonFinite: u[3], step: decodeStepState(bytes.slice(16)) };
     } finally {
       this.pending = false;
     }

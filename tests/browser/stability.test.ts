@@ -1,0 +1,65 @@
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness/page.ts';
+import type { StabilityCase, StabilityReport } from './fixtures/stability.ts';
+
+const FIXTURE = '/tests/browser/fixtures/stability.ts';
+
+/**
+ * The stiff and extreme matrix with adaptive stepping (dt at most 1/30 s unless a case says
+ * otherwise). Stable means: no NaN, every particle inside the box, and no energy created — the
+ * kinetic energy never exceeds the potential energy released plus the compression energy the
+ * start held, with a tolerance of 5 % of that budget (explicit integration is not exactly
+ * conservative). Cases that settle are also checked to come back near rest density.
+ */
+const CASES: (StabilityCase & { settles?: { maxCompression: number; meanSpeed: number } })[] = [
+  { name: 'Müller-soft k = 3 m²/s²', params: { stiffness: 3 }, simTime: 0.1, maxSteps: 400 },
+  { name: 'k = 3000 m²/s² (1000× stiffer)', params: { stiffness: 3000 }, maxSteps: 400 },
+  { name: 'no viscosity', params: { viscosity: 0 }, simTime: 0.08, maxSteps: 400 },
+  { name: 'viscosity 100 Pa·s', params: { viscosity: 100 }, maxSteps: 300 },
+  { name: 'no gravity', params: { gravity: [0, 0, 0] }, simTime: 0.05, maxSteps: 300 },
+  { name: 'gravity 100 m/s²', params: { gravity: [0, -100, 0] }, simTime: 0.05, maxSteps: 400 },
+  { name: 'dt at most 1e-4 s', params: { timeStep: 1e-4 }, simTime: 0.03, maxSteps: 400 },
+  { name: 'packed at half the rest spacing', start: 'half-spacing', maxSteps: 400 },
+  { name: 'all particles in one voxel', start: 'one-voxel', maxSteps: 300 },
+  { name: 'fluid in a corner', start: 'corner', simTime: 0.05, maxSteps: 400 },
+  {
+    name: 'a pool over the whole floor, settling',
+    start: 'pool',
+    simTime: 0.15,
+    maxSteps: 1200,
+    // Hydrostatic compression is g H / k ≈ 0.1 % here (H = a/2); after the start's pressure wave
+    // has died down the density must be back within 1 % and the water nearly still: the mean speed
+    // left by the jittered start's acoustic noise (≈ 2 cm/s, against ~1 m/s in a dam break).
+    settles: { maxCompression: 0.01, meanSpeed: 0.03 },
+  },
+];
+
+describe('stability on stiff and extreme cases (adaptive time step)', () => {
+  const page = usePage();
+
+  for (const c of CASES) {
+    it(c.name, async () => {
+      const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', c);
+      console.log(
+        `${c.name}: ${r.particles} particles, ${r.steps} steps to t = ${r.simTime.toFixed(4)} s, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s ` +
+          `(limits: ${r.limitedBy.join(', ')}), energy excess ${r.energyExcess.toExponential(2)} J of ${r.energyScale.toExponential(2)} J, ` +
+          `final max compression ${(100 * r.finalMaxCompression).toFixed(2)} %, mean speed ${r.finalMeanSpeed.toFixed(3)} m/s, escaped ${r.escaped}`,
+      );
+      expect(r.finite).toBe(true);
+      expect(r.inside).toBe(true);
+      expect(r.energyExcess).toBeLessThanOrEqual(0.05 * r.energyScale + 1e-9);
+      if (c.settles) {
+        expect(r.finalMaxCompression).toBeLessThan(c.settles.maxCompression);
+        expect(r.finalMeanSpeed).toBeLessThan(c.settles.meanSpeed);
+      }
+    });
+  }
+
+  it('the largest particle count of the benchmark (262,144) steps stably too', async () => {
+    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 25 });
+    console.log(`large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)} s`);
+    expect(r.particles).toBeGreaterThan(250_000);
+    expect(r.finite).toBe(true);
+    expect(r.inside).toBe(true);
+  });
+});
