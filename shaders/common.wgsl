@@ -39,7 +39,7 @@ struct SimParams {
   soundSpeed: f32,          // c = √k, of the equation of state (adaptive dt)
   kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
   artificialViscosity: f32, // α c h of Monaghan's artificial viscosity
-  _pad0: f32,
+  wallInset: f32,           // walls keep particle centres this far (s/2) from the tank's faces
   _pad1: f32,
   _pad2: f32,
 }

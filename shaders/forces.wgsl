@@ -94,21 +94,22 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   var v = vi + a * dt;
   var x = xi + v * dt;
 
-  // Walls, axis by axis (which handles edges and corners): put the centre back on the face and
-  // reflect the normal velocity relative to the wall with restitution e. The piston is where it
-  // will be at the end of this step.
-  var low = params.domainMin;
+  // Walls, axis by axis (which handles edges and corners): a centre closer than s/2 to a face is
+  // put back at s/2 and its normal velocity relative to the wall reflected with restitution e. The
+  // piston is where it will be at the end of this step.
+  var low = params.domainMin + vec3f(params.wallInset);
+  let high = params.domainMax - vec3f(params.wallInset);
   var wallVelocity = vec3f(0.0);
   if (PISTON) {
     let t = state.pistonTime + dt;
-    low.x = pistonPosition(t);
+    low.x = pistonPosition(t) + params.wallInset;
     wallVelocity.x = pistonVelocity(t);
   }
   let below = x < low;
-  let above = x > params.domainMax;
+  let above = x > high;
   v = select(v, wallVelocity - params.restitution * (v - wallVelocity), below & (v < wallVelocity));
   v = select(v, -params.restitution * v, above & (v > vec3f(0.0)));
-  let inside = clamp(x, low, params.domainMax);
+  let inside = clamp(x, low, high);
   if (any(abs(x - inside) > vec3f(params.h))) { atomicAdd(&state.escaped, 1u); }
   positionsOut[i] = vec4f(inside, 0.0);
   velocitiesOut[i] = vec4f(v, length(a));

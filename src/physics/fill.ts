@@ -16,6 +16,27 @@ function boundsOf(shape: FluidShape): Box {
 }
 
 /**
+ * Hydrostatic start: still water under gravity is compressed by its own weight, ρ/ρ0 = 1 + g(H − y)/c²
+ * for p = k(ρ − ρ0), c² = k. Filled at uniform spacing it would start pressure-free and first fall,
+ * ringing like a spring until the compression wave has crossed it (a vertical oscillation of
+ * ~g·H/c that only the viscosity damps). With this, each box's layers are moved down so the
+ * spacing shrinks with depth: mass conservation dy_c = dy/(ρ/ρ0) gives, for a layer at height y of
+ * a block [y0, H], y_c = y0 + (c²/g) ln((1 + g(H − y0)/c²) / (1 + g(H − y)/c²)).
+ */
+export interface HydrostaticStart {
+  /** |g| [m/s²] (downwards, −y). */
+  readonly gravity: number;
+  /** c² = k [m²/s²]. */
+  readonly soundSpeed2: number;
+}
+
+function compressedHeight(y: number, y0: number, top: number, h: HydrostaticStart): number {
+  if (!(h.gravity > 0) || !(h.soundSpeed2 > 0)) return y;
+  const r = h.gravity / h.soundSpeed2;
+  return y0 + Math.log((1 + r * (top - y0)) / (1 + r * (top - y))) / r;
+}
+
+/**
  * Fills shapes with particles on a cubic lattice of spacing s, the first layer s/2 inside each face
  * of the shape's box (so a block of width a holds a/s particles and touches its walls the way the
  * fluid would), plus a seeded uniform jitter of ±jitter·s per axis to break the lattice's symmetry.
@@ -24,7 +45,13 @@ function boundsOf(shape: FluidShape): Box {
  * Returns float32 positions (xyz per particle): the CPU reference starts from exactly the values the
  * GPU is given, so the two differ only by arithmetic, never by the initial state.
  */
-export function fillShapes(shapes: readonly FluidShape[], spacing: number, seed: number, jitter = 0.05): Float32Array {
+export function fillShapes(
+  shapes: readonly FluidShape[],
+  spacing: number,
+  seed: number,
+  jitter = 0.05,
+  hydrostatic?: HydrostaticStart,
+): Float32Array {
   if (!(spacing > 0)) throw new RangeError(`particle spacing must be positive, got ${spacing}`);
   const random = mulberry32(seed);
   const out: number[] = [];
@@ -36,6 +63,8 @@ export function fillShapes(shapes: readonly FluidShape[], spacing: number, seed:
         for (let i = 0; i < counts[0]; i++) {
           const lattice = [i, j, k].map((n, a) => box.min[a] + (n + 0.5) * spacing);
           if (shape.kind === 'ball' && Math.hypot(...lattice.map((x, a) => x - shape.center[a])) > shape.radius) continue;
+          // Boxes rest on something and are compressed by their weight; a ball is in free fall.
+          if (hydrostatic && shape.kind === 'box') lattice[1] = compressedHeight(lattice[1], box.min[1], box.min[1] + counts[1] * spacing, hydrostatic);
           for (let a = 0; a < 3; a++) out.push(lattice[a] + (random() * 2 - 1) * jitter * spacing);
         }
   }

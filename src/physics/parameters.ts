@@ -59,6 +59,16 @@ export interface SphParameters {
   readonly piston?: { readonly amplitude: number; readonly period: number };
 }
 
+/**
+ * How far from a tank wall the walls keep particle centres: half a spacing. A particle stands for
+ * the fluid within s/2 of its centre (the fill puts the first layer there); were centres allowed
+ * onto the faces, the fluid would spread into that margin on every wall — 30 % more floor area in
+ * a tank six particles deep, and a free surface 25 % lower than the water put in.
+ */
+export function wallInset(p: SphParameters): number {
+  return p.particleSpacing / 2;
+}
+
 /** Position [m] and velocity [m/s] of the piston wall at time t (min-x wall when there is no piston). */
 export function pistonWall(p: SphParameters, t: number): { x: number; u: number } {
   if (!p.piston) return { x: p.domain.min[0], u: 0 };

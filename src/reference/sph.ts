@@ -1,6 +1,6 @@
 import { poly6, spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
 import { ghostTerms, type WallDistance } from '../physics/walls.ts';
-import { deriveConstants, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { deriveConstants, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 
 /**
@@ -165,27 +165,30 @@ export function integrate(state: ParticleState, acceleration: Float64Array, dt: 
 }
 
 /**
- * Box walls: a centre that crossed a face is put back on it and its normal velocity relative to
- * the wall is reflected and scaled by the restitution e. Each axis is handled on its own, which is
- * what makes corners (two or three faces crossed in one step) come out right. The x = min wall is
- * the piston where there is one, at its position at `time`. Returns the number of corrections.
+ * Box walls: a centre that got closer than s/2 to a face (wallInset) is put back at s/2 and its
+ * normal velocity relative to the wall is reflected and scaled by the restitution e. Each axis is
+ * handled on its own, which is what makes corners (two or three faces crossed in one step) come out
+ * right. The x = min wall is the piston where there is one, at its position at `time`. Returns the
+ * number of corrections.
  */
 export function applyWalls(state: ParticleState, p: SphParameters, time = state.time): number {
   const { position: x, velocity: v } = state;
   const e = p.wallRestitution;
   const piston = pistonWall(p, time);
+  const inset = wallInset(p);
   let contacts = 0;
   for (let i = 0; i < state.count; i++) {
     for (let a = 0; a < 3; a++) {
       const k = 3 * i + a;
-      const low = a === 0 ? piston.x : p.domain.min[a];
+      const low = (a === 0 ? piston.x : p.domain.min[a]) + inset;
+      const high = p.domain.max[a] - inset;
       const wallSpeed = a === 0 ? piston.u : 0;
       if (x[k] < low) {
         x[k] = low;
         if (v[k] < wallSpeed) v[k] = wallSpeed - e * (v[k] - wallSpeed);
         contacts++;
-      } else if (x[k] > p.domain.max[a]) {
-        x[k] = p.domain.max[a];
+      } else if (x[k] > high) {
+        x[k] = high;
         if (v[k] > 0) v[k] = -e * v[k];
         contacts++;
       }

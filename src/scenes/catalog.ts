@@ -1,7 +1,7 @@
 import type { SceneDescriptor, SceneId } from './types.ts';
+import { MARTIN_MOYCE_A } from '../validation/martin-moyce.ts';
 
 /** Column width of Martin & Moyce (1952): 2¼ in. */
-export const MARTIN_MOYCE_A = 0.05715;
 const a = MARTIN_MOYCE_A;
 
 /**

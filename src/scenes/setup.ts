@@ -10,13 +10,44 @@ export function sceneDefaults(id: SceneId): ParamValues {
 }
 
 /**
+ * Lengths along which a fluid box spans the whole tank, wall to wall. The lattice must fit those
+ * exactly (first and last layer s/2 from the walls, as the ghost walls assume): otherwise the gap
+ * at one wall is up to s wider and the particles there start several percent under ρ0.
+ */
+function wallToWall(scene: SceneDescriptor): number[] {
+  const d = scene.domain;
+  const lengths: number[] = [];
+  for (const shape of scene.fluid) {
+    if (shape.kind !== 'box') continue;
+    for (let a = 0; a < 3; a++) {
+      const length = d.max[a] - d.min[a];
+      if (Math.abs(shape.min[a] - d.min[a]) < 1e-9 * length && Math.abs(shape.max[a] - d.max[a]) < 1e-9 * length) lengths.push(length);
+    }
+  }
+  return lengths;
+}
+
+/**
  * Lattice spacing that fills the scene's fluid with as close to `particles` particles as the
- * lattice allows: starts from s = (V/N)^(1/3) and bisects on the actual lattice count (whole layers
- * per axis make the count a step function of s, so it is the nearest step, not exactly N).
+ * lattice allows. Where fluid spans the tank wall to wall, s = L/n for the shortest such L (the
+ * scenes' other spans are whole multiples of it) and n is picked for the closest count; otherwise
+ * it starts from s = (V/N)^(1/3) and bisects on the actual lattice count (whole layers per axis make
+ * the count a step function of s, so it is the nearest step, not exactly N).
  */
 export function spacingFor(scene: SceneDescriptor, particles: number): number {
   const volume = scene.fluid.reduce((sum, shape) => sum + shapeVolume(shape), 0);
   const guess = Math.cbrt(volume / particles);
+  const spans = wallToWall(scene);
+  if (spans.length > 0) {
+    const shortest = Math.min(...spans);
+    const n0 = Math.max(1, Math.round(shortest / guess));
+    let best = shortest / n0;
+    for (let n = Math.max(1, n0 - 3); n <= n0 + 3; n++) {
+      const s = shortest / n;
+      if (Math.abs(latticeCount(scene.fluid, s) - particles) < Math.abs(latticeCount(scene.fluid, best) - particles)) best = s;
+    }
+    return best;
+  }
   let lo = guess * 0.8; // dense: more particles than asked
   let hi = guess * 1.25; // sparse: fewer
   let best = guess;
@@ -68,5 +99,7 @@ export interface SceneSetup {
 export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
   const scene = SCENES[id];
   const params = sphParameters(scene, v);
-  return { scene, params, positions: fillShapes(scene.fluid, params.particleSpacing, v.seed), requestedParticles: v.particles };
+  // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart).
+  const hydrostatic = { gravity: Math.abs(v.gravity), soundSpeed2: v.k };
+  return { scene, params, positions: fillShapes(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic), requestedParticles: v.particles };
 }

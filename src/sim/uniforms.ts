@@ -1,5 +1,5 @@
 import { structLayout } from '../gpu/struct-layout.ts';
-import type { DerivedConstants, SphParameters } from '../physics/parameters.ts';
+import { wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import type { WallTable } from '../physics/walls.ts';
 
 /** Host layout of `struct SimParams` in shaders/common.wgsl. */
@@ -35,7 +35,7 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['soundSpeed', 'f32'],
   ['kinematicViscosity', 'f32'],
   ['artificialViscosity', 'f32'],
-  ['_pad0', 'f32'],
+  ['wallInset', 'f32'],
   ['_pad1', 'f32'],
   ['_pad2', 'f32'],
 ]);
@@ -150,7 +150,7 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     soundSpeed: Math.sqrt(p.stiffness),
     kinematicViscosity: p.viscosity / p.restDensity,
     artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
-    _pad0: 0,
+    wallInset: wallInset(p),
     _pad1: 0,
     _pad2: 0,
   });

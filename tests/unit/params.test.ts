@@ -20,8 +20,9 @@ describe('parameter schema', () => {
       const setup = buildScene(scene.id, { ...sceneDefaults(scene.id), particles: 2000 });
       expect(() => validateParameters(setup.params)).not.toThrow();
       const count = setup.positions.length / 3;
-      // The lattice gives about the count asked for (whole layers: within 10 % at this small count).
-      expect(Math.abs(count - 2000) / 2000, scene.id).toBeLessThan(0.1);
+      // The lattice gives about the count asked for: whole layers, and where the fluid spans the tank
+      // wall to wall, a whole number of them across it (n³-like steps: within 25 % at this small count).
+      expect(Math.abs(count - 2000) / 2000, scene.id).toBeLessThan(0.25);
       for (let i = 0; i < setup.positions.length; i++) {
         const axis = i % 3;
         expect(setup.positions[i]).toBeGreaterThanOrEqual(scene.domain.min[axis]);
@@ -55,5 +56,21 @@ describe('URL parameters', () => {
     const parsed = parseParams(new URLSearchParams(query));
     expect(parsed.errors).toEqual([]);
     expect({ ...defaults, ...parsed.values }).toEqual(values);
+  });
+});
+
+describe('scene lattices', () => {
+  it('fluid that spans the tank wall to wall has its first and last layers s/2 from both walls', () => {
+    for (const id of ['hydrostatic', 'dam-break', 'wave-tank'] as const) {
+      const setup = buildScene(id, { ...sceneDefaults(id), particles: 3000, gravity: 0, seed: 0 });
+      const s = setup.params.particleSpacing;
+      const zs = Array.from({ length: setup.positions.length / 3 }, (_, i) => setup.positions[3 * i + 2]);
+      const d = SCENES[id].domain;
+      // Jitter is ±5 % of s; the layers themselves sit at s/2 from z = min and z = max.
+      expect(Math.min(...zs) - d.min[2], id).toBeGreaterThan(0.44 * s);
+      expect(Math.min(...zs) - d.min[2], id).toBeLessThan(0.56 * s);
+      expect(d.max[2] - Math.max(...zs), id).toBeGreaterThan(0.44 * s);
+      expect(d.max[2] - Math.max(...zs), id).toBeLessThan(0.56 * s);
+    }
   });
 });

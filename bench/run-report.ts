@@ -1,0 +1,136 @@
+/**
+ * npm run report [-- --quick] [--gpu]
+ *
+ * Error against run time: the validation sweep (dam break against Martin & Moyce 1952, the
+ * hydrostatic tank, convergence to the finest run) and the stability map of fixed stepping, in
+ * headless Chromium (SwiftShader unless --gpu). Writes bench/results/report-<adapter>.json, .csv
+ * and .md, and the plots docs/report-*.png and docs/stability-map.png.
+ */
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
+import type { SweepOutput } from './browser/report.ts';
+import type { SweepPlan, RunResult } from '../src/validation/sweep.ts';
+import type { AdaptivePoint, MapPoint } from '../src/validation/stability-map.ts';
+import { curveDifference } from '../src/validation/metrics.ts';
+import { paretoFront, settingLabel } from '../src/validation/plots.ts';
+
+const args = parseArgs(process.argv.slice(2));
+const quick = args.has('quick');
+const gpu = args.has('gpu');
+const plan: SweepPlan = quick
+  ? { cases: ['dam-break', 'hydrostatic'], particles: [1024, 2048], stiffness: [20, 225], timeSteps: [1e-4, 'adaptive'], bitonicAt: [], reference: { particles: 4096, maxDt: 1e-4 } }
+  : {
+      cases: ['dam-break', 'hydrostatic'],
+      particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192],
+      stiffness: [20, 225],
+      timeSteps: [2e-4, 1e-4, 'adaptive'],
+      bitonicAt: gpu ? [32768] : [4096],
+      reference: { particles: gpu ? 1_048_576 : 16384, maxDt: 5e-5 },
+    };
+const mapConfig = {
+  ks: [3, 10, 30, 100, 300, 1000, 3000],
+  dts: [1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2, 1 / 30],
+  particles: 1000,
+};
+
+const page = { pagePath: '/scripts/headless/page.html', modulePath: '/bench/browser/report.ts', gpu };
+const started = Date.now();
+console.log(`report: ${quick ? 'quick' : 'full'} sweep, ${plan.particles.join('/')} particles × k ${plan.stiffness.join('/')} × dt ${plan.timeSteps.join('/')} × ${plan.cases.join(', ')}`);
+const sweep = await runInHeadlessPage<SweepOutput>({ ...page, exportName: 'runSweep', arg: plan });
+const map = await runInHeadlessPage<{ points: MapPoint[]; adaptive: AdaptivePoint[]; h: number }>({ ...page, exportName: 'runStabilityMap', arg: mapConfig });
+
+// Convergence: every dam-break run's front against the finest run's.
+const { runs, reference } = sweep.result;
+const withConvergence: RunResult[] = runs.map((r) =>
+  r.setting.case === 'dam-break' && reference?.stable && r.stable ? { ...r, details: { ...r.details, convergence: curveDifference(r.curve, reference.curve) } } : r,
+);
+
+const plots = await runInHeadlessPage<Record<string, string>>({
+  ...page,
+  exportName: 'renderPlots',
+  arg: { runs: withConvergence, map: map.result.points, h: map.result.h, adapter: sweep.result.adapter },
+});
+
+const adapter = sweep.result.adapter;
+const record = {
+  kind: 'accuracy-cost-report',
+  date: new Date().toISOString(),
+  adapter,
+  adapterDescription: sweep.result.adapterDescription,
+  browser: sweep.browserVersion,
+  userAgent: sweep.result.userAgent,
+  machine: machineDescription(),
+  plan,
+  definitions: {
+    damBreakError: 'RMS over the Martin & Moyce (n² = 2) points of Z_sim(T + 0.175) − Z_exp(T), Z = x_front/a, T = t√(2g/a); x_front = the largest x among particles with ρ ≥ 0.4 ρ0',
+    hydrostaticError: '‖p − ρ0 g (H − y)‖₂ / ‖ρ0 g (H − y)‖₂ over the particles after 0.3 s, H = mass / (ρ0 · floor area)',
+    convergence: 'RMS over time of x_front − x_front(finest run) [m]',
+    cost: 'wall time of the steps per simulated second (readbacks excluded); GPU ms per step from timestamp queries',
+  },
+  runs: withConvergence.map(({ curve, ...r }) => ({ ...r, curve: r.setting.case === 'dam-break' ? curve : undefined })),
+  reference: reference ? { ...reference } : null,
+  stabilityMap: map.result,
+  wallSeconds: (Date.now() - started) / 1000,
+};
+
+const csvHeader = 'case,particles,k,dt,sort,stable,error,convergence_m,sim_time_s,steps,wall_per_sim_second,gpu_ms_per_step,particle_steps_per_second';
+const csv = [
+  csvHeader,
+  ...withConvergence.map((r) =>
+    [r.setting.case, r.particles, r.setting.k, r.setting.dt, r.setting.sort, r.stable, r.error ?? '', r.details.convergence ?? '', r.simTime.toFixed(4), r.steps, r.wallPerSimSecond.toPrecision(4), r.gpuMsPerStep?.toFixed(3) ?? '', r.particleStepsPerSecond.toPrecision(4)].join(','),
+  ),
+].join('\n');
+
+const table = (c: 'dam-break' | 'hydrostatic') => {
+  const list = withConvergence.filter((r) => r.setting.case === c);
+  const front = new Set(paretoFront(list.filter((r) => r.stable), (r) => r.wallPerSimSecond, (r) => r.error ?? Infinity));
+  const extra = c === 'dam-break' ? '| convergence [mm] ' : '| density max / mean [%] | mean speed [m/s] ';
+  return [
+    `| setting | particles | error ${extra}| wall s per sim s | GPU ms/step | particle-steps/s | Pareto |`,
+    `|---|---:|---:|${c === 'dam-break' ? '---:|' : '---:|---:|'}---:|---:|---:|:-:|`,
+    ...list.map((r) => {
+      const e = r.stable ? (r.error ?? NaN).toFixed(c === 'dam-break' ? 3 : 4) : 'unstable';
+      const more =
+        c === 'dam-break'
+          ? `| ${r.details.convergence !== undefined ? (1000 * r.details.convergence).toFixed(2) : '–'} `
+          : `| ${r.stable ? `${(100 * r.details.densityMax).toFixed(2)} / ${(100 * r.details.densityMean).toFixed(2)}` : '–'} | ${r.stable ? r.details.meanSpeed.toFixed(4) : '–'} `;
+      return `| ${settingLabel(r)} | ${r.particles.toLocaleString('en')} | ${e} ${more}| ${r.wallPerSimSecond.toPrecision(3)} | ${r.gpuMsPerStep?.toFixed(2) ?? '–'} | ${r.particleStepsPerSecond.toExponential(2)} | ${front.has(r) ? '●' : ''} |`;
+    }),
+  ].join('\n');
+};
+const mapRows = mapConfig.ks.map((k) => `| ${k} | ${mapConfig.dts.map((dt) => (map.result.points.find((p) => p.k === k && p.dt === dt)?.stable ? '✓' : '✗')).join(' | ')} | ${map.result.adaptive.find((a) => a.k === k)?.stepsPerSimSecond.toFixed(0) ?? ''} |`);
+const markdown = [
+  `# Accuracy against cost on ${adapter}`,
+  '',
+  `${sweep.browserVersion}, ${record.date.slice(0, 10)}, ${quick ? 'quick' : 'full'} sweep; water (μ = 0.001 Pa·s), α = 0.02, ghost walls, h = 2 × spacing.`,
+  '',
+  '## Dam break against Martin & Moyce 1952 (n² = 2)',
+  '',
+  record.definitions.damBreakError + '. Convergence: ' + record.definitions.convergence + ` (finest: ${plan.reference?.particles} particles, adaptive dt ≤ ${plan.reference?.maxDt} s${reference?.stable ? `, its own error ${reference.error?.toFixed(3)}` : ''}).`,
+  '',
+  table('dam-break'),
+  '',
+  '## Hydrostatic tank',
+  '',
+  record.definitions.hydrostaticError + '; density error below the top h.',
+  '',
+  table('hydrostatic'),
+  '',
+  '## Stability map of fixed stepping (dam break, ~1,000 particles)',
+  '',
+  `✓ stable, ✗ unstable after ${mapConfig.ks.length * mapConfig.dts.length} runs of 0.05 s (or 500 steps); last column: steps per simulated second the adaptive step takes at that k. CFL bound: dt = 0.4 h/√k, h = ${(1000 * map.result.h).toFixed(2)} mm.`,
+  '',
+  `| k [m²/s²] | ${mapConfig.dts.map((d) => `dt ${d.toPrecision(2)}`).join(' | ')} | adaptive steps/s |`,
+  `|---:|${mapConfig.dts.map(() => ':-:').join('|')}|---:|`,
+  ...mapRows,
+].join('\n');
+
+mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
+mkdirSync(new URL('../docs/', import.meta.url), { recursive: true });
+const base = `report-${slug(adapter)}${quick ? '-quick' : ''}`;
+writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify(record, null, 2) + '\n');
+writeFileSync(new URL(`./results/${base}.csv`, import.meta.url), csv + '\n');
+writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
+if (!quick)
+  for (const [name, url] of Object.entries(plots.result)) writeFileSync(new URL(`../docs/${name}`, import.meta.url), Buffer.from(url.split(',')[1], 'base64'));
+console.log(`\n${markdown}\n\nreport: wrote bench/results/${base}.{json,csv,md}${quick ? '' : ' and docs/report-*.png, docs/stability-map.png'} in ${record.wallSeconds.toFixed(0)} s`);

@@ -1,0 +1,158 @@
+import type { SphParameters } from '../physics/parameters.ts';
+import { GATE_RELEASE_SHIFT, MARTIN_MOYCE_A, SURGE_N2_2 } from './martin-moyce.ts';
+
+/**
+ * Error measures of the validation cases (the report, bench.html and the live overlay all use
+ * these definitions; the overlay's GPU reductions are tested against them).
+ */
+
+/** A particle state as read back: xyz(w) positions, velocities, densities. */
+export interface ParticleSample {
+  readonly count: number;
+  /** Floats per particle in positions/velocities (4 for the GPU's vec4 buffers, 3 for xyz). */
+  readonly stride: number;
+  readonly positions: ArrayLike<number>;
+  readonly velocities?: ArrayLike<number>;
+  readonly density: ArrayLike<number>;
+}
+
+/**
+ * The surge front: the largest x among particles whose SPH density is at least FRONT_DENSITY ×
+ * ρ0. A particle in the body of the fluid, even on its surface, sums at least about half of a full
+ * neighbourhood; a detached droplet, a single particle, only its own W(0) (0.2 ρ0 at h = 2s), so
+ * spray ahead of the surge does not count as the front.
+ */
+export const FRONT_DENSITY = 0.4;
+
+export function surgeFront(s: ParticleSample, restDensity: number, threshold = FRONT_DENSITY): number {
+  let front = -Infinity;
+  for (let i = 0; i < s.count; i++) if (s.density[i] >= threshold * restDensity) front = Math.max(front, s.positions[s.stride * i]);
+  return front;
+}
+
+/** T = t √(2g/a) and Z = x/a of the Martin & Moyce n² = 2 experiment. */
+export function dimensionless(t: number, x: number, g: number, a = MARTIN_MOYCE_A): { T: number; Z: number } {
+  return { T: t * Math.sqrt((2 * g) / a), Z: x / a };
+}
+
+export interface FrontComparison {
+  /** RMS of Z_sim − Z_exp over the experimental points the run covers. */
+  readonly rms: number;
+  /** How many experimental points were compared. */
+  readonly points: number;
+  /** The shift added to the simulated T (the gate release). */
+  readonly shift: number;
+}
+
+/**
+ * Compares a simulated front curve (t [s], x [m]) with Martin & Moyce (n² = 2): the simulated
+ * Z(T + shift) is interpolated linearly at each experimental T inside the simulated range.
+ */
+export function compareWithExperiment(
+  curve: readonly { t: number; x: number }[],
+  g: number,
+  options: { shift?: number; data?: readonly (readonly [number, number])[]; a?: number } = {},
+): FrontComparison {
+  const shift = options.shift ?? GATE_RELEASE_SHIFT;
+  const data = options.data ?? SURGE_N2_2;
+  const simulated = curve.map(({ t, x }) => {
+    const d = dimensionless(t, x, g, options.a);
+    return { T: d.T + shift, Z: d.Z };
+  });
+  let sum = 0, points = 0;
+  for (const [T, Z] of data) {
+    const k = simulated.findIndex((p) => p.T >= T);
+    if (k <= 0) continue;
+    const p = simulated[k - 1], q = simulated[k];
+    const z = p.Z + ((q.Z - p.Z) * (T - p.T)) / (q.T - p.T);
+    sum += (z - Z) ** 2;
+    points++;
+  }
+  return { rms: points > 0 ? Math.sqrt(sum / points) : NaN, points, shift };
+}
+
+/** Depth of still water of the given mass in a tank of the given floor area (incompressible). */
+export function stillDepth(totalMass: number, restDensity: number, floorArea: number): number {
+  return totalMass / (restDensity * floorArea);
+}
+
+export interface HydrostaticError {
+  /**
+   * The pressure profile's error over depth: particles binned by height (bins h tall), each bin's
+   * mean pressure against ρ0 g (H − ȳ) at its mean height, ‖·‖₂ over the bins (weighted by their
+   * counts) relative to the reference's. Binning keeps the per-particle noise of p = k(ρ − ρ0)
+   * (k times the density noise of a disordered particle set) out of the profile's error.
+   */
+  readonly pressureL2: number;
+  /** The same without binning: every particle's pressure against the profile (noise included). */
+  readonly pressureL2PerParticle: number;
+  /** max and mean |ρ − ρ0| / ρ0 over the particles below the top layer (whose deficit is the free surface's). */
+  readonly densityMax: number;
+  readonly densityMean: number;
+  /** Mean speed [m/s] (residual motion). */
+  readonly meanSpeed: number;
+}
+
+/**
+ * Hydrostatic tank: pressure from each particle's density by the equation of state, against the
+ * incompressible profile p = ρ0 g (H − y) for still water of depth H (from the mass: what an
+ * incompressible fluid of this mass would do). The density error excludes the particles within h
+ * of the free surface, whose SPH density is low for lack of neighbours, not for compression.
+ */
+export function hydrostaticError(s: ParticleSample, p: SphParameters, depth: number): HydrostaticError {
+  const g = Math.hypot(...p.gravity);
+  const reference = (y: number) => p.restPressure + p.restDensity * g * Math.max(depth - y, 0);
+  const binHeight = p.smoothingRadius;
+  const bins = new Map<number, { n: number; y: number; p: number }>();
+  let errSq = 0, refSq = 0, devMax = 0, devSum = 0, devCount = 0, speed = 0;
+  for (let i = 0; i < s.count; i++) {
+    const y = s.positions[s.stride * i + 1] - p.domain.min[1];
+    const rho = s.density[i];
+    const pressure = Math.max(p.restPressure + p.stiffness * (rho - p.restDensity), p.clampNegativePressure ? 0 : -Infinity);
+    errSq += (pressure - reference(y)) ** 2;
+    refSq += reference(y) ** 2;
+    const b = Math.floor(y / binHeight);
+    const bin = bins.get(b) ?? { n: 0, y: 0, p: 0 };
+    bin.n++;
+    bin.y += y;
+    bin.p += pressure;
+    bins.set(b, bin);
+    if (y < depth - p.smoothingRadius) {
+      const dev = Math.abs(rho - p.restDensity) / p.restDensity;
+      devMax = Math.max(devMax, dev);
+      devSum += dev;
+      devCount++;
+    }
+    if (s.velocities) {
+      const v = s.velocities;
+      speed += Math.hypot(v[s.stride * i], v[s.stride * i + 1], v[s.stride * i + 2]);
+    }
+  }
+  let binErrSq = 0, binRefSq = 0;
+  for (const bin of bins.values()) {
+    const ref = reference(bin.y / bin.n);
+    binErrSq += bin.n * (bin.p / bin.n - ref) ** 2;
+    binRefSq += bin.n * ref ** 2;
+  }
+  return {
+    pressureL2: binRefSq > 0 ? Math.sqrt(binErrSq / binRefSq) : NaN,
+    pressureL2PerParticle: refSq > 0 ? Math.sqrt(errSq / refSq) : NaN,
+    densityMax: devMax,
+    densityMean: devCount > 0 ? devSum / devCount : NaN,
+    meanSpeed: s.count > 0 ? speed / s.count : 0,
+  };
+}
+
+/** RMS difference of two curves sampled at the same times (convergence against the finest run). */
+export function curveDifference(a: readonly { t: number; x: number }[], b: readonly { t: number; x: number }[]): number {
+  let sum = 0, n = 0;
+  for (const p of a) {
+    const k = b.findIndex((q) => q.t >= p.t);
+    if (k <= 0) continue;
+    const q0 = b[k - 1], q1 = b[k];
+    const x = q0.x + ((q1.x - q0.x) * (p.t - q0.t)) / (q1.t - q0.t);
+    sum += (p.x - x) ** 2;
+    n++;
+  }
+  return n > 0 ? Math.sqrt(sum / n) : NaN;
+}

@@ -1,0 +1,166 @@
+import { GpuProfiler } from '../gpu/profiler.ts';
+import type { ParamValues } from '../params/schema.ts';
+import { buildScene, sceneDefaults } from '../scenes/setup.ts';
+import { Simulation, type SortMethod } from '../sim/simulation.ts';
+import { compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError } from './metrics.ts';
+
+/**
+ * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
+ * validation case at one setting and returns one point (error, cost). DOM-free.
+ */
+export type ValidationCase = 'dam-break' | 'hydrostatic';
+
+export interface RunSetting {
+  readonly case: ValidationCase;
+  readonly particles: number;
+  readonly k: number;
+  /** A fixed dt [s], or 'adaptive' (at most maxDt). */
+  readonly dt: number | 'adaptive';
+  readonly maxDt?: number;
+  readonly sort: SortMethod;
+  /** Further parameter values for this run (studies of one effect). */
+  readonly overrides?: Partial<ParamValues>;
+}
+
+export interface RunResult {
+  readonly setting: RunSetting;
+  readonly particles: number;
+  /** False when the run blew up (NaN, or faster than 10× the speed of sound): no error then. */
+  readonly stable: boolean;
+  /** The case's error: RMS of Z − Z_exp (dam break), relative L2 of the pressure profile (hydrostatic). */
+  readonly error: number | null;
+  readonly details: Readonly<Record<string, number>>;
+  /** The dam break's front over time (for the convergence study). */
+  readonly curve: { t: number; x: number }[];
+  readonly simTime: number;
+  readonly steps: number;
+  /** Wall time of the steps (readbacks excluded) per simulated second [s/s]. */
+  readonly wallPerSimSecond: number;
+  /** Median GPU time of a step from timestamp queries [ms] (null without them). */
+  readonly gpuMsPerStep: number | null;
+  readonly particleStepsPerSecond: number;
+}
+
+/** Physical settings shared by every run: water's viscosity, the default stabilisation. */
+const COMMON: Partial<ParamValues> = { viscosity: 0.001, av: 0.02, walls: 'ghost', clamp: true, restitution: 0.3, h: 2 };
+
+/** Simulated time of each case: the dam break to T = 3.4 (past the last measured point), the tank until settled. */
+export const CASE_DURATION: Record<ValidationCase, number> = { 'dam-break': 0.18, hydrostatic: 0.4 };
+
+/**
+ * Per case: the tank is judged in its steady state, which a larger viscosity reaches sooner (the
+ * steady state does not depend on μ); the dam break runs with water's.
+ */
+const CASE_SETTINGS: Record<ValidationCase, Partial<ParamValues>> = { 'dam-break': {}, hydrostatic: { viscosity: 0.5 } };
+
+const median = (v: number[]) => (v.length ? [...v].sort((a, b) => a - b)[v.length >> 1] : NaN);
+
+export async function runValidation(device: GPUDevice, setting: RunSetting, progress?: (fraction: number) => void): Promise<RunResult> {
+  const values: ParamValues = {
+    ...sceneDefaults(setting.case),
+    ...COMMON,
+    particles: setting.particles,
+    k: setting.k,
+    adaptive: setting.dt === 'adaptive',
+    dt: setting.dt === 'adaptive' ? (setting.maxDt ?? 1 / 30) : setting.dt,
+    sort: setting.sort,
+    ...CASE_SETTINGS[setting.case],
+    ...setting.overrides,
+  };
+  const setup = buildScene(setting.case, values);
+  const p = setup.params;
+  const sim = await Simulation.create(device, { params: p, positions: setup.positions, sort: setting.sort });
+  const profiler = new GpuProfiler(device);
+  const duration = CASE_DURATION[setting.case];
+  const sampleEvery = setting.case === 'dam-break' ? 0.004 : 0.05;
+  const g = Math.hypot(...p.gravity);
+  const soundSpeed = Math.sqrt(p.stiffness);
+  const speedLimit = 10 * (soundSpeed + Math.sqrt(2 * g * (p.domain.max[1] - p.domain.min[1])));
+  const curve: { t: number; x: number }[] = [];
+  const gpuTimes: number[] = [];
+  let wall = 0, steps = 0, time = 0, stable = true;
+  let state = await sim.readState();
+  curve.push({ t: 0, x: surgeFront({ ...state, stride: 4, density: setup.positions.map(() => p.restDensity) }, p.restDensity) });
+  while (time < duration && stable) {
+    // Steps in chunks whose size follows the current dt, each chunk timed on its own.
+    const chunk = Math.max(1, Math.min(400, Math.ceil(sampleEvery / Math.max(state.step.dt, 1e-7))));
+    if (gpuTimes.length < 5 && profiler.enabled) {
+      profiler.begin();
+      sim.step(1, profiler);
+      const t = await profiler.collect();
+      if (t) gpuTimes.push(t.reduce((s, x) => s + x.ms, 0));
+      steps++;
+    }
+    await device.queue.onSubmittedWorkDone();
+    const start = performance.now();
+    sim.step(chunk);
+    await device.queue.onSubmittedWorkDone();
+    wall += (performance.now() - start) / 1000;
+    steps += chunk;
+    state = await sim.readState();
+    time = state.step.time;
+    let maxSpeed = 0, finite = true;
+    for (let i = 0; i < state.count; i++) {
+      const v = Math.hypot(state.velocities[4 * i], state.velocities[4 * i + 1], state.velocities[4 * i + 2]);
+      if (!Number.isFinite(v) || !Number.isFinite(state.positions[4 * i])) finite = false;
+      else maxSpeed = Math.max(maxSpeed, v);
+    }
+    stable = finite && maxSpeed < speedLimit && state.step.nonFinite === 0;
+    if (setting.case === 'dam-break') curve.push({ t: time, x: surgeFront({ ...state, stride: 4 }, p.restDensity) });
+    progress?.(Math.min(1, time / duration));
+  }
+  let error: number | null = null;
+  let details: Record<string, number> = {};
+  if (stable && setting.case === 'dam-break') {
+    // The primary error is without a time shift: the often-used +0.175 in T compensates a
+    // simulation that runs ahead of the experiment's gate release, and ours runs behind it.
+    const unshifted = compareWithExperiment(curve, g, { shift: 0 });
+    const shifted = compareWithExperiment(curve, g);
+    error = unshifted.rms;
+    details = { rmsZ: unshifted.rms, rmsZShifted: shifted.rms, points: unshifted.points };
+  } else if (stable) {
+    const { min, max } = p.domain;
+    const area = (max[0] - min[0]) * (max[2] - min[2]);
+    const depth = stillDepth(sim.particleCount * sim.derived.particleMass, p.restDensity, area);
+    const e: HydrostaticError = hydrostaticError({ ...state, stride: 4 }, p, depth);
+    error = e.pressureL2;
+    details = { pressureL2: e.pressureL2, pressureL2PerParticle: e.pressureL2PerParticle, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed, depth };
+  }
+  const result: RunResult = {
+    setting,
+    particles: sim.particleCount,
+    stable,
+    error,
+    details,
+    curve,
+    simTime: time,
+    steps,
+    wallPerSimSecond: time > 0 ? wall / time : NaN,
+    gpuMsPerStep: gpuTimes.length ? median(gpuTimes) : null,
+    particleStepsPerSecond: wall > 0 ? (sim.particleCount * steps) / wall : 0,
+  };
+  profiler.destroy();
+  sim.destroy();
+  return result;
+}
+
+/** The settings of a sweep: every case × resolution × stiffness × time step, plus both sorts where the cost differs. */
+export interface SweepPlan {
+  readonly cases: readonly ValidationCase[];
+  readonly particles: readonly number[];
+  readonly stiffness: readonly number[];
+  readonly timeSteps: readonly (number | 'adaptive')[];
+  /** Also run the bitonic sort at these particle counts (adaptive, first stiffness): same error, other cost. */
+  readonly bitonicAt: readonly number[];
+  /** The convergence reference: the finest run (dam break) at this count, adaptive with dt ≤ maxDt. */
+  readonly reference?: { readonly particles: number; readonly maxDt: number };
+}
+
+export function planSettings(plan: SweepPlan): RunSetting[] {
+  const out: RunSetting[] = [];
+  for (const c of plan.cases)
+    for (const k of plan.stiffness)
+      for (const dt of plan.timeSteps) for (const particles of plan.particles) out.push({ case: c, particles, k, dt, sort: 'counting' });
+  for (const c of plan.cases) for (const particles of plan.bitonicAt) out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', sort: 'bitonic' });
+  return out;
+}

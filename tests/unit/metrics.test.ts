@@ -1,0 +1,69 @@
+import { describe, expect, it } from 'vitest';
+import { compareWithExperiment, curveDifference, hydrostaticError, surgeFront, type ParticleSample } from '../../src/validation/metrics.ts';
+import { MARTIN_MOYCE_A, SURGE_N2_2 } from '../../src/validation/martin-moyce.ts';
+import { damBreakSetup } from '../support/fluid.ts';
+
+const a = MARTIN_MOYCE_A;
+const g = 9.81;
+
+describe('surge front', () => {
+  it('is the largest x among particles of the fluid body, not of the spray', () => {
+    // A body from x = 0 to 2a at rest density, a droplet ahead of it at x = 3a with 0.2 ρ0.
+    const xs = [0.1 * a, a, 1.9 * a, 2 * a, 3 * a];
+    const density = [1000, 1000, 600, 450, 200];
+    const s: ParticleSample = { count: xs.length, stride: 3, positions: xs.flatMap((x) => [x, 0, 0]), density };
+    expect(surgeFront(s, 1000)).toBe(2 * a);
+    expect(surgeFront(s, 1000) / a).toBeCloseTo(2, 12);
+  });
+});
+
+describe('front against Martin & Moyce', () => {
+  // The experiment's own curve, as a simulation would report it in seconds and metres.
+  const exact = SURGE_N2_2.map(([T, Z]) => ({ t: T / Math.sqrt((2 * g) / a), x: Z * a }));
+
+  it('the experiment compared with itself has zero error', () => {
+    const r = compareWithExperiment(exact, g, { shift: 0 });
+    expect(r.points).toBe(SURGE_N2_2.length - 1); // the first point has nothing before it to interpolate from
+    expect(r.rms).toBeLessThan(1e-12);
+  });
+
+  it('a front 0.3 a ahead everywhere gives an RMS error of 0.3', () => {
+    const ahead = exact.map(({ t, x }) => ({ t, x: x + 0.3 * a }));
+    expect(compareWithExperiment(ahead, g, { shift: 0 }).rms).toBeCloseTo(0.3, 10);
+  });
+});
+
+describe('hydrostatic error', () => {
+  const { params } = damBreakSetup();
+  const H = 0.1;
+  const column = (pressureAt: (y: number) => number): ParticleSample => {
+    const ys = Array.from({ length: 50 }, (_, i) => (i + 0.5) * (H / 50));
+    // Density from the pressure by inverting the equation of state p = k(ρ − ρ0).
+    const density = ys.map((y) => params.restDensity + pressureAt(y) / params.stiffness);
+    return { count: ys.length, stride: 3, positions: ys.flatMap((y) => [0.01, y, 0.01]), density, velocities: ys.flatMap(() => [0, 0, 0]) };
+  };
+
+  it('an exact hydrostatic profile gives zero error', () => {
+    const e = hydrostaticError(column((y) => params.restDensity * g * (H - y)), { ...params, gravity: [0, -g, 0] }, H);
+    expect(e.pressureL2).toBeLessThan(1e-12);
+    expect(e.pressureL2PerParticle).toBeLessThan(1e-12);
+    expect(e.meanSpeed).toBe(0);
+  });
+
+  it('a profile shifted by 10 % of its bottom pressure gives the expected L2 error', () => {
+    const shift = 0.1 * params.restDensity * g * H;
+    const e = hydrostaticError(column((y) => params.restDensity * g * (H - y) + shift), { ...params, gravity: [0, -g, 0] }, H);
+    // ‖shift‖ / ‖ρ0 g (H − y)‖ over uniformly spaced y: 0.1 H / √(mean (H − y)²) = 0.1 √3 (per
+    // particle, midpoint sampling: ≈; over depth bins the reference is taken at each bin's mean height).
+    expect(e.pressureL2PerParticle).toBeCloseTo(0.1 * Math.sqrt(3), 3);
+    expect(e.pressureL2).toBeCloseTo(0.1 * Math.sqrt(3), 2);
+  });
+});
+
+describe('convergence measure', () => {
+  it('is zero for the same curve and the offset for a shifted one', () => {
+    const c = [0, 1, 2, 3].map((t) => ({ t, x: t * t }));
+    expect(curveDifference(c, c)).toBe(0);
+    expect(curveDifference(c.map(({ t, x }) => ({ t, x: x + 0.5 })), c)).toBeCloseTo(0.5, 12);
+  });
+});
