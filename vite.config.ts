@@ -13,6 +13,7 @@ export default defineConfig({
         index: resolve(root, 'index.html'),
         embed: resolve(root, 'embed.html'),
         course: resolve(root, 'course-example.html'),
+        bench: resolve(root, 'bench.html'),
       },
     },
   },

@@ -7,9 +7,9 @@
  * and .md, and the plots docs/report-*.png and docs/stability-map.png.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
-import type { SweepOutput } from './browser/report.ts';
-import type { SweepPlan, RunResult } from '../src/validation/sweep.ts';
+import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
+import type { RunResult } from '../src/validation/sweep.ts';
+import { planSettings, type SweepPlan, type RunSetting } from '../src/validation/plan.ts';
 import type { AdaptivePoint, MapPoint } from '../src/validation/stability-map.ts';
 import { curveDifference } from '../src/validation/metrics.ts';
 import { paretoFront, settingLabel } from '../src/validation/plots.ts';
@@ -33,43 +33,56 @@ const mapConfig = {
   particles: 1000,
 };
 
-const page = { pagePath: '/scripts/headless/page.html', modulePath: '/bench/browser/report.ts', gpu };
+const MODULE = '/bench/browser/report.ts';
 const started = Date.now();
 console.log(`report: ${quick ? 'quick' : 'full'} sweep, ${plan.particles.join('/')} particles × k ${plan.stiffness.join('/')} × dt ${plan.timeSteps.join('/')} × ${plan.cases.join(', ')}`);
-const sweep = await runInHeadlessPage<SweepOutput>({ ...page, exportName: 'runSweep', arg: plan });
-const map = await runInHeadlessPage<{ points: MapPoint[]; adaptive: AdaptivePoint[]; h: number }>({ ...page, exportName: 'runStabilityMap', arg: mapConfig });
-
-// Convergence: every dam-break run's front against the finest run's.
-const { runs, reference } = sweep.result;
-const withConvergence: RunResult[] = runs.map((r) =>
-  r.setting.case === 'dam-break' && reference?.stable && r.stable ? { ...r, details: { ...r.details, convergence: curveDifference(r.curve, reference.curve) } } : r,
-);
-
-const plots = await runInHeadlessPage<Record<string, string>>({
-  ...page,
-  exportName: 'renderPlots',
-  arg: { runs: withConvergence, map: map.result.points, h: map.result.h, adapter: sweep.result.adapter },
+const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html', gpu }, async (call, browserVersion) => {
+  const about = await call<{ adapter: string; adapterDescription: unknown; userAgent: string }>(MODULE, 'describe', null);
+  const settings = planSettings(plan);
+  const runs: RunResult[] = [];
+  for (const [i, setting] of settings.entries()) {
+    const label = `run ${i + 1}/${settings.length} ${setting.case} N=${setting.particles} k=${setting.k} dt=${setting.dt} ${setting.sort}`;
+    const r = await call<RunResult>(MODULE, 'runOne', { setting, label });
+    runs.push(r);
+    const elapsed = (Date.now() - started) / 1000;
+    console.log(`report: ${label}: ${r.stable ? `error ${r.error?.toPrecision(3)}` : 'UNSTABLE'}, ${r.wallPerSimSecond.toPrecision(3)} s/s, ${r.steps} steps (${elapsed.toFixed(0)} s elapsed)`);
+  }
+  let reference: RunResult | null = null;
+  if (plan.reference) {
+    const setting: RunSetting = { case: 'dam-break', particles: plan.reference.particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', maxDt: plan.reference.maxDt, sort: 'counting' };
+    reference = await call<RunResult>(MODULE, 'runOne', { setting, label: `convergence reference N=${setting.particles}` });
+    console.log(`report: reference done: ${reference.stable ? `error ${reference.error?.toPrecision(3)}` : 'UNSTABLE'}, ${reference.steps} steps`);
+  }
+  const rows: { points: MapPoint[]; adaptive: AdaptivePoint; h: number }[] = [];
+  for (const k of mapConfig.ks) rows.push(await call(MODULE, 'runStabilityRow', { k, dts: mapConfig.dts, particles: mapConfig.particles }));
+  const map = { points: rows.flatMap((r) => r.points), adaptive: rows.map((r) => r.adaptive), h: rows[0].h };
+  const withConvergence: RunResult[] = runs.map((r) =>
+    r.setting.case === 'dam-break' && reference?.stable && r.stable ? { ...r, details: { ...r.details, convergence: curveDifference(r.curve, reference.curve) } } : r,
+  );
+  const plots = await call<Record<string, string>>(MODULE, 'renderPlots', { runs: withConvergence, map: map.points, h: map.h, adapter: about.adapter });
+  return { about, browserVersion, withConvergence, reference, map, plots };
 });
+const { about, browserVersion, withConvergence, reference, map, plots } = outcome;
 
-const adapter = sweep.result.adapter;
+const adapter = about.adapter;
 const record = {
   kind: 'accuracy-cost-report',
   date: new Date().toISOString(),
   adapter,
-  adapterDescription: sweep.result.adapterDescription,
-  browser: sweep.browserVersion,
-  userAgent: sweep.result.userAgent,
+  adapterDescription: about.adapterDescription,
+  browser: browserVersion,
+  userAgent: about.userAgent,
   machine: machineDescription(),
   plan,
   definitions: {
-    damBreakError: 'RMS over the Martin & Moyce (n² = 2) points of Z_sim(T + 0.175) − Z_exp(T), Z = x_front/a, T = t√(2g/a); x_front = the largest x among particles with ρ ≥ 0.4 ρ0',
+    damBreakError: 'RMS over the Martin & Moyce (n² = 2) points of Z_sim − Z_exp at equal T, the simulated T shifted by +0.175 for the gate release (unshifted in the JSON), Z = x_front/a, T = t√(2g/a); x_front = the largest x among particles with ρ ≥ 0.4 ρ0',
     hydrostaticError: '‖p − ρ0 g (H − y)‖₂ / ‖ρ0 g (H − y)‖₂ over the particles after 0.3 s, H = mass / (ρ0 · floor area)',
     convergence: 'RMS over time of x_front − x_front(finest run) [m]',
     cost: 'wall time of the steps per simulated second (readbacks excluded); GPU ms per step from timestamp queries',
   },
   runs: withConvergence.map(({ curve, ...r }) => ({ ...r, curve: r.setting.case === 'dam-break' ? curve : undefined })),
   reference: reference ? { ...reference } : null,
-  stabilityMap: map.result,
+  stabilityMap: map,
   wallSeconds: (Date.now() - started) / 1000,
 };
 
@@ -98,11 +111,11 @@ const table = (c: 'dam-break' | 'hydrostatic') => {
     }),
   ].join('\n');
 };
-const mapRows = mapConfig.ks.map((k) => `| ${k} | ${mapConfig.dts.map((dt) => (map.result.points.find((p) => p.k === k && p.dt === dt)?.stable ? '✓' : '✗')).join(' | ')} | ${map.result.adaptive.find((a) => a.k === k)?.stepsPerSimSecond.toFixed(0) ?? ''} |`);
+const mapRows = mapConfig.ks.map((k) => `| ${k} | ${mapConfig.dts.map((dt) => (map.points.find((p) => p.k === k && p.dt === dt)?.stable ? '✓' : '✗')).join(' | ')} | ${map.adaptive.find((a) => a.k === k)?.stepsPerSimSecond.toFixed(0) ?? ''} |`);
 const markdown = [
   `# Accuracy against cost on ${adapter}`,
   '',
-  `${sweep.browserVersion}, ${record.date.slice(0, 10)}, ${quick ? 'quick' : 'full'} sweep; water (μ = 0.001 Pa·s), α = 0.02, ghost walls, h = 2 × spacing.`,
+  `${browserVersion}, ${record.date.slice(0, 10)}, ${quick ? 'quick' : 'full'} sweep; water (μ = 0.001 Pa·s), α = 0.02, ghost walls, h = 2 × spacing.`,
   '',
   '## Dam break against Martin & Moyce 1952 (n² = 2)',
   '',
@@ -118,7 +131,7 @@ const markdown = [
   '',
   '## Stability map of fixed stepping (dam break, ~1,000 particles)',
   '',
-  `✓ stable, ✗ unstable after ${mapConfig.ks.length * mapConfig.dts.length} runs of 0.05 s (or 500 steps); last column: steps per simulated second the adaptive step takes at that k. CFL bound: dt = 0.4 h/√k, h = ${(1000 * map.result.h).toFixed(2)} mm.`,
+  `✓ stable, ✗ unstable after ${mapConfig.ks.length * mapConfig.dts.length} runs of 0.05 s (or 500 steps); last column: steps per simulated second the adaptive step takes at that k. CFL bound: dt = 0.4 h/√k, h = ${(1000 * map.h).toFixed(2)} mm.`,
   '',
   `| k [m²/s²] | ${mapConfig.dts.map((d) => `dt ${d.toPrecision(2)}`).join(' | ')} | adaptive steps/s |`,
   `|---:|${mapConfig.dts.map(() => ':-:').join('|')}|---:|`,
@@ -132,5 +145,5 @@ writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify
 writeFileSync(new URL(`./results/${base}.csv`, import.meta.url), csv + '\n');
 writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
 if (!quick)
-  for (const [name, url] of Object.entries(plots.result)) writeFileSync(new URL(`../docs/${name}`, import.meta.url), Buffer.from(url.split(',')[1], 'base64'));
+  for (const [name, url] of Object.entries(plots)) writeFileSync(new URL(`../docs/${name}`, import.meta.url), Buffer.from(url.split(',')[1], 'base64'));
 console.log(`\n${markdown}\n\nreport: wrote bench/results/${base}.{json,csv,md}${quick ? '' : ' and docs/report-*.png, docs/stability-map.png'} in ${record.wallSeconds.toFixed(0)} s`);

@@ -15,6 +15,7 @@ const config: StepBenchConfig = {
   counts: list('counts', '4096,16384,65536,262144').map(Number),
   sorts: list('sorts', 'counting,bitonic') as SortMethod[],
   hOverSpacing: Number(args.get('h') ?? 2),
+  cellsPerH: Number(args.get('cells') ?? 2) === 1 ? 1 : 2,
   warmupSteps: Number(args.get('warmup') ?? 5),
   minSteps: Number(args.get('steps') ?? 5),
   maxSteps: 50,
@@ -22,7 +23,7 @@ const config: StepBenchConfig = {
 };
 const tag = String(args.get('tag') ?? 'current');
 
-console.log(`bench: step benchmark, N = ${config.counts.join(', ')}, sorts = ${config.sorts.join(', ')}, h = ${config.hOverSpacing} × spacing`);
+console.log(`bench: step benchmark, N = ${config.counts.join(', ')}, sorts = ${config.sorts.join(', ')}, h = ${config.hOverSpacing} × spacing, voxels of h/${config.cellsPerH}`);
 const started = Date.now();
 const { result, browserVersion } = await runInHeadlessPage<StepBenchResult>({
   pagePath: '/scripts/headless/page.html',
@@ -62,7 +63,7 @@ const ratios = config.counts
   })
   .filter((s) => s !== null);
 const markdown = [
-  `Step benchmark (${tag}) on **${result.adapter}**, ${browserVersion}, ${record.date.slice(0, 10)}; h = ${config.hOverSpacing} × spacing, median of ≥ ${config.minSteps} steps, GPU timestamps.`,
+  `Step benchmark (${tag}) on **${result.adapter}**, ${browserVersion}, ${record.date.slice(0, 10)}; h = ${config.hOverSpacing} × spacing, voxels of h/${config.cellsPerH}, median of ≥ ${config.minSteps} steps, GPU timestamps.`,
   '',
   `| particles | sort | neighbours | ms/step | µs/particle-step | ${passes.join(' | ')} |`,
   `|---:|---|---:|---:|---:|${passes.map(() => '---:').join('|')}|`,

@@ -40,7 +40,7 @@ struct SimParams {
   kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
   artificialViscosity: f32, // α c h of Monaghan's artificial viscosity
   wallInset: f32,           // walls keep particle centres this far (s/2) from the tank's faces
-  _pad1: f32,
+  neighbourStride: u32,     // u32s per particle in the neighbour list: a count, then up to stride − 1 indices
   _pad2: f32,
 }
 
@@ -81,6 +81,11 @@ fn cellIndex(c: vec3i) -> u32 {
   let d = params.gridDims;
   return u32(c.x) + d.x * (u32(c.y) + d.y * u32(c.z));
 }
+
+// Voxels searched on each side of a particle's own: the grid's voxels per h (CELLS_PER_H in
+// src/sim/constants.ts). With voxels of h/2, the 5 voxels x−2 .. x+2 of a row are contiguous.
+override SEARCH_RADIUS: i32 = 1;
+
 
 // Equation of state p = p0 + k(ρ − ρ0) (Harada et al. 2007), floored at minPressure.
 fn pressureOf(rho: f32) -> f32 {

@@ -1,6 +1,10 @@
-// 2.0 Density: ρ_i = Σ_j m W_poly6(|x_i − x_j|) over the 27 voxels around particle i (self included),
-// plus the ghost walls' density with GHOST_WALLS. The three voxels x−1 .. x+1 of a row are
-// contiguous in sorted order, so 9 ranges are read, not 27.
+// 2.0 Density: ρ_i = Σ_j m W_poly6(|x_i − x_j|) over the voxels within h of particle i (self
+// included), plus the ghost walls' density with GHOST_WALLS. The voxels of a row along x are
+// contiguous in sorted order, so one range is read per row: 9 rows of 3 voxels of h, or 25 of 5
+// voxels of h/2 (SEARCH_RADIUS).
+//
+// It also packs what the force loop needs of each particle into two vec4s, so that every
+// neighbour there costs two loads and no division: (x, 1/ρ) and (v, p/(2ρ)).
 
 override GHOST_WALLS: bool = false;
 override PISTON: bool = false;
@@ -10,7 +14,17 @@ override PISTON: bool = false;
 @group(0) @binding(2) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(3) var<storage, read_write> density: array<f32>; // sorted
 @group(0) @binding(4) var<storage, read_write> state: StepState;
-@group(0) @binding(5) var<uniform> walls: WallTable;
+@group(0) @binding(5) var<storage, read> velocities: array<vec4f>;      // sorted
+@group(0) @binding(6) var<storage, read_write> packedPositions: array<vec4f>;  // (x, 1/ρ)
+@group(0) @binding(7) var<storage, read_write> packedVelocities: array<vec4f>; // (v, p/(2ρ))
+@group(0) @binding(8) var<storage, read_write> neighbourList: array<u32>;
+
+// The density loop also writes each particle's neighbour list for the force pass (the sorted
+// slots within h, itself included — its pair terms are zero), which then visits neighbours only:
+// on SIMD hardware a loop over candidates runs its whole body for every candidate some lane accepts.
+// The store is unconditional within the accepted branch: past the list's capacity every further
+// index lands on one spare slot, and the count says the list overflowed.
+
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
@@ -20,14 +34,21 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let c = cellCoords(xi);
   let dims = vec3i(params.gridDims);
   var sum = 0.0;
-  for (var z = max(c.z - 1, 0); z <= min(c.z + 1, dims.z - 1); z++) {
-    for (var y = max(c.y - 1, 0); y <= min(c.y + 1, dims.y - 1); y++) {
-      let first = cellStart[cellIndex(vec3i(max(c.x - 1, 0), y, z))];
-      let last = cellStart[cellIndex(vec3i(min(c.x + 1, dims.x - 1), y, z)) + 1u];
-      for (var j = first; j < last; j++) {
+  let base = i * params.neighbourStride;
+  let capacity = params.neighbourStride - 2u;
+  var found = 0u;
+  let R = SEARCH_RADIUS;
+  for (var z = max(c.z - R, 0); z <= min(c.z + R, dims.z - 1); z++) {
+    for (var y = max(c.y - R, 0); y <= min(c.y + R, dims.y - 1); y++) {
+      let range = rowRange(xi, y, z, c.x);
+      for (var j = range.x; j < range.y; j++) {
         let d = xi - positions[j].xyz;
         let r2 = dot(d, d);
-        if (r2 < params.h2) { sum += poly6(r2); }
+        if (r2 < params.h2) {
+          sum += poly6(r2);
+          neighbourList[base + 1u + min(found, capacity)] = j;
+          found++;
+        }
       }
     }
   }
@@ -36,5 +57,11 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     if (PISTON) { xMin = pistonPosition(state.pistonTime); }
     sum += ghostTerms(xi, xMin).density;
   }
-  density[i] = params.mass * sum;
+  // More neighbours than room: a count past the capacity tells the force pass to walk the grid.
+  neighbourList[base] = found;
+  let rho = params.mass * sum;
+  density[i] = rho;
+  let invRho = 1.0 / rho;
+  packedPositions[i] = vec4f(xi, invRho);
+  packedVelocities[i] = vec4f(velocities[i].xyz, 0.5 * pressureOf(rho) * invRho);
 }

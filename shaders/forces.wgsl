@@ -19,59 +19,87 @@ override GHOST_WALLS: bool = false;
 override ARTIFICIAL_VISCOSITY: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
-@group(0) @binding(1) var<storage, read> positions: array<vec4f>;      // sorted
-@group(0) @binding(2) var<storage, read> velocities: array<vec4f>;     // sorted
-@group(0) @binding(3) var<storage, read> density: array<f32>;          // sorted
-@group(0) @binding(4) var<storage, read> cellStart: array<u32>;
-@group(0) @binding(5) var<storage, read_write> positionsOut: array<vec4f>;
-@group(0) @binding(6) var<storage, read_write> velocitiesOut: array<vec4f>;
-@group(0) @binding(7) var<storage, read_write> state: StepState;
-@group(0) @binding(8) var<uniform> walls: WallTable;
+@group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;   // sorted (x, 1/ρ)
+@group(0) @binding(2) var<storage, read> packedVelocities: array<vec4f>;  // sorted (v, p/(2ρ))
+@group(0) @binding(3) var<storage, read> cellStart: array<u32>;
+@group(0) @binding(4) var<storage, read_write> positionsOut: array<vec4f>;
+@group(0) @binding(5) var<storage, read_write> velocitiesOut: array<vec4f>;
+@group(0) @binding(6) var<storage, read_write> state: StepState;
+
+@group(0) @binding(7) var<storage, read> neighbourList: array<u32>;
+
+// The pair sums of one particle's neighbours (see the formulas above).
+struct PairSums {
+  pressure: vec3f,
+  viscosity: vec3f,
+  artificial: vec3f,
+}
+
+// Particle i's own values the pair terms use.
+struct Particle {
+  x: vec3f,
+  v: vec3f,
+  rho: f32,
+  halfP: f32,
+}
+
+fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
+  let pj = packedPositions[j];
+  let d = me.x - pj.xyz;
+  let r2 = dot(d, d);
+  if (r2 >= params.h2) { return; }
+  // 1/r and r from one inverse square root; coincident particles (r = 0) get no pressure force
+  // (the gradient of a symmetric kernel at its centre is zero), never a NaN.
+  let invR = select(0.0, inverseSqrt(r2), r2 > 0.0);
+  let w = 1.0 - r2 * invR * params.invH;
+  let invRhoJ = pj.w;
+  let vj = packedVelocities[j];
+  // ∇W = spikyGradScaled (1 − q)² r⃗/r;  (p_i + p_j)/(2ρ_j) = p_i/2 · (1/ρ_j) + p_j/(2ρ_j).
+  let gradFactor = params.spikyGradScaled * w * w * invR;
+  (*sums).pressure -= ((me.halfP * invRhoJ + vj.w) * gradFactor) * d;
+  if (VISCOSITY) {
+    (*sums).viscosity += (vj.xyz - me.v) * (params.viscLaplacianScaled * w * invRhoJ);
+  }
+  if (ARTIFICIAL_VISCOSITY) {
+    // Π_ij = −α c h (v_ij·r_ij)/((r² + 0.01h²) ρ̄_ij) for approaching pairs only.
+    let approach = dot(me.v - vj.xyz, d);
+    if (approach < 0.0) {
+      let pi = -params.artificialViscosity * approach / ((r2 + 0.01 * params.h2) * 0.5 * (me.rho + 1.0 / invRhoJ));
+      (*sums).artificial -= (pi * gradFactor) * d;
+    }
+  }
+}
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
   if (i >= params.particleCount) { return; }
-  let xi = positions[i].xyz;
-  let vi = velocities[i].xyz;
-  let rhoI = density[i];
+  let packedI = packedPositions[i];
+  let xi = packedI.xyz;
+  let vi = packedVelocities[i].xyz;
+  let rhoI = 1.0 / packedI.w;
   let pI = pressureOf(rhoI);
-  let c = cellCoords(xi);
-  let dims = vec3i(params.gridDims);
-  var pressureSum = vec3f(0.0);
-  var viscositySum = vec3f(0.0);
-  var artificialSum = vec3f(0.0);
-  for (var z = max(c.z - 1, 0); z <= min(c.z + 1, dims.z - 1); z++) {
-    for (var y = max(c.y - 1, 0); y <= min(c.y + 1, dims.y - 1); y++) {
-      let first = cellStart[cellIndex(vec3i(max(c.x - 1, 0), y, z))];
-      let last = cellStart[cellIndex(vec3i(min(c.x + 1, dims.x - 1), y, z)) + 1u];
-      for (var j = first; j < last; j++) {
-        let d = xi - positions[j].xyz;
-        let r2 = dot(d, d);
-        if (r2 >= params.h2 || j == i) { continue; }
-        let r = sqrt(r2);
-        let w = 1.0 - r * params.invH;
-        let rhoJ = density[j];
-        // ∇W = spikyGradScaled (1 − q)² r⃗/r; coincident particles (r = 0) get no pressure force
-        // (the gradient of a symmetric kernel at its centre is zero), never a NaN.
-        let invR = select(0.0, 1.0 / r, r > 0.0);
-        let gradFactor = params.spikyGradScaled * w * w * invR;
-        pressureSum += (-(pI + pressureOf(rhoJ)) / (2.0 * rhoJ) * gradFactor) * d;
-        let vj = velocities[j].xyz;
-        if (VISCOSITY) {
-          viscositySum += (vj - vi) * (params.viscLaplacianScaled * w / rhoJ);
-        }
-        if (ARTIFICIAL_VISCOSITY) {
-          // Π_ij = −α c h (v_ij·r_ij)/((r² + 0.01h²) ρ̄_ij) for approaching pairs only.
-          let approach = dot(vi - vj, d);
-          if (approach < 0.0) {
-            let pi = -params.artificialViscosity * approach / ((r2 + 0.01 * params.h2) * 0.5 * (rhoI + rhoJ));
-            artificialSum -= (pi * gradFactor) * d;
-          }
-        }
+  let me = Particle(xi, vi, rhoI, 0.5 * pI);
+  var sums = PairSums(vec3f(0.0), vec3f(0.0), vec3f(0.0));
+  let base = i * params.neighbourStride;
+  let listed = neighbourList[base];
+  if (listed <= params.neighbourStride - 2u) {
+    for (var k = 1u; k <= listed; k++) { addPair(&sums, me, neighbourList[base + k]); }
+  } else {
+    // More neighbours than the list holds (a strongly compressed start): walk the grid.
+    let c = cellCoords(xi);
+    let dims = vec3i(params.gridDims);
+    let R = SEARCH_RADIUS;
+    for (var z = max(c.z - R, 0); z <= min(c.z + R, dims.z - 1); z++) {
+      for (var y = max(c.y - R, 0); y <= min(c.y + R, dims.y - 1); y++) {
+        let range = rowRange(xi, y, z, c.x);
+        for (var j = range.x; j < range.y; j++) { addPair(&sums, me, j); }
       }
     }
   }
+  var pressureSum = sums.pressure;
+  let viscositySum = sums.viscosity;
+  let artificialSum = sums.artificial;
   let dt = state.dt;
   var xMin = params.domainMin.x;
   if (PISTON) { xMin = pistonPosition(state.pistonTime); }

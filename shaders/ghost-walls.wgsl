@@ -1,8 +1,8 @@
 // Ghost walls (src/physics/walls.ts): the density D(d) and pressure gradient F(d) of a ghost
 // lattice behind a wall at distance d, tabulated over [d0, h] (d0 = s/2) in 64 samples, and the
 // quadrant terms Q(d1, d2) that inclusion–exclusion subtracts where two walls meet (64 × 64, row
-// d1). Closer than d0, D is held at D(d0) and the force is zero. The pass that includes this file
-// binds `walls: WallTable`.
+// d1). Closer than d0, D is held at D(d0) and the force is zero. Included (with its bind group 1)
+// only in the variants compiled with GHOST_WALLS; the others include ghost-walls-off.wgsl.
 
 // Host layout: WALL_TABLE in src/sim/uniforms.ts.
 struct WallTable {
@@ -12,6 +12,8 @@ struct WallTable {
   quadrantDensity: array<vec4f, 1024>,  // Q_D(d1, d2) [1/m³]
   quadrantForce: array<vec4f, 1024>,    // Q_F(d1, d2) along the first wall's normal [1/m⁴]
 }
+
+@group(1) @binding(0) var<uniform> walls: WallTable;
 
 const WALL_SAMPLES: u32 = 64u;
 

@@ -2,72 +2,44 @@
 import { acquireGpu, adapterLabel, type AdapterDescription } from '../../src/gpu/device.ts';
 import { errorCostChart, renderToPng, stabilityMapChart, type StabilityCell } from '../../src/validation/plots.ts';
 import { mapSmoothingRadius, runAdaptivePoint, runMapPoint, type AdaptivePoint, type MapPoint } from '../../src/validation/stability-map.ts';
-import { planSettings, runValidation, type RunResult, type SweepPlan } from '../../src/validation/sweep.ts';
+import { runValidation, type RunResult, type RunSetting } from '../../src/validation/sweep.ts';
 
-export interface SweepOutput {
-  adapter: string;
-  adapterDescription: AdapterDescription;
-  userAgent: string;
-  runs: RunResult[];
-  reference: RunResult | null;
+let gpu: Awaited<ReturnType<typeof acquireGpu>> | undefined;
+
+async function device(): Promise<GPUDevice> {
+  gpu ??= await acquireGpu(navigator.gpu);
+  return gpu.device;
 }
 
-export async function runSweep(plan: SweepPlan): Promise<SweepOutput> {
-  const gpu = await acquireGpu(navigator.gpu);
-  const settings = planSettings(plan);
-  const runs: RunResult[] = [];
-  const started = performance.now();
-  for (const [i, setting] of settings.entries()) {
-    const label = `${setting.case} N=${setting.particles} k=${setting.k} dt=${setting.dt} ${setting.sort}`;
-    let last = -1;
-    const r = await runValidation(gpu.device, setting, (f) => {
-      const pct = Math.floor(f * 4) * 25;
-      if (pct !== last) {
-        last = pct;
-        console.log(`report: run ${i + 1}/${settings.length} ${label}: ${pct} %`);
-      }
-    });
-    runs.push(r);
-    const elapsed = (performance.now() - started) / 1000;
-    console.log(
-      `report: run ${i + 1}/${settings.length} ${label}: ${r.stable ? `error ${r.error?.toPrecision(3)}` : 'UNSTABLE'}, ` +
-        `${r.wallPerSimSecond.toPrecision(3)} s/s, ${r.steps} steps (${elapsed.toFixed(0)} s elapsed, ~${((elapsed / (i + 1)) * (settings.length - i - 1)).toFixed(0)} s left)`,
-    );
-  }
-  let reference: RunResult | null = null;
-  if (plan.reference) {
-    console.log(`report: convergence reference: dam-break N=${plan.reference.particles} adaptive dt ≤ ${plan.reference.maxDt}`);
-    reference = await runValidation(gpu.device, {
-      case: 'dam-break',
-      particles: plan.reference.particles,
-      k: plan.stiffness[plan.stiffness.length - 1],
-      dt: 'adaptive',
-      maxDt: plan.reference.maxDt,
-      sort: 'counting',
-    });
-    console.log(`report: reference done: ${reference.stable ? `error ${reference.error?.toPrecision(3)}` : 'UNSTABLE'}, ${reference.steps} steps`);
-  }
-  gpu.device.destroy();
-  return { adapter: adapterLabel(gpu.adapterDescription), adapterDescription: gpu.adapterDescription, userAgent: navigator.userAgent, runs, reference };
+/** The adapter this page runs on. */
+export async function describe(): Promise<{ adapter: string; adapterDescription: AdapterDescription; userAgent: string }> {
+  await device();
+  return { adapter: adapterLabel(gpu!.adapterDescription), adapterDescription: gpu!.adapterDescription, userAgent: navigator.userAgent };
 }
 
-export async function runStabilityMap(config: { ks: number[]; dts: number[]; particles: number }): Promise<{ points: MapPoint[]; adaptive: AdaptivePoint[]; h: number }> {
-  const gpu = await acquireGpu(navigator.gpu);
-  const points: MapPoint[] = [];
-  let n = 0;
-  for (const k of config.ks)
-    for (const dt of config.dts) {
-      const p = await runMapPoint(gpu.device, k, dt, config.particles);
-      points.push(p);
-      console.log(`report: stability map ${++n}/${config.ks.length * config.dts.length}: k=${k} dt=${dt}: ${p.stable ? 'stable' : `unstable (${p.reason})`}`);
+/** One run of the sweep (the Node side loops over the settings, so no single call lasts long). */
+export async function runOne(input: { setting: RunSetting; label: string }): Promise<RunResult> {
+  let last = -1;
+  return runValidation(await device(), input.setting, (f) => {
+    const pct = Math.floor(f * 4) * 25;
+    if (pct !== last) {
+      last = pct;
+      console.log(`report: ${input.label}: ${pct} %`);
     }
-  const adaptive: AdaptivePoint[] = [];
-  for (const k of config.ks) {
-    const a = await runAdaptivePoint(gpu.device, k, config.particles);
-    adaptive.push(a);
-    console.log(`report: adaptive at k=${k}: ${a.stepsPerSimSecond.toFixed(0)} steps per simulated second (mean dt ${a.meanDt.toExponential(2)} s)`);
+  });
+}
+
+/** One row (one k) of the stability map, and the adaptive step's cost at that k. */
+export async function runStabilityRow(config: { k: number; dts: number[]; particles: number }): Promise<{ points: MapPoint[]; adaptive: AdaptivePoint; h: number }> {
+  const d = await device();
+  const points: MapPoint[] = [];
+  for (const dt of config.dts) {
+    const p = await runMapPoint(d, config.k, dt, config.particles);
+    points.push(p);
+    console.log(`report: stability map k=${config.k} dt=${dt}: ${p.stable ? 'stable' : `unstable (${p.reason})`}`);
   }
-  gpu.device.destroy();
+  const adaptive = await runAdaptivePoint(d, config.k, config.particles);
+  console.log(`report: adaptive at k=${config.k}: ${adaptive.stepsPerSimSecond.toFixed(0)} steps per simulated second (mean dt ${adaptive.meanDt.toExponential(2)} s)`);
   return { points, adaptive, h: mapSmoothingRadius(config.particles) };
 }
 

@@ -14,6 +14,8 @@ export interface StepBenchConfig {
   counts: number[];
   sorts: SortMethod[];
   hOverSpacing: number;
+  /** Voxels per h of the GPU grid (1 or 2). */
+  cellsPerH: 1 | 2;
   warmupSteps: number;
   /** Timed steps: at least minSteps, and more until minMs of GPU time is covered (at most maxSteps). */
   minSteps: number;
@@ -68,7 +70,7 @@ export async function runStepBenchmark(config: StepBenchConfig): Promise<StepBen
     const positions = fillBoxes(fluid, params.particleSpacing, 7);
     const meanNeighbours = meanNeighbourCount(positions, params);
     for (const sort of config.sorts) {
-      const sim = await Simulation.create(device, { params, positions, sort });
+      const sim = await Simulation.create(device, { params, positions, sort, cellsPerH: config.cellsPerH });
       console.log(`bench: N=${count} ${sort}: warm-up ${config.warmupSteps} steps`);
       sim.step(config.warmupSteps);
       await device.queue.onSubmittedWorkDone();
@@ -92,7 +94,7 @@ export async function runStepBenchmark(config: StepBenchConfig): Promise<StepBen
         count,
         sort,
         hOverSpacing: config.hOverSpacing,
-        cellCount: sim.derived.grid.cellCount,
+        cellCount: sim.gridSpec.cellCount,
         meanNeighbours,
         steps: stepTimes.length,
         gpuMsPerStep,

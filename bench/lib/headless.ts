@@ -7,18 +7,19 @@ export interface HeadlessRun<T> {
   readonly browserVersion: string;
 }
 
+/** Calls `exportName(arg)` of a module in the open page. */
+export type PageCall = <T>(modulePath: string, exportName: string, arg: unknown) => Promise<T>;
+
 /**
- * Serves the app, opens `pagePath` in headless Chromium (SwiftShader, or the real GPU with `gpu`),
- * calls `exportName(arg)` of `modulePath` in the page and returns its result. Console lines from the
- * page are echoed as progress; page errors abort the run. Everything is closed afterwards.
+ * Serves the app, opens `pagePath` in headless Chromium (SwiftShader, or the real GPU with `gpu`)
+ * and hands `body` a function that calls exports of modules in the page, one call at a time (each
+ * call may take minutes: a long sweep is many calls, not one). Console lines from the page are
+ * echoed as progress; page errors abort the run. Everything is closed afterwards.
  */
-export async function runInHeadlessPage<T>(options: {
-  pagePath: string;
-  modulePath: string;
-  exportName: string;
-  arg: unknown;
-  gpu?: boolean;
-}): Promise<HeadlessRun<T>> {
+export async function withHeadlessPage<R>(
+  options: { pagePath: string; gpu?: boolean },
+  body: (call: PageCall, browserVersion: string) => Promise<R>,
+): Promise<R> {
   const server = await startDevServer();
   const browser = await launchBrowser({ gpu: options.gpu });
   try {
@@ -30,15 +31,30 @@ export async function runInHeadlessPage<T>(options: {
     });
     page.on('pageerror', (e) => failures.push(e instanceof Error ? e.message : String(e)));
     await page.goto(new URL(options.pagePath, server.url).href);
-    const result = (await page.evaluate(
-      `import(${JSON.stringify(options.modulePath)}).then((m) => m[${JSON.stringify(options.exportName)}](${JSON.stringify(options.arg)}))`,
-    )) as T;
-    if (failures.length > 0) throw new Error(`the page reported errors:\n${failures.join('\n')}`);
-    return { result, browserVersion: await browser.version() };
+    const call: PageCall = async <T>(modulePath: string, exportName: string, arg: unknown) => {
+      const result = (await page.evaluate(`import(${JSON.stringify(modulePath)}).then((m) => m[${JSON.stringify(exportName)}](${JSON.stringify(arg)}))`)) as T;
+      if (failures.length > 0) throw new Error(`the page reported errors:\n${failures.join('\n')}`);
+      return result;
+    };
+    return await body(call, await browser.version());
   } finally {
     await browser.close().catch(() => undefined);
     await server.close();
   }
+}
+
+/** One call in a fresh headless page (see withHeadlessPage). */
+export async function runInHeadlessPage<T>(options: {
+  pagePath: string;
+  modulePath: string;
+  exportName: string;
+  arg: unknown;
+  gpu?: boolean;
+}): Promise<HeadlessRun<T>> {
+  return withHeadlessPage(options, async (call, browserVersion) => ({
+    result: await call<T>(options.modulePath, options.exportName, options.arg),
+    browserVersion,
+  }));
 }
 
 /** What a results file says about where it was measured. */

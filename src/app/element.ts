@@ -5,6 +5,8 @@ import type { AppWarning, FluidApp, FrameStats } from './fluid-app.ts';
 import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
 import { MessageList } from './messages.ts';
 import { ControlPanel } from './panel.ts';
+import { paramApplies } from '../params/applicability.ts';
+import { SCENES } from '../scenes/catalog.ts';
 import { attachPointer } from './pointer.ts';
 import { onDeviceLost } from './shared-gpu.ts';
 import { StatsOverlay } from './stats-overlay.ts';
@@ -206,6 +208,7 @@ export class SphFluidElement extends HTMLElement {
       this.keyboard(),
     );
     for (const w of app.warnings) this.showWarning(w);
+    this.syncPanel();
     if (typeof IntersectionObserver === 'function') {
       const observer = new IntersectionObserver((entries) => app.setVisible(entries.some((e) => e.isIntersecting)));
       observer.observe(this);
@@ -268,7 +271,10 @@ export class SphFluidElement extends HTMLElement {
   }
 
   private syncPanel(): void {
-    if (this.app) this.panel?.update(this.app.params, this.app.isRunning);
+    if (!this.app || !this.panel) return;
+    const values = this.app.params;
+    this.panel.update(values, this.app.isRunning);
+    this.panel.showOnly((key) => paramApplies(key, values, SCENES[values.scene]));
   }
 
   private dispatch<K extends keyof SphFluidEventMap>(type: K, detail: SphFluidEventMap[K]): void {

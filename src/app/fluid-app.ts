@@ -13,6 +13,7 @@ import { CFL_FACTOR, cflNumber, initialTimeStep, soundSpeed, type TimeStepLimit 
 import { Emitter } from './emitter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 import { StepScheduler } from './step-scheduler.ts';
+import { LiveValidation, type LiveError } from './live-validation.ts';
 
 /** What the stats overlay shows, once per frame whose GPU results have come back. */
 export interface FrameStats {
@@ -38,6 +39,8 @@ export interface FrameStats {
   readonly fluid: FluidStats | null;
   /** CFL number dt·(c + |v|max)/h of the current dt, c = √k. */
   readonly cfl: number | null;
+  /** The scene's error against its reference (dam break, hydrostatic tank), when it has one. */
+  readonly validation: LiveError | null;
 }
 
 /** A warning that stays until the condition is gone (message null clears it). */
@@ -81,7 +84,8 @@ export class FluidApp {
   private lastFrameTime = 0;
   private simTime = 0;
   private pendingSteps = 0;
-  private profiler: GpuProfiler;
+  /** Timestamp queries only while the stats are shown (created on first use). */
+  private profilerInstance?: GpuProfiler;
   private lastFluidStats: FluidStats | null = null;
   private framesInFlight = 0;
   private frameIndex = 0;
@@ -92,9 +96,16 @@ export class FluidApp {
   private readonly speedWindow: { wall: number; sim: number }[] = [];
   private escapedReported = 0;
   private readonly activeWarnings = new Map<AppWarning['key'], string>();
+  private readonly live = new LiveValidation();
+  private lastLiveError: LiveError | null = null;
   private queue: Promise<unknown> = Promise.resolve();
   private readonly context: GPUCanvasContext;
   private readonly format: GPUTextureFormat;
+
+  private get profiler(): GpuProfiler {
+    this.profilerInstance ??= new GpuProfiler(this.gpu.device);
+    return this.profilerInstance;
+  }
 
   private warn(warning: AppWarning): void {
     if (warning.message === null) {
@@ -121,7 +132,6 @@ export class FluidApp {
     this.running = !values.paused;
     this.context = context;
     this.format = format;
-    this.profiler = new GpuProfiler(gpu.device);
     this.camera = new OrbitCamera(scenePose(setup));
     this.scheduler = new StepScheduler(values.substeps);
     this.dtEstimate = this.expectedDt();
@@ -137,7 +147,7 @@ export class FluidApp {
       params: setup.params,
       positions: setup.positions,
       sort: values.sort,
-      interaction: values.interaction,
+      interaction: setup.scene.interaction && values.interaction,
     });
     const renderer = await Renderer.create(gpu.device, format, renderSettings(values, setup));
     const app = new FluidApp(canvas, gpu, values, setup, simulation, renderer, context, format);
@@ -204,9 +214,19 @@ export class FluidApp {
     if (visible) this.frameHandle = requestAnimationFrame((t) => this.frame(t));
   }
 
-  /** Where the user pushes, or null; ignored unless the interaction parameter is on. */
+  /** Where the user pushes, or null; ignored unless the scene offers it and the parameter is on. */
   setInteraction(interaction: Interaction | null): void {
-    if (this.values.interaction) this.simulation.setInteraction(interaction);
+    if (this.pushEnabled) this.simulation.setInteraction(interaction);
+  }
+
+  /** Whether the push is compiled in: the scene offers it and the parameter asks for it. */
+  get pushEnabled(): boolean {
+    return this.setup.scene.interaction && this.values.interaction;
+  }
+
+  /** Whether timestamp queries exist (only once the stats have been shown). */
+  get hasProfiler(): boolean {
+    return this.profilerInstance !== undefined;
   }
 
   /**
@@ -243,7 +263,7 @@ export class FluidApp {
     cancelAnimationFrame(this.frameHandle);
     this.simulation.destroy();
     this.renderer.destroy();
-    this.profiler.destroy();
+    this.profilerInstance?.destroy();
     this.context.unconfigure();
     this.events.clear();
   }
@@ -254,7 +274,7 @@ export class FluidApp {
     this.values = next;
     if (keys.includes('paused')) this.running = !next.paused;
     if (keys.includes('sort')) await this.simulation.setSortMethod(next.sort);
-    if (keys.includes('interaction')) await this.simulation.setInteractionEnabled(next.interaction);
+    if (keys.includes('interaction') || keys.includes('scene')) await this.simulation.setInteractionEnabled(SCENES[next.scene].interaction && next.interaction);
     if (keys.includes('stats') && next.stats) await this.simulation.enableStats();
     if (keys.includes('substeps')) this.scheduler.setMaxSteps(next.substeps);
     if (effects.has('reset')) {
@@ -277,6 +297,8 @@ export class FluidApp {
   private afterReset(): void {
     this.simTime = 0;
     this.lastFluidStats = null;
+    this.lastLiveError = null;
+    this.live.reset();
     this.guard.clear();
     this.speedWindow.length = 0;
     this.escapedReported = 0;
@@ -353,6 +375,7 @@ export class FluidApp {
     const statsEncoded = this.simulation.encodeStats(encoder);
     const slot = statsEncoded && steps > 0 ? this.guard.checkpointSlot(frame) : null;
     if (slot !== null) this.simulation.encodeCheckpoint(encoder, slot);
+    const liveError = timed ? this.live.encode(encoder, this.simulation, this.setup.scene, this.setup.params, performance.now()) : null;
     this.renderer.encode(
       encoder,
       this.context.getCurrentTexture().createView(),
@@ -375,6 +398,10 @@ export class FluidApp {
       this.lastGpuDone = done;
     }).finally(() => this.framesInFlight--);
     void this.report(frame, frameMs, steps, statsEncoded, timed);
+    if (liveError)
+      void liveError().then((e) => {
+        if (!this.destroyed) this.lastLiveError = e;
+      });
   }
 
   private async report(frame: number, frameMs: number, steps: number, statsEncoded: boolean, timed: boolean): Promise<void> {
@@ -416,6 +443,7 @@ export class FluidApp {
       escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,
       cfl: vmax !== undefined ? cflNumber(p, dt, vmax) : null,
+      validation: this.lastLiveError,
     });
   }
 

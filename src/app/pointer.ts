@@ -54,7 +54,7 @@ export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp): () => v
   const down = (event: PointerEvent) => {
     canvas.setPointerCapture(event.pointerId);
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
-    const orbit = event.button === 2 || event.shiftKey || pointers.size > 1 || !app.params.interaction;
+    const orbit = event.button === 2 || event.shiftKey || pointers.size > 1 || !app.pushEnabled;
     mode = orbit ? 'orbit' : 'push';
     if (pointers.size > 1) app.setInteraction(null);
     last = null;

@@ -40,6 +40,11 @@ export class StatsOverlay {
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
     }
     if (s.escaped > 0) rows.push(`⚠ ${s.escaped} particles put back into the tank`);
+    const v = s.validation;
+    if (v?.kind === 'dam-break')
+      rows.push(`front Z = x/a ${v.Z.toFixed(2)} at T = ${v.T.toFixed(2)}; Martin & Moyce: ${v.experimentZ !== null ? v.experimentZ.toFixed(2) : 'not measured at this T'}`);
+    if (v?.kind === 'hydrostatic')
+      rows.push(`vs p = ρ0 g (H − y): pressure error ${pct(v.pressureL2)}, density max ${pct(v.densityMax)} / mean ${pct(v.densityMean)}, mean speed ${v.meanSpeed.toFixed(3)} m/s`);
     if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cfl > CFL_WARNING ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
     this.lines.replaceChildren(...rows.map((text) => this.row(text)));
     if (this.expanded) this.breakdown.replaceChildren(...s.passes.map((p) => this.row(`${p.label} ${p.ms.toFixed(3)} ms`)));

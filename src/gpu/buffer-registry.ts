@@ -38,6 +38,11 @@ export class BufferRegistry {
     return this.live.size;
   }
 
+  /** Labels of the live buffers (what a scene carries). */
+  get liveLabels(): string[] {
+    return [...this.live.keys()].map((b) => b.label);
+  }
+
   get liveBytes(): number {
     let sum = 0;
     for (const size of this.live.values()) sum += size;

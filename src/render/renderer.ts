@@ -28,6 +28,13 @@ export interface RenderSettings {
   colorRange: number;
   /** Draw the tank's edges. */
   showTank: boolean;
+  /**
+   * Leave out the passes the settings do not need (default true): no thickness pass without
+   * absorption, no curvature flow at 0 iterations or in views that do not show it. False encodes
+   * them at zero strength (absorption 0, flow step 0) — to measure the saving, and to test that it
+   * changes nothing else.
+   */
+  prune: boolean;
 }
 
 export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
@@ -40,7 +47,11 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   absorption: 120,
   colorRange: 1,
   showTank: true,
+  prune: true,
 };
+
+/** Curvature-flow iterations an unpruned frame runs when the settings ask for none (at step 0). */
+const UNPRUNED_ITERATIONS = 30;
 
 /** What a frame shows: the particles, the camera, the tank. */
 export interface FrameInputs {
@@ -50,11 +61,14 @@ export interface FrameInputs {
   readonly restDensity: number;
 }
 
-/** Passes each view needs (the others are not encoded). */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean } {
+/** Passes each view needs (the others are not encoded), and the flow's iterations. */
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number } {
+  if (!s.prune) return { thickness: true, flow: true, iterations: Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) };
+  const flow = s.smoothingIterations > 0 && (s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals');
   return {
     thickness: (s.view === 'final' && s.absorption > 0) || s.view === 'thickness',
-    flow: s.smoothingIterations > 0 && (s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals'),
+    flow,
+    iterations: flow ? s.smoothingIterations : 0,
   };
 }
 
@@ -155,7 +169,7 @@ export class Renderer {
     this.rect.encode(encoder, frame.particles.positions, frame.particles.count, profiler);
     this.spheres.encodeGBuffer(encoder, g, frame.particles, s.colorMode, this.uniformGroup, profiler);
     if (n.thickness) this.spheres.encodeThickness(encoder, g, frame.particles, this.uniformGroup, profiler);
-    const iterations = n.flow ? s.smoothingIterations : 0;
+    const iterations = n.iterations;
     this.flow.encode(encoder, iterations, this.rect.tiles, profiler);
     this.smoothed = CurvatureFlowPass.result(g, iterations);
     this.shade.encode(
@@ -207,7 +221,8 @@ export class Renderer {
         backgroundTop: [0.86, 0.9, 0.95],
         depthThreshold: 4 * s.particleRadius,
         backgroundBottom: [0.32, 0.36, 0.42],
-        flowStep: 0.9,
+        // Zero strength where an unpruned frame runs a flow nobody asked for.
+        flowStep: s.smoothingIterations > 0 ? 0.9 : 0,
         particleColor: [0.25, 0.55, 0.95],
         colorRange: s.colorRange,
         gbufferSize: [g.width, g.height],

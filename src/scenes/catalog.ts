@@ -17,6 +17,7 @@ export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
     fluid: [{ kind: 'box', min: [0, 0, 0], max: [a, 2 * a, a / 2] }],
     camera: { yaw: 0.45, pitch: 0.3 },
     defaults: {},
+    interaction: true,
     reference: 'martin-moyce-1952',
   },
   'double-dam-break': {
@@ -30,6 +31,7 @@ export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
     ],
     camera: { yaw: 0.5, pitch: 0.35 },
     defaults: { particles: 32768 },
+    interaction: true,
   },
   drop: {
     id: 'drop',
@@ -42,6 +44,7 @@ export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
     ],
     camera: { yaw: 0.6, pitch: 0.5 },
     defaults: { particles: 32768, viscosity: 0.1 },
+    interaction: true,
   },
   hydrostatic: {
     id: 'hydrostatic',
@@ -50,7 +53,8 @@ export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
     domain: { min: [0, 0, 0], max: [a, 2.5 * a, a / 2] },
     fluid: [{ kind: 'box', min: [0, 0, 0], max: [a, 2 * a, a / 2] }],
     camera: { yaw: 0.5, pitch: 0.25 },
-    defaults: { particles: 8192, viscosity: 0.5 },
+    defaults: { particles: 8192, viscosity: 0.5, interaction: false },
+    interaction: false,
     reference: 'hydrostatic',
   },
   'wave-tank': {
@@ -62,5 +66,6 @@ export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
     camera: { yaw: 0.35, pitch: 0.4 },
     defaults: { particles: 32768, viscosity: 0.05 },
     piston: { amplitude: 0.6 * a, period: 0.6 },
+    interaction: true,
   },
 };

@@ -22,6 +22,8 @@ export interface SceneDescriptor {
   readonly defaults: Partial<ParamValues>;
   /** A wall that moves: the x = min wall oscillates as x(t) = min + A(1 − cos 2πt/T)/2 (a piston wave maker). */
   readonly piston?: { readonly amplitude: number; readonly period: number };
+  /** Whether the user may push the fluid (a still tank for measurement does not offer it). */
+  readonly interaction: boolean;
   /** The measured reference this scene can be checked against (see the report). */
   readonly reference?: 'martin-moyce-1952' | 'hydrostatic';
 }

@@ -15,20 +15,30 @@ function largestBuffer(limits: GPUSupportedLimits): number {
   return Math.min(limits.maxStorageBufferBindingSize, limits.maxBufferSize);
 }
 
-/** Largest particle count whose buffers fit this device: the vec4 state buffers are the largest, 16 bytes a particle. */
-export function maxParticleCount(limits: GPUSupportedLimits): number {
-  return Math.floor(largestBuffer(limits) / VEC4_BYTES);
+/**
+ * Bytes per particle of the largest per-particle buffer: the neighbour list (4 bytes × its stride)
+ * or, with a short list, the vec4 state buffers (16 bytes).
+ */
+function largestPerParticle(neighbourStride: number): { bytes: number; what: string } {
+  return 4 * neighbourStride > VEC4_BYTES ? { bytes: 4 * neighbourStride, what: 'neighbour list' } : { bytes: VEC4_BYTES, what: 'position buffer' };
 }
 
-export function checkCapacity(limits: GPUSupportedLimits, particleCount: number, cellCount: number): void {
+/** Largest particle count whose buffers fit this device (with a neighbour list of this stride). */
+export function maxParticleCount(limits: GPUSupportedLimits, neighbourStride = 1): number {
+  return Math.floor(largestBuffer(limits) / largestPerParticle(neighbourStride).bytes);
+}
+
+export function checkCapacity(limits: GPUSupportedLimits, particleCount: number, cellCount: number, neighbourStride = 1): void {
   if (!Number.isInteger(particleCount) || particleCount < 1)
     throw new CapacityError(`particle count must be a whole number ≥ 1, got ${particleCount}`);
   const limit = largestBuffer(limits);
   const which = limits.maxStorageBufferBindingSize <= limits.maxBufferSize ? 'maxStorageBufferBindingSize' : 'maxBufferSize';
-  if (particleCount * VEC4_BYTES > limit)
+  const largest = largestPerParticle(neighbourStride);
+  if (particleCount * largest.bytes > limit)
     throw new CapacityError(
-      `${particleCount.toLocaleString('en')} particles need ${MiB(particleCount * VEC4_BYTES)} per position buffer, ` +
-        `but this device's ${which} is ${MiB(limit)}: at most ${maxParticleCount(limits).toLocaleString('en')} particles fit.`,
+      `${particleCount.toLocaleString('en')} particles need ${MiB(particleCount * largest.bytes)} for their ${largest.what}, ` +
+        `but this device's ${which} is ${MiB(limit)}: at most ${maxParticleCount(limits, neighbourStride).toLocaleString('en')} particles fit ` +
+        `(fewer at a larger smoothing radius, whose longer neighbour lists take more memory).`,
     );
   if ((cellCount + 1) * 4 > limit || cellCount >= 0xffffffff)
     throw new CapacityError(

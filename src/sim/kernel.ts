@@ -6,15 +6,18 @@ import { simShaderSource, type SimShaderName } from './shaders.ts';
 /**
  * One compute pipeline (a shader entry point with its own bind group layout) and the bind groups
  * made for it. The passes in src/sim/passes are built from these; nothing here is created per frame.
+ * A kernel compiled with the ghost walls also has group 1: the wall table.
  */
 export class ComputeKernel {
   private groups: GPUBindGroup[] = [];
+  private wallsGroup?: GPUBindGroup;
 
   private constructor(
     private readonly device: GPUDevice,
     readonly label: string,
     private readonly pipeline: GPUComputePipeline,
     private readonly layout: GPUBindGroupLayout,
+    private readonly wallsLayout: GPUBindGroupLayout | undefined,
   ) {}
 
   static async create(
@@ -25,29 +28,44 @@ export class ComputeKernel {
       entryPoint?: string;
       bindings: readonly BindingKind[];
       constants?: Record<string, number>;
+      /** Compile with the ghost-wall terms (shaders/ghost-walls.wgsl, bind group 1). */
+      ghostWalls?: boolean;
     },
   ): Promise<ComputeKernel> {
     const constants = { WORKGROUP_SIZE, ...options.constants };
-    const code = simShaderSource(options.shader);
+    const ghostWalls = options.ghostWalls ?? false;
+    const code = simShaderSource(options.shader, { ghostWalls });
     const entryPoint = options.entryPoint ?? 'main';
-    const key = JSON.stringify([options.label, entryPoint, constants, options.bindings, code]);
-    const { pipeline, layout } = await cachedPipeline(device, key, async () => {
+    // The label names the variant, so a recorded frame shows which terms were compiled.
+    const variant = Object.entries(constants)
+      .filter(([k]) => k !== 'WORKGROUP_SIZE')
+      .map(([k, v]) => `${k}=${v}`)
+      .join(',');
+    const label = variant ? `${options.label}[${variant}]` : options.label;
+    const key = JSON.stringify([label, entryPoint, constants, options.bindings, code]);
+    const { pipeline, layout, wallsLayout } = await cachedPipeline(device, key, async () => {
       const layout = computeBindGroupLayout(device, options.label, options.bindings);
+      const wallsLayout = ghostWalls ? computeBindGroupLayout(device, `${options.label} walls`, ['uniform']) : undefined;
       const pipeline = await createComputePipeline(device, {
-        label: options.label,
+        label,
         code,
         entryPoint,
-        layout: device.createPipelineLayout({ label: options.label, bindGroupLayouts: [layout] }),
+        layout: device.createPipelineLayout({ label, bindGroupLayouts: wallsLayout ? [layout, wallsLayout] : [layout] }),
         constants,
       });
-      return { pipeline, layout };
+      return { pipeline, layout, wallsLayout };
     });
-    return new ComputeKernel(device, options.label, pipeline, layout);
+    return new ComputeKernel(device, label, pipeline, layout, wallsLayout);
   }
 
   /** Replaces the kernel's bind groups (one per list of buffers), after buffers were (re)built. */
   bind(...bufferLists: (GPUBuffer | { buffer: GPUBuffer; size: number })[][]): void {
     this.groups = bufferLists.map((buffers, i) => bindBuffers(this.device, `${this.label} #${i}`, this.layout, buffers));
+  }
+
+  /** The wall table for a kernel compiled with the ghost walls (ignored otherwise). */
+  bindWalls(table: GPUBuffer | undefined): void {
+    if (this.wallsLayout && table) this.wallsGroup = bindBuffers(this.device, `${this.label} walls`, this.wallsLayout, [table]);
   }
 
   /** Dispatches `threads` threads with bind group `group` (and its dynamic offset, if it has one). */
@@ -56,6 +74,10 @@ export class ComputeKernel {
     pass.setPipeline(this.pipeline);
     if (dynamicOffset === undefined) pass.setBindGroup(0, this.groups[group]);
     else pass.setBindGroup(0, this.groups[group], [dynamicOffset]);
+    if (this.wallsLayout) {
+      if (!this.wallsGroup) throw new Error(`${this.label}: compiled with ghost walls but no wall table is bound`);
+      pass.setBindGroup(1, this.wallsGroup);
+    }
     dispatchThreads(pass, threads, WORKGROUP_SIZE, this.device.limits.maxComputeWorkgroupsPerDimension);
   }
 }

@@ -21,18 +21,27 @@ export class ParticleBuffers {
   readonly sorted: ParticleStateBuffers;
   /** Density of each particle at the start of the last step, in `current`'s order [kg/m³]. */
   readonly density: GPUBuffer;
+  /** Sorted (x, 1/ρ) and (v, p/(2ρ)): what the force loop reads of each neighbour (the density pass writes them). */
+  readonly packedPositions: GPUBuffer;
+  readonly packedVelocities: GPUBuffer;
   readonly cellOfParticle: GPUBuffer;
   readonly rankInCell: GPUBuffer;
   /** Voxel id of each sorted slot (length paddedCount; the bitonic sort uses the padding). */
   readonly sortedKeys: GPUBuffer;
   /** Index in `current` of the particle in each sorted slot (length paddedCount). */
   readonly sortedSource: GPUBuffer;
+  /** The counting sort's slots before stabilisation (in atomic, scheduling-dependent order within a voxel). */
+  readonly scatteredSource: GPUBuffer;
   /** N rounded up to a power of two, for the bitonic sort. */
   readonly paddedCount: number;
+  /** Per particle: a count, then up to stride − 1 sorted slots of neighbours (density pass → force pass). */
+  neighbourList: GPUBuffer;
+  neighbourStride: number;
 
   constructor(
     private readonly registry: BufferRegistry,
     readonly count: number,
+    neighbourStride: number,
   ) {
     this.paddedCount = nextPowerOfTwo(count);
     const state = (which: string): ParticleStateBuffers => ({
@@ -43,15 +52,29 @@ export class ParticleBuffers {
     this.current = state('current');
     this.sorted = state('sorted');
     this.density = registry.create({ label: 'density', size: count * 4, usage: STORAGE | COPY | GPUBufferUsage.VERTEX });
+    this.packedPositions = registry.create({ label: 'packed positions', size: count * VEC4_BYTES, usage: STORAGE });
+    this.packedVelocities = registry.create({ label: 'packed velocities', size: count * VEC4_BYTES, usage: STORAGE });
     this.cellOfParticle = registry.create({ label: 'cell of particle', size: count * 4, usage: STORAGE });
     this.rankInCell = registry.create({ label: 'rank in cell', size: count * 4, usage: STORAGE });
     this.sortedKeys = registry.create({ label: 'sorted keys', size: this.paddedCount * 4, usage: STORAGE | COPY });
     this.sortedSource = registry.create({ label: 'sorted source', size: this.paddedCount * 4, usage: STORAGE | COPY });
+    this.scatteredSource = registry.create({ label: 'scattered source', size: count * 4, usage: STORAGE });
+    this.neighbourStride = neighbourStride;
+    this.neighbourList = registry.create({ label: 'neighbour list', size: count * neighbourStride * 4, usage: STORAGE });
+  }
+
+  /** Resizes the neighbour list for a new stride (h/spacing changed); true when it did, and passes must rebind. */
+  setNeighbourStride(stride: number): boolean {
+    if (stride === this.neighbourStride) return false;
+    this.registry.destroy(this.neighbourList);
+    this.neighbourStride = stride;
+    this.neighbourList = this.registry.create({ label: 'neighbour list', size: this.count * stride * 4, usage: STORAGE });
+    return true;
   }
 
   destroy(): void {
     for (const s of [this.current, this.sorted]) for (const b of [s.positions, s.velocities, s.ids]) this.registry.destroy(b);
-    for (const b of [this.density, this.cellOfParticle, this.rankInCell, this.sortedKeys, this.sortedSource]) this.registry.destroy(b);
+    for (const b of [this.density, this.packedPositions, this.packedVelocities, this.cellOfParticle, this.rankInCell, this.sortedKeys, this.sortedSource, this.scatteredSource, this.neighbourList]) this.registry.destroy(b);
   }
 }
 

@@ -15,6 +15,8 @@ import density from '../../shaders/density.wgsl?raw';
 import forces from '../../shaders/forces.wgsl?raw';
 import timestep from '../../shaders/timestep.wgsl?raw';
 import ghostWalls from '../../shaders/ghost-walls.wgsl?raw';
+import ghostWallsOff from '../../shaders/ghost-walls-off.wgsl?raw';
+import neighbourRows from '../../shaders/neighbour-rows.wgsl?raw';
 import stats from '../../shaders/stats.wgsl?raw';
 
 const PASS_SOURCES = {
@@ -36,10 +38,11 @@ export type SimShaderName = keyof typeof PASS_SOURCES;
 /** Passes that do not bind SimParams, and so compile without common.wgsl. */
 const GENERIC: ReadonlySet<SimShaderName> = new Set(['prefix-sum', 'bitonic-sort']);
 
-/** Passes that also include the ghost-wall table and its sampling functions. */
-const WITH_WALLS: ReadonlySet<SimShaderName> = new Set(['density', 'forces']);
+/** The neighbour loops: they include the row ranges and the ghost-wall terms (or the terms' stub). */
+const NEIGHBOUR_LOOPS: ReadonlySet<SimShaderName> = new Set(['density', 'forces']);
 
-export function simShaderSource(name: SimShaderName): string {
-  const parts = GENERIC.has(name) ? [dispatch] : WITH_WALLS.has(name) ? [dispatch, common, ghostWalls] : [dispatch, common];
+export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean } = {}): string {
+  const walls = options.ghostWalls ? ghostWalls : ghostWallsOff;
+  const parts = GENERIC.has(name) ? [dispatch] : NEIGHBOUR_LOOPS.has(name) ? [dispatch, common, neighbourRows, walls] : [dispatch, common];
   return `${parts.join('\n')}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
 }

@@ -2,7 +2,9 @@ import { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import { deriveConstants, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { checkCapacity } from './capacity.ts';
-import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { CELLS_PER_H } from './constants.ts';
+import { gridForDomain, type GridSpec } from '../physics/grid.ts';
+import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourStride, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
 import { stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
@@ -34,6 +36,14 @@ export interface SimulationSetup {
   readonly sort?: SortMethod;
   /** Compile the user's push into the step (setInteraction then moves it). */
   readonly interaction?: boolean;
+  /** Voxels per smoothing radius of the GPU grid (1 or 2; default CELLS_PER_H). */
+  readonly cellsPerH?: 1 | 2;
+  /**
+   * Leave out what the parameters do not use (default true). False compiles every term in and
+   * runs it at zero strength — for measuring what the pruning saves, and for testing that leaving
+   * a term out changes nothing but the cost.
+   */
+  readonly prune?: boolean;
 }
 
 /** The particle state read back to the CPU (tests, analysis); arrays in the GPU's current order. */
@@ -49,6 +59,15 @@ export interface ParticleReadback {
   readonly step: StepStateReadback;
 }
 
+/** Positions (xyzw), densities and the step state, read back without stalling (live validation). */
+export interface ParticleSnapshot {
+  readonly count: number;
+  readonly positions: Float32Array;
+  readonly velocities: Float32Array;
+  readonly density: Float32Array;
+  readonly step: StepStateReadback;
+}
+
 export interface GridReadback {
   readonly sortedKeys: Uint32Array;
   readonly sortedSource: Uint32Array;
@@ -56,6 +75,14 @@ export interface GridReadback {
 }
 
 type StageSet = { passes: SimStage[]; destroy(): void };
+
+/** A wall table of zeros, with a valid range (ghost walls compiled in at zero strength). */
+function zeroWallTable(): ArrayBuffer {
+  const table = new Float32Array(WALL_TABLE.size / 4);
+  table[0] = 0;
+  table[1] = 1;
+  return table.buffer;
+}
 
 
 /**
@@ -72,13 +99,20 @@ export class Simulation {
   readonly buffers: BufferRegistry;
   private readonly paramsBuffer: GPUBuffer;
   private readonly stepState: GPUBuffer;
-  private readonly wallsBuffer: GPUBuffer;
+  private wallsBuffer?: GPUBuffer;
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
+  private readonly prune: boolean;
+  private readonly cellsPerH: 1 | 2;
+  private gpuGrid: GridSpec;
   private timestep?: TimestepPass;
   private statsPass?: StatsPass;
   /** GPU copies of the state (for the stability guard to restore), by slot. */
   private checkpoints = new Map<number, GPUBuffer[]>();
+  private snapshotStaging?: GPUBuffer;
+  /** The wall table was created or dropped: the passes' bind groups must follow. */
+  private rebindWalls = false;
+  private snapshotBusy = false;
   private readonly stageSets = new Map<SortMethod, StageSet>();
   private particles: ParticleBuffers;
   private grid: GridBuffers;
@@ -96,13 +130,16 @@ export class Simulation {
     this.constants = deriveConstants(setup.params);
     this.sort = setup.sort ?? 'counting';
     this.interactionCompiled = setup.interaction ?? false;
+    this.prune = setup.prune ?? true;
+    this.cellsPerH = setup.cellsPerH ?? CELLS_PER_H;
+    this.gpuGrid = gridForDomain(setup.params.domain, setup.params.smoothingRadius / this.cellsPerH);
     const count = setup.positions.length / 3;
-    checkCapacity(device.limits, count, this.constants.grid.cellCount);
+    checkCapacity(device.limits, count, this.gpuGrid.cellCount, neighbourStride(setup.params));
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.stepState = this.buffers.create({ label: 'step state', size: STEP_STATE.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
-    this.wallsBuffer = this.buffers.create({ label: 'wall table', size: WALL_TABLE.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-    this.particles = new ParticleBuffers(this.buffers, count);
-    this.grid = new GridBuffers(this.buffers, this.constants.grid.cellCount);
+
+    this.particles = new ParticleBuffers(this.buffers, count, neighbourStride(setup.params));
+    this.grid = new GridBuffers(this.buffers, this.gpuGrid.cellCount);
     this.uploadParticles(setup.positions, setup.velocities);
     this.writeParams();
   }
@@ -125,6 +162,11 @@ export class Simulation {
 
   get derived(): DerivedConstants {
     return this.constants;
+  }
+
+  /** The GPU's voxel grid (voxels of h / cellsPerH; the reference's, derived.grid, has voxels of h). */
+  get gridSpec(): GridSpec {
+    return this.gpuGrid;
   }
 
   get sortMethod(): SortMethod {
@@ -153,7 +195,9 @@ export class Simulation {
 
   /** The terms and passes the step is built with. */
   get features(): StepFeatures {
-    return stepFeatures(this.params, this.interactionCompiled);
+    const derived = stepFeatures(this.params, this.interactionCompiled);
+    if (this.prune) return derived;
+    return { viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
   }
 
   /** Encodes one step. With a recording profiler, each pass is timed under its label. */
@@ -183,14 +227,18 @@ export class Simulation {
    */
   async setParameters(params: SphParameters): Promise<void> {
     const constants = deriveConstants(params);
-    checkCapacity(this.device.limits, this.particles.count, constants.grid.cellCount);
+    const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
+    checkCapacity(this.device.limits, this.particles.count, grid.cellCount, neighbourStride(params));
     this.params = params;
     this.constants = constants;
-    if (constants.grid.cellCount !== this.grid.cellCount) {
+    this.gpuGrid = grid;
+    let rebind = this.particles.setNeighbourStride(neighbourStride(params));
+    if (grid.cellCount !== this.grid.cellCount) {
       this.grid.destroy();
-      this.grid = new GridBuffers(this.buffers, constants.grid.cellCount);
-      this.rebind();
+      this.grid = new GridBuffers(this.buffers, grid.cellCount);
+      rebind = true;
     }
+    if (rebind) this.rebind();
     this.writeParams();
     this.writeTimeStep();
     await this.prepareFeatures();
@@ -219,10 +267,14 @@ export class Simulation {
   setParticles(positions: Float32Array, velocities?: Float32Array): void {
     const count = positions.length / 3;
     this.dropCheckpoints();
+    if (count !== this.particles.count && !this.snapshotBusy) {
+      this.buffers.destroy(this.snapshotStaging);
+      this.snapshotStaging = undefined;
+    }
     if (count !== this.particles.count) {
-      checkCapacity(this.device.limits, count, this.constants.grid.cellCount);
+      checkCapacity(this.device.limits, count, this.gpuGrid.cellCount, neighbourStride(this.params));
       this.particles.destroy();
-      this.particles = new ParticleBuffers(this.buffers, count);
+      this.particles = new ParticleBuffers(this.buffers, count, neighbourStride(this.params));
       this.rebind();
       this.writeParams();
     }
@@ -240,6 +292,46 @@ export class Simulation {
   /** Encodes the statistics of the current state; false while the last readback is pending or stats are off. */
   encodeStats(encoder: GPUCommandEncoder, profiler?: GpuProfiler): boolean {
     return this.statsPass?.encode(encoder, profiler) ?? false;
+  }
+
+  /**
+   * Encodes a copy of positions, density and the step state into a staging buffer, for a readback
+   * that does not stall the frame: call after the steps, submit, then await the returned
+   * function. Null while the previous snapshot is still being read.
+   */
+  encodeSnapshot(encoder: GPUCommandEncoder): (() => Promise<ParticleSnapshot>) | null {
+    if (this.snapshotBusy) return null;
+    const p = this.particles;
+    const sources = [p.current.positions, p.current.velocities, p.density, this.stepState];
+    const total = sources.reduce((s, b) => s + b.size, 0);
+    if (!this.snapshotStaging || this.snapshotStaging.size !== total) {
+      this.buffers.destroy(this.snapshotStaging);
+      this.snapshotStaging = this.buffers.create({ label: 'snapshot', size: total, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+    }
+    const staging = this.snapshotStaging;
+    let offset = 0;
+    for (const b of sources) {
+      encoder.copyBufferToBuffer(b, 0, staging, offset, b.size);
+      offset += b.size;
+    }
+    this.snapshotBusy = true;
+    const count = p.count;
+    return async () => {
+      try {
+        await staging.mapAsync(GPUMapMode.READ);
+        const bytes = staging.getMappedRange().slice(0);
+        staging.unmap();
+        return {
+          count,
+          positions: new Float32Array(bytes, 0, 4 * count),
+          velocities: new Float32Array(bytes, 16 * count, 4 * count),
+          density: new Float32Array(bytes, 32 * count, count),
+          step: decodeStepState(bytes.slice(36 * count)),
+        };
+      } finally {
+        this.snapshotBusy = false;
+      }
+    };
   }
 
   /** Encodes a GPU copy of the whole state (particles and step state) into checkpoint `slot`. */
@@ -333,6 +425,10 @@ export class Simulation {
 
   /** Selects (compiling on first use) the variants of every pass for the current features. */
   private async prepareFeatures(): Promise<void> {
+    if (this.rebindWalls) {
+      this.rebindWalls = false;
+      this.rebind();
+    }
     const f = this.features;
     const featured = [...this.stageSets.values()].flatMap((set) => set.passes).filter((p) => p instanceof ForcesPass || p instanceof DensityPass);
     await Promise.all([...featured.map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
@@ -342,7 +438,11 @@ export class Simulation {
     const existing = this.stageSets.get(sort);
     if (existing) return existing;
     const d = this.device;
-    const [reorder, density, forces] = await Promise.all([ReorderPass.create(d), DensityPass.create(d, this.features), ForcesPass.create(d, this.features)]);
+    const [reorder, density, forces] = await Promise.all([
+      ReorderPass.create(d),
+      DensityPass.create(d, this.features, this.cellsPerH),
+      ForcesPass.create(d, this.features, this.cellsPerH),
+    ]);
     let set: StageSet;
     if (sort === 'counting') {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
@@ -364,8 +464,20 @@ export class Simulation {
   }
 
   private writeParams(): void {
-    this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.particles.count, this.interaction));
-    if (this.constants.walls) this.device.queue.writeBuffer(this.wallsBuffer, 0, packWallTable(this.constants.walls));
+    this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction));
+    // The wall table exists only while ghost walls are compiled in (a reflecting-walls scene has
+    // none); unpruned reflecting walls get an all-zero table (ghost walls of zero strength).
+    if (this.features.ghostWalls) {
+      if (!this.wallsBuffer) {
+        this.wallsBuffer = this.buffers.create({ label: 'wall table', size: WALL_TABLE.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+        this.rebindWalls = true;
+      }
+      this.device.queue.writeBuffer(this.wallsBuffer, 0, this.constants.walls ? packWallTable(this.constants.walls) : zeroWallTable());
+    } else if (this.wallsBuffer) {
+      this.buffers.destroy(this.wallsBuffer);
+      this.wallsBuffer = undefined;
+      this.rebindWalls = true;
+    }
   }
 
   /**

@@ -6,8 +6,8 @@ export interface SimResources {
   readonly params: GPUBuffer;
   /** StepState (shaders/common.wgsl): what the step keeps on the GPU between steps. */
   readonly stepState: GPUBuffer;
-  /** WallTable (shaders/ghost-walls.wgsl), a uniform buffer. */
-  readonly walls: GPUBuffer;
+  /** WallTable (shaders/ghost-walls.wgsl), a uniform buffer; only while ghost walls are in use. */
+  readonly walls?: GPUBuffer;
   readonly particles: ParticleBuffers;
   readonly grid: GridBuffers;
 }

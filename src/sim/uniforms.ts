@@ -1,6 +1,7 @@
 import { structLayout } from '../gpu/struct-layout.ts';
 import { wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import type { WallTable } from '../physics/walls.ts';
+import type { GridSpec } from '../physics/grid.ts';
 
 /** Host layout of `struct SimParams` in shaders/common.wgsl. */
 export const SIM_PARAMS = structLayout('SimParams', [
@@ -36,7 +37,7 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['kinematicViscosity', 'f32'],
   ['artificialViscosity', 'f32'],
   ['wallInset', 'f32'],
-  ['_pad1', 'f32'],
+  ['neighbourStride', 'u32'],
   ['_pad2', 'f32'],
 ]);
 
@@ -95,6 +96,17 @@ export function kernelsForGpu(h: number): { poly6Scaled: number; spikyGradScaled
 
 const FLOAT32_MAX = 3.4028234663852886e38;
 
+/**
+ * u32s per particle of the neighbour list the density pass writes for the force pass: a count,
+ * room for 1.5× the neighbours (itself included) of a lattice at rest, (4/3)π(h/s)³ + 1, plus 8
+ * (compression adds a few; a particle with more falls back to the grid loop, correct but slower),
+ * and one spare slot the overflow writes into.
+ */
+export function neighbourStride(p: SphParameters): number {
+  const expected = (4 / 3) * Math.PI * (p.smoothingRadius / p.particleSpacing) ** 3 + 1;
+  return 2 + Math.min(254, Math.max(16, Math.ceil(1.5 * expected) + 8));
+}
+
 /** The ghost-wall table (src/physics/walls.ts) as WallTable. */
 export function packWallTable(table: WallTable): ArrayBuffer {
   return WALL_TABLE.pack({
@@ -118,13 +130,19 @@ export interface Interaction {
 
 export const NO_INTERACTION: Interaction = { point: [0, 0, 0], velocity: [0, 0, 0], radius: 1, strength: 0 };
 
-export function packSimParams(p: SphParameters, c: DerivedConstants, particleCount: number, interaction: Interaction = NO_INTERACTION): ArrayBuffer {
+export function packSimParams(
+  p: SphParameters,
+  c: DerivedConstants,
+  grid: GridSpec,
+  particleCount: number,
+  interaction: Interaction = NO_INTERACTION,
+): ArrayBuffer {
   const h = p.smoothingRadius;
   return SIM_PARAMS.pack({
-    gridOrigin: c.grid.origin,
-    cellSize: c.grid.cellSize,
-    gridDims: c.grid.dims,
-    cellCount: c.grid.cellCount,
+    gridOrigin: grid.origin,
+    cellSize: grid.cellSize,
+    gridDims: grid.dims,
+    cellCount: grid.cellCount,
     domainMin: p.domain.min,
     particleCount,
     domainMax: p.domain.max,
@@ -151,7 +169,7 @@ export function packSimParams(p: SphParameters, c: DerivedConstants, particleCou
     kinematicViscosity: p.viscosity / p.restDensity,
     artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
     wallInset: wallInset(p),
-    _pad1: 0,
+    neighbourStride: neighbourStride(p),
     _pad2: 0,
   });
 }

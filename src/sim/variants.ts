@@ -10,6 +10,7 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
   private readonly kernels = new Map<string, ComputeKernel>();
   private current?: ComputeKernel;
   private buffers?: (GPUBuffer | { buffer: GPUBuffer; size: number })[][];
+  private walls?: GPUBuffer;
 
   constructor(
     private readonly device: GPUDevice,
@@ -23,8 +24,9 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
     if (!kernel) {
       const constants: Record<string, number> = { ...this.options.constants };
       for (const [name, on] of Object.entries(flags)) constants[name] = on ? 1 : 0;
-      kernel = await ComputeKernel.create(this.device, { ...this.options, constants });
+      kernel = await ComputeKernel.create(this.device, { ...this.options, constants, ghostWalls: flags.GHOST_WALLS === true });
       if (this.buffers) kernel.bind(...this.buffers);
+      kernel.bindWalls(this.walls);
       this.kernels.set(key, kernel);
     }
     this.current = kernel;
@@ -33,6 +35,17 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
   bind(...buffers: (GPUBuffer | { buffer: GPUBuffer; size: number })[][]): void {
     this.buffers = buffers;
     for (const kernel of this.kernels.values()) kernel.bind(...buffers);
+  }
+
+  /** The wall table for the variants compiled with ghost walls. */
+  bindWalls(table: GPUBuffer | undefined): void {
+    this.walls = table;
+    for (const kernel of this.kernels.values()) kernel.bindWalls(table);
+  }
+
+  /** The label of the variant in use (it names its constants). */
+  get currentLabel(): string | undefined {
+    return this.current?.label;
   }
 
   dispatch(pass: GPUComputePassEncoder, threads: number, group = 0): void {

@@ -1,27 +1,14 @@
 import { GpuProfiler } from '../gpu/profiler.ts';
 import type { ParamValues } from '../params/schema.ts';
 import { buildScene, sceneDefaults } from '../scenes/setup.ts';
-import { Simulation, type SortMethod } from '../sim/simulation.ts';
+import { Simulation } from '../sim/simulation.ts';
+import type { RunSetting, ValidationCase } from './plan.ts';
 import { compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError } from './metrics.ts';
 
 /**
  * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
  * validation case at one setting and returns one point (error, cost). DOM-free.
  */
-export type ValidationCase = 'dam-break' | 'hydrostatic';
-
-export interface RunSetting {
-  readonly case: ValidationCase;
-  readonly particles: number;
-  readonly k: number;
-  /** A fixed dt [s], or 'adaptive' (at most maxDt). */
-  readonly dt: number | 'adaptive';
-  readonly maxDt?: number;
-  readonly sort: SortMethod;
-  /** Further parameter values for this run (studies of one effect). */
-  readonly overrides?: Partial<ParamValues>;
-}
-
 export interface RunResult {
   readonly setting: RunSetting;
   readonly particles: number;
@@ -112,12 +99,13 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
   let error: number | null = null;
   let details: Record<string, number> = {};
   if (stable && setting.case === 'dam-break') {
-    // The primary error is without a time shift: the often-used +0.175 in T compensates a
-    // simulation that runs ahead of the experiment's gate release, and ours runs behind it.
-    const unshifted = compareWithExperiment(curve, g, { shift: 0 });
+    // The primary error shifts the simulated time by +0.175 in T for the gate release, as published
+    // comparisons do (the gate of the experiment takes time to open; the simulation's column is
+    // free at t = 0, and runs ahead by about that much). The unshifted error is kept as well.
     const shifted = compareWithExperiment(curve, g);
-    error = unshifted.rms;
-    details = { rmsZ: unshifted.rms, rmsZShifted: shifted.rms, points: unshifted.points };
+    const unshifted = compareWithExperiment(curve, g, { shift: 0 });
+    error = shifted.rms;
+    details = { rmsZ: shifted.rms, rmsZUnshifted: unshifted.rms, points: shifted.points };
   } else if (stable) {
     const { min, max } = p.domain;
     const area = (max[0] - min[0]) * (max[2] - min[2]);
@@ -144,23 +132,4 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
   return result;
 }
 
-/** The settings of a sweep: every case × resolution × stiffness × time step, plus both sorts where the cost differs. */
-export interface SweepPlan {
-  readonly cases: readonly ValidationCase[];
-  readonly particles: readonly number[];
-  readonly stiffness: readonly number[];
-  readonly timeSteps: readonly (number | 'adaptive')[];
-  /** Also run the bitonic sort at these particle counts (adaptive, first stiffness): same error, other cost. */
-  readonly bitonicAt: readonly number[];
-  /** The convergence reference: the finest run (dam break) at this count, adaptive with dt ≤ maxDt. */
-  readonly reference?: { readonly particles: number; readonly maxDt: number };
-}
-
-export function planSettings(plan: SweepPlan): RunSetting[] {
-  const out: RunSetting[] = [];
-  for (const c of plan.cases)
-    for (const k of plan.stiffness)
-      for (const dt of plan.timeSteps) for (const particles of plan.particles) out.push({ case: c, particles, k, dt, sort: 'counting' });
-  for (const c of plan.cases) for (const particles of plan.bitonicAt) out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', sort: 'bitonic' });
-  return out;
-}
+export { planSettings, type RunSetting, type SweepPlan, type ValidationCase } from './plan.ts';

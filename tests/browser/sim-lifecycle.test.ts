@@ -10,6 +10,7 @@ describe('simulation lifecycle', () => {
     const { max, message } = await page().run<{ max: number; message: string }>(FIXTURE, 'tooManyParticles');
     expect(message).toMatch(/^CapacityError: /);
     expect(message).toMatch(/maxStorageBufferBindingSize|maxBufferSize/);
+    expect(message).toMatch(/neighbour list/);
     expect(message).toContain(max.toLocaleString('en'));
   });
 

@@ -4,7 +4,7 @@ import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
 /**
  * 1.1 Grid sort, counting path, second half: scatter each particle to its slot, then stabilise
- * each voxel's run to particle-index order (see shaders/counting-scatter.wgsl).
+ * each voxel's run to particle-index order, one thread per particle (see shaders/counting-scatter.wgsl).
  */
 export class CountingScatterPass implements SimStage {
   readonly label = 'counting-scatter';
@@ -18,7 +18,7 @@ export class CountingScatterPass implements SimStage {
   static async create(device: GPUDevice): Promise<CountingScatterPass> {
     const options = {
       shader: 'counting-scatter',
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage'],
+      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage'],
     } as const;
     const [scatter, stabilise] = await Promise.all([
       ComputeKernel.create(device, { ...options, label: 'counting-scatter', entryPoint: 'scatter' }),
@@ -30,7 +30,7 @@ export class CountingScatterPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const p = r.particles;
-    const buffers = [r.params, p.cellOfParticle, p.rankInCell, r.grid.cellStart, p.sortedKeys, p.sortedSource];
+    const buffers = [r.params, p.cellOfParticle, p.rankInCell, r.grid.cellStart, p.sortedKeys, p.sortedSource, p.scatteredSource];
     this.scatter.bind(buffers);
     this.stabilise.bind(buffers);
   }
@@ -39,7 +39,7 @@ export class CountingScatterPass implements SimStage {
     const r = this.resources!;
     computePass(encoder, this.label, profiler, (pass) => {
       this.scatter.dispatch(pass, r.particles.count);
-      this.stabilise.dispatch(pass, r.grid.cellCount);
+      this.stabilise.dispatch(pass, r.particles.count);
     });
   }
 }

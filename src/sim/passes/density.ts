@@ -11,16 +11,18 @@ export class DensityPass implements SimStage {
   private resources?: SimResources;
   private readonly kernels: KernelVariants<DensityFlags>;
 
-  private constructor(device: GPUDevice) {
+  private constructor(device: GPUDevice, searchRadius: number) {
     this.kernels = new KernelVariants(device, {
       label: 'density',
       shader: 'density',
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'uniform'],
+      constants: { SEARCH_RADIUS: searchRadius },
+      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'read-only-storage', 'storage', 'storage', 'storage'],
     });
   }
 
-  static async create(device: GPUDevice, features: StepFeatures): Promise<DensityPass> {
-    const pass = new DensityPass(device);
+  /** searchRadius: voxels searched on each side (the grid's voxels per h). */
+  static async create(device: GPUDevice, features: StepFeatures, searchRadius: number): Promise<DensityPass> {
+    const pass = new DensityPass(device, searchRadius);
     await pass.setFeatures(features);
     return pass;
   }
@@ -31,7 +33,9 @@ export class DensityPass implements SimStage {
 
   bind(r: SimResources): void {
     this.resources = r;
-    this.kernels.bind([r.params, r.particles.sorted.positions, r.grid.cellStart, r.particles.density, r.stepState, r.walls]);
+    const p = r.particles;
+    this.kernels.bind([r.params, p.sorted.positions, r.grid.cellStart, p.density, r.stepState, p.sorted.velocities, p.packedPositions, p.packedVelocities, p.neighbourList]);
+    this.kernels.bindWalls(r.walls);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -16,16 +16,18 @@ export class ForcesPass implements SimStage {
   private resources?: SimResources;
   private readonly kernels: KernelVariants<ForceFlags>;
 
-  private constructor(device: GPUDevice) {
+  private constructor(device: GPUDevice, searchRadius: number) {
     this.kernels = new KernelVariants(device, {
       label: 'forces',
       shader: 'forces',
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage', 'uniform'],
+      constants: { SEARCH_RADIUS: searchRadius },
+      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage', 'read-only-storage'],
     });
   }
 
-  static async create(device: GPUDevice, features: StepFeatures): Promise<ForcesPass> {
-    const pass = new ForcesPass(device);
+  /** searchRadius: voxels searched on each side (the grid's voxels per h). */
+  static async create(device: GPUDevice, features: StepFeatures, searchRadius: number): Promise<ForcesPass> {
+    const pass = new ForcesPass(device, searchRadius);
     await pass.setFeatures(features);
     return pass;
   }
@@ -42,8 +44,9 @@ export class ForcesPass implements SimStage {
 
   bind(r: SimResources): void {
     this.resources = r;
-    const { sorted, current, density } = r.particles;
-    this.kernels.bind([r.params, sorted.positions, sorted.velocities, density, r.grid.cellStart, current.positions, current.velocities, r.stepState, r.walls]);
+    const { current, packedPositions, packedVelocities, neighbourList } = r.particles;
+    this.kernels.bind([r.params, packedPositions, packedVelocities, r.grid.cellStart, current.positions, current.velocities, r.stepState, neighbourList]);
+    this.kernels.bindWalls(r.walls);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -1,0 +1,61 @@
+import type { SphParameters } from '../physics/parameters.ts';
+import type { SceneDescriptor } from '../scenes/types.ts';
+import type { ParticleSnapshot, Simulation } from '../sim/simulation.ts';
+import { SURGE_N2_2, MARTIN_MOYCE_A } from '../validation/martin-moyce.ts';
+import { dimensionless, hydrostaticError, stillDepth, surgeFront } from '../validation/metrics.ts';
+
+/** The live error of a scene that has a reference, for the stats overlay. */
+export type LiveError =
+  | { readonly kind: 'dam-break'; readonly T: number; readonly Z: number; readonly experimentZ: number | null }
+  | { readonly kind: 'hydrostatic'; readonly pressureL2: number; readonly densityMax: number; readonly densityMean: number; readonly meanSpeed: number };
+
+/** Z of the experiment at T by linear interpolation (null outside the measured range). */
+export function experimentAt(T: number): number | null {
+  const data = SURGE_N2_2;
+  if (T < data[0][0] || T > data[data.length - 1][0]) return null;
+  const k = data.findIndex(([t]) => t >= T);
+  if (k <= 0) return data[0][1];
+  const [t0, z0] = data[k - 1], [t1, z1] = data[k];
+  return z0 + ((z1 - z0) * (T - t0)) / (t1 - t0);
+}
+
+/**
+ * Every `intervalMs`, the state is copied to a staging buffer in the frame's own command buffer
+ * and read back when the GPU is done (never waited for); the scene's error measure — the same
+ * code as the report's — then runs on the CPU. Only scenes with a reference pay for it.
+ */
+export class LiveValidation {
+  private last = -Infinity;
+
+  constructor(private readonly intervalMs = 500) {}
+
+  /** Encodes a snapshot when one is due; returns the function that yields the error after submit. */
+  encode(encoder: GPUCommandEncoder, sim: Simulation, scene: SceneDescriptor, params: SphParameters, now: number): (() => Promise<LiveError | null>) | null {
+    if (!scene.reference || now - this.last < this.intervalMs) return null;
+    const read = sim.encodeSnapshot(encoder);
+    if (!read) return null;
+    this.last = now;
+    const mass = sim.derived.particleMass;
+    return async () => measure(await read(), scene, params, mass);
+  }
+
+  reset(): void {
+    this.last = -Infinity;
+  }
+}
+
+function measure(s: ParticleSnapshot, scene: SceneDescriptor, p: SphParameters, mass: number): LiveError | null {
+  const g = Math.hypot(...p.gravity);
+  const sample = { count: s.count, stride: 4, positions: s.positions, velocities: s.velocities, density: s.density };
+  if (scene.reference === 'martin-moyce-1952') {
+    const { T, Z } = dimensionless(s.step.time, surgeFront(sample, p.restDensity) - p.domain.min[0], g, MARTIN_MOYCE_A);
+    return { kind: 'dam-break', T, Z, experimentZ: experimentAt(T) };
+  }
+  if (scene.reference === 'hydrostatic') {
+    const { min, max } = p.domain;
+    const depth = stillDepth(s.count * mass, p.restDensity, (max[0] - min[0]) * (max[2] - min[2]));
+    const e = hydrostaticError(sample, p, depth);
+    return { kind: 'hydrostatic', pressureL2: e.pressureL2, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed };
+  }
+  return null;
+}

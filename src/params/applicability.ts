@@ -1,0 +1,25 @@
+import type { SceneDescriptor } from '../scenes/types.ts';
+import type { ParamKey, ParamValues } from './schema.ts';
+
+/**
+ * Whether a control acts on the current scene and view (the panel hides the others): the push only
+ * where the scene offers it, the colour only in views that show it, the smoothing only in views
+ * that use the smoothed depth, the absorption only in the final view.
+ */
+export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescriptor): boolean {
+  switch (key) {
+    case 'interaction':
+      return scene.interaction;
+    case 'color':
+      return v.view === 'final' || v.view === 'spheres';
+    case 'iterations':
+      return v.view === 'final' || v.view === 'smoothed-depth' || v.view === 'normals';
+    case 'absorption':
+      return v.view === 'final';
+    case 'p0':
+      // With the clamp at 0, a rest pressure only shifts where the clamp bites; it is for the plain EOS.
+      return !v.clamp;
+    default:
+      return true;
+  }
+}

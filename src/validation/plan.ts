@@ -1,0 +1,38 @@
+import type { ParamValues } from '../params/schema.ts';
+import type { SortMethod } from '../sim/simulation.ts';
+
+/** The settings of the accuracy/cost sweep (no GPU code: the Node side plans, the page runs). */
+export type ValidationCase = 'dam-break' | 'hydrostatic';
+
+export interface RunSetting {
+  readonly case: ValidationCase;
+  readonly particles: number;
+  readonly k: number;
+  /** A fixed dt [s], or 'adaptive' (at most maxDt). */
+  readonly dt: number | 'adaptive';
+  readonly maxDt?: number;
+  readonly sort: SortMethod;
+  /** Further parameter values for this run (studies of one effect). */
+  readonly overrides?: Partial<ParamValues>;
+}
+
+/** The settings of a sweep: every case × resolution × stiffness × time step, plus both sorts where the cost differs. */
+export interface SweepPlan {
+  readonly cases: readonly ValidationCase[];
+  readonly particles: readonly number[];
+  readonly stiffness: readonly number[];
+  readonly timeSteps: readonly (number | 'adaptive')[];
+  /** Also run the bitonic sort at these particle counts (adaptive, first stiffness): same error, other cost. */
+  readonly bitonicAt: readonly number[];
+  /** The convergence reference: the finest run (dam break) at this count, adaptive with dt ≤ maxDt. */
+  readonly reference?: { readonly particles: number; readonly maxDt: number };
+}
+
+export function planSettings(plan: SweepPlan): RunSetting[] {
+  const out: RunSetting[] = [];
+  for (const c of plan.cases)
+    for (const k of plan.stiffness)
+      for (const dt of plan.timeSteps) for (const particles of plan.particles) out.push({ case: c, particles, k, dt, sort: 'counting' });
+  for (const c of plan.cases) for (const particles of plan.bitonicAt) out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', sort: 'bitonic' });
+  return out;
+}

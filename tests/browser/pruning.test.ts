@@ -1,0 +1,106 @@
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness/page.ts';
+import type { FrameRecord } from './fixtures/pruning.ts';
+import type { SceneId } from '../../src/scenes/types.ts';
+import type { ParamValues } from '../../src/params/schema.ts';
+
+const FIXTURE = '/tests/browser/fixtures/pruning.ts';
+const flag = (on: boolean) => (on ? 1 : 0);
+
+/** The frame builds exactly what the scene declares. */
+function checkAgainstDeclaration(r: FrameRecord): void {
+  const f = r.features;
+  const pipelines = r.passes.flatMap((p) => p.pipelines);
+  const forces = pipelines.filter((l) => l.startsWith('forces['));
+  expect(forces.length).toBeGreaterThan(0);
+  for (const label of forces) {
+    expect(label).toContain(`VISCOSITY=${flag(f.viscosity)}`);
+    expect(label).toContain(`ARTIFICIAL_VISCOSITY=${flag(f.artificialViscosity)}`);
+    expect(label).toContain(`PISTON=${flag(f.piston)}`);
+    expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
+    expect(label).toContain(`INTERACTION=${flag(f.interaction)}`);
+  }
+  for (const label of pipelines.filter((l) => l.startsWith('density['))) expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
+  expect(pipelines.some((l) => l.startsWith('timestep reduce'))).toBe(f.adaptive);
+  expect(r.buffers.includes('wall table')).toBe(f.ghostWalls);
+  const render = r.passes.filter((p) => p.kind === 'render');
+  expect(render.length > 0).toBe(f.rendering);
+  expect(r.passes.some((p) => p.label === 'curvature-flow')).toBe(f.curvatureFlow);
+  expect(r.passes.some((p) => p.label === 'thickness')).toBe(f.thickness);
+  const spheres = r.passes.find((p) => p.label === 'spheres');
+  if (f.rendering) expect(spheres!.vertexBuffers.length).toBe(f.perParticleColor ? 2 : 1);
+  // No profiler was given: no pass asks for timestamps.
+  expect(r.passes.every((p) => !p.timestamps)).toBe(true);
+}
+
+describe('each scene builds only what it declares', () => {
+  const page = usePage();
+  const cases: [SceneId, Partial<ParamValues>, boolean][] = [
+    ['dam-break', {}, true],
+    ['double-dam-break', { color: 'speed' }, true],
+    ['drop', { iterations: 0, absorption: 0 }, true],
+    ['hydrostatic', { viscosity: 0, av: 0, walls: 'reflect', adaptive: false }, true],
+    ['wave-tank', { view: 'depth' }, true],
+    ['dam-break', { color: 'density' }, false],
+  ];
+  for (const [scene, overrides, render] of cases) {
+    it(`${scene} ${JSON.stringify(overrides)}${render ? '' : ', compute only'}`, async () => {
+      const r = await page().run<FrameRecord>(FIXTURE, 'recordFrame', scene, overrides, render);
+      console.log(`${scene}: ${r.passes.map((p) => `${p.label}(${p.dispatches + p.draws})`).join(' ')} | ${[...new Set(r.passes.flatMap((p) => p.pipelines))].filter((l) => l.includes('[')).join(' ')}`);
+      checkAgainstDeclaration(r);
+    });
+  }
+
+  it('the hydrostatic tank with μ = 0 compiles no viscosity term', async () => {
+    const r = await page().run<FrameRecord>(FIXTURE, 'recordFrame', 'hydrostatic', { viscosity: 0 }, false);
+    const forces = r.passes.flatMap((p) => p.pipelines).filter((l) => l.startsWith('forces['));
+    expect(forces.every((l) => l.includes('VISCOSITY=0'))).toBe(true);
+  });
+});
+
+describe('leaving a feature out changes nothing but the cost', () => {
+  const page = usePage();
+
+  it('the step: μ = 0, α = 0, reflecting walls, no push, no piston compiled out = compiled in at zero strength', async () => {
+    const r = await page().run<{ maxPositionDiff: number; maxVelocityDiff: number; scale: number; pruned: string[]; full: string[] }>(
+      FIXTURE,
+      'prunedVersusFull',
+      'dam-break',
+      { viscosity: 0, av: 0, walls: 'reflect', adaptive: false, dt: 1e-4 },
+      60,
+    );
+    console.log(`pruned vs full after 60 steps: positions ${r.maxPositionDiff.toExponential(2)} m, velocities ${r.maxVelocityDiff.toExponential(2)} m/s (of ${r.scale.toFixed(3)} m/s)`);
+    expect(r.pruned.every((l) => /VISCOSITY=0.*GHOST_WALLS=0|GHOST_WALLS=0/.test(l))).toBe(true);
+    expect(r.full.some((l) => l.includes('VISCOSITY=1'))).toBe(true);
+    // Zero-strength terms add exact zeros; only a compiler's different contraction of the same sums
+    // could differ, at float32 rounding (1e-7 relative), amplified a little over 60 steps.
+    expect(r.maxPositionDiff).toBeLessThan(1e-7);
+    expect(r.maxVelocityDiff).toBeLessThan(1e-5 * Math.max(r.scale, 1));
+  });
+
+  it('the frame: no curvature flow at 0 iterations and no thickness pass without absorption = those passes at zero strength', async () => {
+    const r = await page().run<{ pruned: string; full: string; prunedPasses: string[]; fullPasses: string[] }>(FIXTURE, 'renderPrunedVersusFull', { iterations: 0, absorption: 0 });
+    expect(r.prunedPasses).not.toContain('curvature-flow');
+    expect(r.prunedPasses).not.toContain('thickness');
+    expect(r.fullPasses).toContain('curvature-flow');
+    expect(r.fullPasses).toContain('thickness');
+    const a = Buffer.from(r.pruned, 'base64'), b = Buffer.from(r.full, 'base64');
+    let differing = 0;
+    for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) differing++;
+    expect(differing).toBe(0);
+  });
+});
+
+describe('no timestamp queries while the stats are hidden', () => {
+  const page = usePage('/index.html?particles=1024&stats=0&substeps=2&realtime=0');
+
+  it('the app creates its profiler only once the stats are shown', async () => {
+    const p = page();
+    await p.run('/tests/browser/fixtures/demo.ts', 'ready', '#fluid', 3);
+    const hasProfiler = () => p.page.evaluate(() => (document.getElementById('fluid') as unknown as { fluid: { hasProfiler: boolean } }).fluid.hasProfiler);
+    expect(await hasProfiler()).toBe(false);
+    await p.run('/tests/browser/fixtures/demo.ts', 'setParams', '#fluid', { stats: true });
+    await p.run('/tests/browser/fixtures/demo.ts', 'frames', '#fluid', 2);
+    expect(await hasProfiler()).toBe(true);
+  });
+});
