@@ -87,6 +87,12 @@ fn cellIndex(c: vec3i) -> u32 {
 override SEARCH_RADIUS: i32 = 1;
 
 
+// Finite unless all exponent bits are set (±Inf, NaN). A bit test, because a compiler may assume
+// float arithmetic has no NaN and fold x == x to true.
+fn finite(x: f32) -> bool {
+  return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u;
+}
+
 // Equation of state p = p0 + k(ρ − ρ0) (Harada et al. 2007), floored at minPressure.
 fn pressureOf(rho: f32) -> f32 {
   return max(params.restPressure + params.stiffness * (rho - params.restDensity), params.minPressure);

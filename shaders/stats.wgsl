@@ -26,12 +26,6 @@ struct FluidStats {
 @group(0) @binding(4) var<storage, read_write> partials: array<Partial>;
 @group(0) @binding(5) var<storage, read_write> stats: FluidStats;
 
-// Finite unless all exponent bits are set (±Inf, NaN). A bit test, because a compiler may assume
-// float arithmetic has no NaN and fold x == x to true.
-fn finite(x: f32) -> bool {
-  return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u;
-}
-
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn reducePartials(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let t = threadIndex(gid, workgroups);

@@ -26,10 +26,6 @@ struct StepPartial {
 @group(0) @binding(2) var<storage, read_write> partials: array<StepPartial>;
 @group(0) @binding(3) var<storage, read_write> state: StepState;
 
-fn finite(x: f32) -> bool {
-  return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u;
-}
-
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn reducePartials(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let t = threadIndex(gid, workgroups);

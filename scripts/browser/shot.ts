@@ -4,6 +4,7 @@ import { readTexture, toBase64 } from '../../src/gpu/readback.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
 import { OrbitCamera, framingPose, type OrbitPose } from '../../src/render/camera.ts';
 import { Renderer } from '../../src/render/renderer.ts';
+import { renderSettings } from '../../src/app/render-settings.ts';
 import { buildScene } from '../../src/scenes/setup.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 
@@ -37,15 +38,7 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
     console.log(`shot: step ${done}/${request.steps}`);
   }
   const format: GPUTextureFormat = 'rgba8unorm';
-  const renderer = await Renderer.create(device, format, {
-    view: v.view,
-    colorMode: v.color,
-    smoothingIterations: v.iterations,
-    particleRadius: v.radius * setup.params.particleSpacing,
-    resolutionScale: v.scale,
-    cullToFluid: v.cull,
-    absorption: v.absorption,
-  });
+  const renderer = await Renderer.create(device, format, renderSettings(v, setup));
   renderer.resize(request.width, request.height);
   const target = device.createTexture({ size: [request.width, request.height], format, usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC });
   const { domain } = setup.scene;

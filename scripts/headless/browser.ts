@@ -48,14 +48,11 @@ export function findBrowser(): string {
  * Instance reference no longer exists"). The developer-features flag turns off the 100 µs
  * quantisation of timestamp queries, so per-pass timings mean something.
  */
-export const SWIFTSHADER_FLAGS = [
+const COMMON_FLAGS = [
   '--headless=new',
   '--no-sandbox',
   '--enable-unsafe-webgpu',
   '--enable-features=Vulkan',
-  '--use-vulkan=swiftshader',
-  '--use-webgpu-adapter=swiftshader',
-  '--use-angle=swiftshader',
   '--enable-webgpu-developer-features',
   '--disable-background-networking',
   '--disable-component-update',
@@ -66,21 +63,10 @@ export const SWIFTSHADER_FLAGS = [
   '--disable-backgrounding-occluded-windows',
 ];
 
+export const SWIFTSHADER_FLAGS = [...COMMON_FLAGS, '--use-vulkan=swiftshader', '--use-webgpu-adapter=swiftshader', '--use-angle=swiftshader'];
+
 /** Flags for a real GPU (bench on a machine that has one): Vulkan backend, no SwiftShader. */
-export const GPU_FLAGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan',
-  '--enable-webgpu-developer-features',
-  '--ignore-gpu-blocklist',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--disable-background-timer-throttling',
-  '--disable-renderer-backgrounding',
-];
+export const GPU_FLAGS = [...COMMON_FLAGS, '--ignore-gpu-blocklist'];
 
 export async function launchBrowser(options: { gpu?: boolean } = {}): Promise<Browser> {
   const executablePath = findBrowser();

@@ -3,7 +3,8 @@ import { GpuProfiler, type PassTiming } from '../gpu/profiler.ts';
 import { PARAMS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { checkValue, type ParamError } from '../params/validate.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
-import { Renderer, type RenderSettings } from '../render/renderer.ts';
+import { Renderer } from '../render/renderer.ts';
+import { renderSettings } from './render-settings.ts';
 import { SCENES } from '../scenes/catalog.ts';
 import { buildScene, sceneDefaults, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
@@ -534,15 +535,3 @@ function keepPageValues(v: ParamValues): Partial<ParamValues> {
   return { stats: v.stats, controls: v.controls, paused: v.paused, view: v.view, color: v.color, iterations: v.iterations, scale: v.scale, interaction: v.interaction };
 }
 
-function renderSettings(v: ParamValues, setup: SceneSetup): Partial<RenderSettings> {
-  return {
-    view: v.view,
-    colorMode: v.color,
-    smoothingIterations: v.iterations,
-    particleRadius: v.radius * setup.params.particleSpacing,
-    resolutionScale: v.scale,
-    cullToFluid: v.cull,
-    absorption: v.absorption,
-    colorRange: v.color === 'density' ? 0.05 : Math.sqrt(2 * Math.abs(v.gravity) * (setup.scene.domain.max[1] - setup.scene.domain.min[1])) || 1,
-  };
-}

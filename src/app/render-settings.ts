@@ -1,0 +1,20 @@
+import type { ParamValues } from '../params/schema.ts';
+import type { RenderSettings } from '../render/renderer.ts';
+import type { SceneSetup } from '../scenes/setup.ts';
+
+/**
+ * The renderer's settings from the parameter values: the sphere radius in multiples of the
+ * spacing, and the colour map's top at the scene's free-fall speed √(2gH) (or 5 % density error).
+ */
+export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<RenderSettings> {
+  return {
+    view: v.view,
+    colorMode: v.color,
+    smoothingIterations: v.iterations,
+    particleRadius: v.radius * setup.params.particleSpacing,
+    resolutionScale: v.scale,
+    cullToFluid: v.cull,
+    absorption: v.absorption,
+    colorRange: v.color === 'density' ? 0.05 : Math.sqrt(2 * Math.abs(v.gravity) * (setup.scene.domain.max[1] - setup.scene.domain.min[1])) || 1,
+  };
+}
