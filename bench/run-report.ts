@@ -76,7 +76,8 @@ const record = {
   plan,
   definitions: {
     damBreakError: 'RMS over the Martin & Moyce (n² = 2) points of Z_sim − Z_exp at equal T, the simulated T shifted by +0.175 for the gate release (unshifted in the JSON), Z = x_front/a, T = t√(2g/a); x_front = the largest x among particles with ρ ≥ 0.4 ρ0',
-    hydrostaticError: '‖p − ρ0 g (H − y)‖₂ / ‖ρ0 g (H − y)‖₂ over the particles after 0.3 s, H = mass / (ρ0 · floor area)',
+    hydrostaticError:
+      'relative L2 error over depth bins (h tall) of the force pressure (p − p0)/2 against ρ0 g (H − y), H = mass / (ρ0 · floor area), bins averaged over 20 samples per period of the column\'s slowest acoustic mode (T = 4H/√(k/2)) across the last two periods; μ = 0.5 Pa·s to damp the start. Müller\'s symmetrised force sees half the EOS pressure inside the fluid, hence p/2. ∇p ratio: the force pressure\'s least-squares gradient over the interior bins ÷ ρ0 g (1 exact)',
     convergence: 'RMS over time of x_front − x_front(finest run) [m]',
     cost: 'wall time of the steps per simulated second (readbacks excluded); GPU ms per step from timestamp queries',
   },
@@ -86,27 +87,27 @@ const record = {
   wallSeconds: (Date.now() - started) / 1000,
 };
 
-const csvHeader = 'case,particles,k,dt,sort,stable,error,convergence_m,sim_time_s,steps,wall_per_sim_second,gpu_ms_per_step,particle_steps_per_second';
+const csvHeader = 'case,particles,k,dt,sort,stable,error,convergence_m,gradient_ratio,sim_time_s,steps,wall_per_sim_second,gpu_ms_per_step,particle_steps_per_second';
 const csv = [
   csvHeader,
   ...withConvergence.map((r) =>
-    [r.setting.case, r.particles, r.setting.k, r.setting.dt, r.setting.sort, r.stable, r.error ?? '', r.details.convergence ?? '', r.simTime.toFixed(4), r.steps, r.wallPerSimSecond.toPrecision(4), r.gpuMsPerStep?.toFixed(3) ?? '', r.particleStepsPerSecond.toPrecision(4)].join(','),
+    [r.setting.case, r.particles, r.setting.k, r.setting.dt, r.setting.sort, r.stable, r.error ?? '', r.details.convergence ?? '', r.details.gradientRatio ?? '', r.simTime.toFixed(4), r.steps, r.wallPerSimSecond.toPrecision(4), r.gpuMsPerStep?.toFixed(3) ?? '', r.particleStepsPerSecond.toPrecision(4)].join(','),
   ),
 ].join('\n');
 
 const table = (c: 'dam-break' | 'hydrostatic') => {
   const list = withConvergence.filter((r) => r.setting.case === c);
   const front = new Set(paretoFront(list.filter((r) => r.stable), (r) => r.wallPerSimSecond, (r) => r.error ?? Infinity));
-  const extra = c === 'dam-break' ? '| convergence [mm] ' : '| density max / mean [%] | mean speed [m/s] ';
+  const extra = c === 'dam-break' ? '| convergence [mm] ' : '| ∇p ratio | density max / mean [%] | mean speed [m/s] ';
   return [
     `| setting | particles | error ${extra}| wall s per sim s | GPU ms/step | particle-steps/s | Pareto |`,
-    `|---|---:|---:|${c === 'dam-break' ? '---:|' : '---:|---:|'}---:|---:|---:|:-:|`,
+    `|---|---:|---:|${c === 'dam-break' ? '---:|' : '---:|---:|---:|'}---:|---:|---:|:-:|`,
     ...list.map((r) => {
       const e = r.stable ? (r.error ?? NaN).toFixed(c === 'dam-break' ? 3 : 4) : 'unstable';
       const more =
         c === 'dam-break'
           ? `| ${r.details.convergence !== undefined ? (1000 * r.details.convergence).toFixed(2) : '–'} `
-          : `| ${r.stable ? `${(100 * r.details.densityMax).toFixed(2)} / ${(100 * r.details.densityMean).toFixed(2)}` : '–'} | ${r.stable ? r.details.meanSpeed.toFixed(4) : '–'} `;
+          : `| ${r.stable ? r.details.gradientRatio.toFixed(3) : '–'} | ${r.stable ? `${(100 * r.details.densityMax).toFixed(2)} / ${(100 * r.details.densityMean).toFixed(2)}` : '–'} | ${r.stable ? r.details.meanSpeed.toFixed(4) : '–'} `;
       return `| ${settingLabel(r)} | ${r.particles.toLocaleString('en')} | ${e} ${more}| ${r.wallPerSimSecond.toPrecision(3)} | ${r.gpuMsPerStep?.toFixed(2) ?? '–'} | ${r.particleStepsPerSecond.toExponential(2)} | ${front.has(r) ? '●' : ''} |`;
     }),
   ].join('\n');
@@ -115,7 +116,7 @@ const mapRows = mapConfig.ks.map((k) => `| ${k} | ${mapConfig.dts.map((dt) => (m
 const markdown = [
   `# Accuracy against cost on ${adapter}`,
   '',
-  `${browserVersion}, ${record.date.slice(0, 10)}, ${quick ? 'quick' : 'full'} sweep; water (μ = 0.001 Pa·s), α = 0.02, ghost walls, h = 2 × spacing.`,
+  `${browserVersion}, ${record.date.slice(0, 10)}, ${quick ? 'quick' : 'full'} sweep; dam break with water's μ = 0.001 Pa·s, α = 0.02, ghost walls, h = 2 × spacing.`,
   '',
   '## Dam break against Martin & Moyce 1952 (n² = 2)',
   '',
@@ -125,7 +126,7 @@ const markdown = [
   '',
   '## Hydrostatic tank',
   '',
-  record.definitions.hydrostaticError + '; density error below the top h.',
+  record.definitions.hydrostaticError + '; density error |ρ − ρ0|/ρ0 below the top h (the compression the finite k allows).',
   '',
   table('hydrostatic'),
   '',

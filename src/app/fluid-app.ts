@@ -46,7 +46,7 @@ export interface FrameStats {
 
 /** A warning that stays until the condition is gone (message null clears it). */
 export interface AppWarning {
-  readonly key: 'cfl' | 'unstable' | 'escaped' | 'dt-floor';
+  readonly key: 'cfl' | 'unstable' | 'escaped' | 'dt-floor' | 'readback';
   readonly message: string | null;
 }
 
@@ -398,11 +398,24 @@ export class FluidApp {
       this.scheduler.frameDone(done - Math.max(submitted, this.lastGpuDone), steps);
       this.lastGpuDone = done;
     }).finally(() => this.framesInFlight--);
-    void this.report(frame, frameMs, steps, statsEncoded, timed);
+    this.report(frame, frameMs, steps, statsEncoded, timed).catch((e: unknown) => this.readbackFailed(e));
     if (liveError)
-      void liveError().then((e) => {
-        if (!this.destroyed) this.lastLiveError = e;
-      });
+      liveError()
+        .then((e) => {
+          if (!this.destroyed) this.lastLiveError = e;
+        })
+        .catch((e: unknown) => this.readbackFailed(e));
+  }
+
+  /**
+   * A readback still in flight when its buffer goes (a rebuilt simulation, a restart, device loss:
+   * the device's loss may be reported after the aborted map) fails with an AbortError: expected,
+   * not an error. Anything else, the user is told.
+   */
+  private readbackFailed(error: unknown): void {
+    if (this.destroyed || (error instanceof DOMException && error.name === 'AbortError')) return;
+    console.error('fluid: reading GPU results back failed', error);
+    this.warn({ key: 'readback', message: `Reading results back from the GPU failed: ${error instanceof Error ? error.message : String(error)}` });
   }
 
   private async report(frame: number, frameMs: number, steps: number, statsEncoded: boolean, timed: boolean): Promise<void> {

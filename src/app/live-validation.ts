@@ -7,7 +7,7 @@ import { dimensionless, hydrostaticError, stillDepth, surgeFront } from '../vali
 /** The live error of a scene that has a reference, for the stats overlay. */
 export type LiveError =
   | { readonly kind: 'dam-break'; readonly T: number; readonly Z: number; readonly experimentZ: number | null }
-  | { readonly kind: 'hydrostatic'; readonly pressureL2: number; readonly densityMax: number; readonly densityMean: number; readonly meanSpeed: number };
+  | { readonly kind: 'hydrostatic'; readonly pressureL2: number; readonly gradientRatio: number; readonly densityMax: number; readonly densityMean: number; readonly meanSpeed: number };
 
 /** Z of the experiment at T by linear interpolation (null outside the measured range). */
 export function experimentAt(T: number): number | null {
@@ -55,7 +55,7 @@ function measure(s: ParticleSnapshot, scene: SceneDescriptor, p: SphParameters, 
     const { min, max } = p.domain;
     const depth = stillDepth(s.count * mass, p.restDensity, (max[0] - min[0]) * (max[2] - min[2]));
     const e = hydrostaticError(sample, p, depth);
-    return { kind: 'hydrostatic', pressureL2: e.pressureL2, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed };
+    return { kind: 'hydrostatic', pressureL2: e.pressureL2, gradientRatio: e.gradientRatio, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed };
   }
   return null;
 }

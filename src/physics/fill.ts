@@ -17,7 +17,7 @@ function boundsOf(shape: FluidShape): Box {
 
 /**
  * Hydrostatic start: still water under gravity is compressed by its own weight, ρ/ρ0 = 1 + g(H − y)/c²
- * for p = k(ρ − ρ0), c² = k. Filled at uniform spacing it would start pressure-free and first fall,
+ * with the c² of the pressure force (k/2 for Müller's, see forceSoundSpeed2). Filled at uniform spacing it would start pressure-free and first fall,
  * ringing like a spring until the compression wave has crossed it (a vertical oscillation of
  * ~g·H/c that only the viscosity damps). With this, each box's layers are moved down so the
  * spacing shrinks with depth: mass conservation dy_c = dy/(ρ/ρ0) gives, for a layer at height y of
@@ -26,7 +26,7 @@ function boundsOf(shape: FluidShape): Box {
 export interface HydrostaticStart {
   /** |g| [m/s²] (downwards, −y). */
   readonly gravity: number;
-  /** c² = k [m²/s²]. */
+  /** c² [m²/s²] of the pressure force. */
   readonly soundSpeed2: number;
 }
 

@@ -1,5 +1,6 @@
 import { fillShapes, latticeCount, shapeVolume } from '../physics/fill.ts';
 import type { SphParameters } from '../physics/parameters.ts';
+import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { schemaDefaults, type ParamValues } from '../params/schema.ts';
 import { SCENES } from './catalog.ts';
 import type { SceneDescriptor, SceneId } from './types.ts';
@@ -100,6 +101,6 @@ export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
   const scene = SCENES[id];
   const params = sphParameters(scene, v);
   // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart).
-  const hydrostatic = { gravity: Math.abs(v.gravity), soundSpeed2: v.k };
+  const hydrostatic = { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) };
   return { scene, params, positions: fillShapes(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic), requestedParticles: v.particles };
 }

@@ -1,4 +1,5 @@
 import type { SphParameters } from '../physics/parameters.ts';
+import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { GATE_RELEASE_SHIFT, MARTIN_MOYCE_A, SURGE_N2_2 } from './martin-moyce.ts';
 
 /**
@@ -78,19 +79,31 @@ export function stillDepth(totalMass: number, restDensity: number, floorArea: nu
 
 export interface HydrostaticError {
   /**
-   * The pressure profile's error over depth: particles binned by height (bins h tall), each bin's
-   * mean pressure against ρ0 g (H − ȳ) at its mean height, ‖·‖₂ over the bins (weighted by their
-   * counts) relative to the reference's. Binning keeps the per-particle noise of p = k(ρ − ρ0)
-   * (k times the density noise of a disordered particle set) out of the profile's error.
+   * The pressure profile's error over depth: the particles of every sample binned by height (bins
+   * h tall), each bin's mean force pressure (p − p0)/2 (see forceSoundSpeed2: Müller's symmetrised
+   * force sees half the EOS pressure) against ρ0 g (H − ȳ) at its mean height, ‖·‖₂ over the bins
+   * (weighted by their counts) relative to the reference's. Binning keeps the per-particle noise of
+   * p = k(ρ − ρ0) (k times the density noise of a disordered particle set) out of the profile's
+   * error; averaging samples over whole periods of the column's acoustic oscillation keeps its
+   * ringing out.
    */
   readonly pressureL2: number;
-  /** The same without binning: every particle's pressure against the profile (noise included). */
+  /** The same without binning: every particle's force pressure against the profile (noise included). */
   readonly pressureL2PerParticle: number;
+  /**
+   * The force pressure's gradient over depth, least squares over the bins whose mean height is
+   * more than h below the surface and h above the floor, relative to ρ0 g: 1 for exact hydrostatics.
+   * What is left of it is the discretisation's gradient error (the spiky kernel's discrete first
+   * moment at h = 2s) plus the wall's.
+   */
+  readonly gradientRatio: number;
   /** max and mean |ρ − ρ0| / ρ0 over the particles below the top layer (whose deficit is the free surface's). */
   readonly densityMax: number;
   readonly densityMean: number;
-  /** Mean speed [m/s] (residual motion). */
+  /** Mean speed [m/s] (residual motion), over the samples. */
   readonly meanSpeed: number;
+  /** How many samples were averaged. */
+  readonly samples: number;
 }
 
 /**
@@ -98,49 +111,75 @@ export interface HydrostaticError {
  * incompressible profile p = ρ0 g (H − y) for still water of depth H (from the mass: what an
  * incompressible fluid of this mass would do). The density error excludes the particles within h
  * of the free surface, whose SPH density is low for lack of neighbours, not for compression.
+ * Several samples (the same particles at different times) are averaged bin by bin.
  */
-export function hydrostaticError(s: ParticleSample, p: SphParameters, depth: number): HydrostaticError {
+export function hydrostaticError(samples: ParticleSample | readonly ParticleSample[], p: SphParameters, depth: number): HydrostaticError {
+  const list = Array.isArray(samples) ? (samples as readonly ParticleSample[]) : [samples as ParticleSample];
   const g = Math.hypot(...p.gravity);
-  const reference = (y: number) => p.restPressure + p.restDensity * g * Math.max(depth - y, 0);
+  const reference = (y: number) => p.restDensity * g * Math.max(depth - y, 0);
+  const floor = p.clampNegativePressure ? 0 : -Infinity;
+  const forcePressure = (rho: number) => (Math.max(p.restPressure + p.stiffness * (rho - p.restDensity), floor) - p.restPressure) / 2;
   const binHeight = p.smoothingRadius;
   const bins = new Map<number, { n: number; y: number; p: number }>();
-  let errSq = 0, refSq = 0, devMax = 0, devSum = 0, devCount = 0, speed = 0;
-  for (let i = 0; i < s.count; i++) {
-    const y = s.positions[s.stride * i + 1] - p.domain.min[1];
-    const rho = s.density[i];
-    const pressure = Math.max(p.restPressure + p.stiffness * (rho - p.restDensity), p.clampNegativePressure ? 0 : -Infinity);
-    errSq += (pressure - reference(y)) ** 2;
-    refSq += reference(y) ** 2;
-    const b = Math.floor(y / binHeight);
-    const bin = bins.get(b) ?? { n: 0, y: 0, p: 0 };
-    bin.n++;
-    bin.y += y;
-    bin.p += pressure;
-    bins.set(b, bin);
-    if (y < depth - p.smoothingRadius) {
-      const dev = Math.abs(rho - p.restDensity) / p.restDensity;
-      devMax = Math.max(devMax, dev);
-      devSum += dev;
-      devCount++;
+  let errSq = 0, refSq = 0, devMax = 0, devSum = 0, devCount = 0, speed = 0, particles = 0;
+  for (const s of list) {
+    for (let i = 0; i < s.count; i++) {
+      const y = s.positions[s.stride * i + 1] - p.domain.min[1];
+      const rho = s.density[i];
+      const pressure = forcePressure(rho);
+      errSq += (pressure - reference(y)) ** 2;
+      refSq += reference(y) ** 2;
+      const b = Math.floor(y / binHeight);
+      const bin = bins.get(b) ?? { n: 0, y: 0, p: 0 };
+      bin.n++;
+      bin.y += y;
+      bin.p += pressure;
+      bins.set(b, bin);
+      if (y < depth - p.smoothingRadius) {
+        const dev = Math.abs(rho - p.restDensity) / p.restDensity;
+        devMax = Math.max(devMax, dev);
+        devSum += dev;
+        devCount++;
+      }
+      if (s.velocities) {
+        const v = s.velocities;
+        speed += Math.hypot(v[s.stride * i], v[s.stride * i + 1], v[s.stride * i + 2]);
+      }
     }
-    if (s.velocities) {
-      const v = s.velocities;
-      speed += Math.hypot(v[s.stride * i], v[s.stride * i + 1], v[s.stride * i + 2]);
-    }
+    particles += s.count;
   }
   let binErrSq = 0, binRefSq = 0;
+  // Least-squares slope of the bin means against depth (H − ȳ), weighted by the bins' counts.
+  let sw = 0, sd = 0, sp = 0, sdd = 0, sdp = 0;
   for (const bin of bins.values()) {
-    const ref = reference(bin.y / bin.n);
-    binErrSq += bin.n * (bin.p / bin.n - ref) ** 2;
+    const y = bin.y / bin.n, mean = bin.p / bin.n;
+    const ref = reference(y);
+    binErrSq += bin.n * (mean - ref) ** 2;
     binRefSq += bin.n * ref ** 2;
+    if (y > binHeight && y < depth - binHeight) {
+      const d = depth - y;
+      sw += bin.n; sd += bin.n * d; sp += bin.n * mean; sdd += bin.n * d * d; sdp += bin.n * d * mean;
+    }
   }
+  const slope = (sw * sdp - sd * sp) / (sw * sdd - sd * sd);
   return {
     pressureL2: binRefSq > 0 ? Math.sqrt(binErrSq / binRefSq) : NaN,
     pressureL2PerParticle: refSq > 0 ? Math.sqrt(errSq / refSq) : NaN,
+    gradientRatio: Number.isFinite(slope) && g > 0 ? slope / (p.restDensity * g) : NaN,
     densityMax: devMax,
     densityMean: devCount > 0 ? devSum / devCount : NaN,
-    meanSpeed: s.count > 0 ? speed / s.count : 0,
+    meanSpeed: particles > 0 ? speed / particles : 0,
+    samples: list.length,
   };
+}
+
+/**
+ * Period of the still column's slowest acoustic mode: closed floor, free top, a quarter wave over
+ * the depth, T = 4H/c with the force's speed of sound c = √(k/2). The tank's measure averages over
+ * whole periods of it.
+ */
+export function columnPeriod(depth: number, stiffness: number): number {
+  return (4 * depth) / Math.sqrt(forceSoundSpeed2(stiffness));
 }
 
 /** RMS difference of two curves sampled at the same times (convergence against the finest run). */

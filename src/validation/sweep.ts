@@ -3,7 +3,7 @@ import type { ParamValues } from '../params/schema.ts';
 import { buildScene, sceneDefaults } from '../scenes/setup.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { RunSetting, ValidationCase } from './plan.ts';
-import { compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError } from './metrics.ts';
+import { columnPeriod, compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
 
 /**
  * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
@@ -59,8 +59,15 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
   const sim = await Simulation.create(device, { params: p, positions: setup.positions, sort: setting.sort });
   const profiler = new GpuProfiler(device);
   const duration = CASE_DURATION[setting.case];
-  const sampleEvery = setting.case === 'dam-break' ? 0.004 : 0.05;
   const g = Math.hypot(...p.gravity);
+  const { min, max } = p.domain;
+  const depth = stillDepth(sim.particleCount * sim.derived.particleMass, p.restDensity, (max[0] - min[0]) * (max[2] - min[2]));
+  // The tank is sampled 20 times per period of its slowest acoustic mode over the last two periods
+  // (or the second half of the run, if shorter), which averages its ringing out.
+  const period = columnPeriod(depth, p.stiffness);
+  const averageFrom = Math.max(duration / 2, duration - 2 * period);
+  const sampleEvery = setting.case === 'dam-break' ? 0.004 : period / 20;
+  const tankSamples: ParticleSample[] = [];
   const soundSpeed = Math.sqrt(p.stiffness);
   const speedLimit = 10 * (soundSpeed + Math.sqrt(2 * g * (p.domain.max[1] - p.domain.min[1])));
   const curve: { t: number; x: number }[] = [];
@@ -94,6 +101,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     }
     stable = finite && maxSpeed < speedLimit && state.step.nonFinite === 0;
     if (setting.case === 'dam-break') curve.push({ t: time, x: surgeFront({ ...state, stride: 4 }, p.restDensity) });
+    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4 });
     progress?.(Math.min(1, time / duration));
   }
   let error: number | null = null;
@@ -107,12 +115,19 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     error = shifted.rms;
     details = { rmsZ: shifted.rms, rmsZUnshifted: unshifted.rms, points: shifted.points };
   } else if (stable) {
-    const { min, max } = p.domain;
-    const area = (max[0] - min[0]) * (max[2] - min[2]);
-    const depth = stillDepth(sim.particleCount * sim.derived.particleMass, p.restDensity, area);
-    const e: HydrostaticError = hydrostaticError({ ...state, stride: 4 }, p, depth);
+    const e: HydrostaticError = hydrostaticError(tankSamples, p, depth);
     error = e.pressureL2;
-    details = { pressureL2: e.pressureL2, pressureL2PerParticle: e.pressureL2PerParticle, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed, depth };
+    details = {
+      pressureL2: e.pressureL2,
+      pressureL2PerParticle: e.pressureL2PerParticle,
+      gradientRatio: e.gradientRatio,
+      densityMax: e.densityMax,
+      densityMean: e.densityMean,
+      meanSpeed: e.meanSpeed,
+      samples: e.samples,
+      depth,
+      period,
+    };
   }
   const result: RunResult = {
     setting,

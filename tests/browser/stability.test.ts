@@ -27,7 +27,7 @@ const CASES: (StabilityCase & { settles?: { maxCompression: number; meanSpeed: n
     start: 'pool',
     simTime: 0.15,
     maxSteps: 1200,
-    // Hydrostatic compression is g H / k ≈ 0.1 % here (H = a/2); after the start's pressure wave
+    // Hydrostatic compression is 2 g H / k ≈ 0.2 % here (see forceSoundSpeed2) (H = a/2); after the start's pressure wave
     // has died down the density must be back within 1 % and the water nearly still: the mean speed
     // left by the jittered start's acoustic noise (≈ 2 cm/s, against ~1 m/s in a dam break).
     settles: { maxCompression: 0.01, meanSpeed: 0.03 },

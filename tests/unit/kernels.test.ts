@@ -81,3 +81,42 @@ describe('smoothing kernels', () => {
     expect(() => kernelCoefficients(Number.NaN)).toThrow(/smoothing radius/);
   });
 });
+
+describe("Müller's symmetrised pressure force", () => {
+  // A cubic lattice of spacing s at rest density (V = s³ per particle) with p = P0 + G y: the force
+  //   a_i = −(1/ρ_i) Σ_j m_j (p_i + p_j)/(2ρ_j) ∇W_spiky(x_i − x_j)
+  // on the centre particle, against the continuum −∇p/ρ0 = −G/ρ0 ŷ.
+  const s = 0.01, rho0 = 1000, G = 5000;
+  const force = (ratio: number, P0: number) => {
+    const c = kernelCoefficients(ratio * s);
+    const n = Math.ceil(ratio);
+    let ay = 0, moment = 0;
+    for (let i = -n; i <= n; i++)
+      for (let j = -n; j <= n; j++)
+        for (let k = -n; k <= n; k++) {
+          const rij = [-i * s, -j * s, -k * s]; // x_i − x_j for the neighbour at (i, j, k) s
+          const g = spikyGradFactor(Math.hypot(...rij), c);
+          const pj = P0 + G * j * s;
+          ay += (-(rho0 * s ** 3) * (P0 + pj)) / (2 * rho0) / rho0 * g * rij[1];
+          // The lattice's discrete first moment −Σ V y_ij ∂_y W (1 in the continuum).
+          moment += -(s ** 3) * rij[1] * g * rij[1];
+        }
+    return { ratio: ay / (-G / rho0), moment };
+  };
+
+  it('sees half the pressure gradient inside the fluid, whatever the background pressure', () => {
+    for (const P0 of [0, 1e5]) {
+      const { ratio, moment } = force(2, P0);
+      // The p_i half sums to p_i Σ V ∇W = 0 on the symmetric lattice (to rounding of P0 · Σ terms);
+      // what is left is ½ ∇p times the lattice's first moment.
+      expect(ratio).toBeCloseTo(moment / 2, 9);
+    }
+  });
+
+  it("the lattice's first moment at h = 2s is 4 % short of 1, at h = 1.7s 14 % (the README's numbers)", () => {
+    expect(force(2, 0).moment).toBeCloseTo(0.956, 3);
+    expect(force(1.7, 0).moment).toBeCloseTo(0.856, 3);
+    expect(force(4, 0).moment).toBeCloseTo(1, 2);
+  });
+});
+

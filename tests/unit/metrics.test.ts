@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { compareWithExperiment, curveDifference, hydrostaticError, surgeFront, type ParticleSample } from '../../src/validation/metrics.ts';
+import { columnPeriod, compareWithExperiment, curveDifference, hydrostaticError, surgeFront, type ParticleSample } from '../../src/validation/metrics.ts';
 import { MARTIN_MOYCE_A, SURGE_N2_2 } from '../../src/validation/martin-moyce.ts';
 import { damBreakSetup } from '../support/fluid.ts';
 
@@ -36,27 +36,49 @@ describe('front against Martin & Moyce', () => {
 describe('hydrostatic error', () => {
   const { params } = damBreakSetup();
   const H = 0.1;
-  const column = (pressureAt: (y: number) => number): ParticleSample => {
+  const tank = { ...params, gravity: [0, -g, 0] as [number, number, number] };
+  const hydrostatic = (y: number) => params.restDensity * g * (H - y);
+  /** A column whose force pressure (p − p0)/2 is the given function of height. */
+  const column = (forcePressureAt: (y: number) => number): ParticleSample => {
     const ys = Array.from({ length: 50 }, (_, i) => (i + 0.5) * (H / 50));
-    // Density from the pressure by inverting the equation of state p = k(ρ − ρ0).
-    const density = ys.map((y) => params.restDensity + pressureAt(y) / params.stiffness);
+    // Density by inverting p = p0 + k(ρ − ρ0) for p − p0 = 2 p_force.
+    const density = ys.map((y) => params.restDensity + (2 * forcePressureAt(y)) / params.stiffness);
     return { count: ys.length, stride: 3, positions: ys.flatMap((y) => [0.01, y, 0.01]), density, velocities: ys.flatMap(() => [0, 0, 0]) };
   };
 
-  it('an exact hydrostatic profile gives zero error', () => {
-    const e = hydrostaticError(column((y) => params.restDensity * g * (H - y)), { ...params, gravity: [0, -g, 0] }, H);
+  it('an exact hydrostatic profile gives zero error and a gradient ratio of 1', () => {
+    const e = hydrostaticError(column(hydrostatic), tank, H);
     expect(e.pressureL2).toBeLessThan(1e-12);
     expect(e.pressureL2PerParticle).toBeLessThan(1e-12);
+    expect(e.gradientRatio).toBeCloseTo(1, 10);
     expect(e.meanSpeed).toBe(0);
+    expect(e.samples).toBe(1);
   });
 
   it('a profile shifted by 10 % of its bottom pressure gives the expected L2 error', () => {
     const shift = 0.1 * params.restDensity * g * H;
-    const e = hydrostaticError(column((y) => params.restDensity * g * (H - y) + shift), { ...params, gravity: [0, -g, 0] }, H);
+    const e = hydrostaticError(column((y) => hydrostatic(y) + shift), tank, H);
     // ‖shift‖ / ‖ρ0 g (H − y)‖ over uniformly spaced y: 0.1 H / √(mean (H − y)²) = 0.1 √3 (per
     // particle, midpoint sampling: ≈; over depth bins the reference is taken at each bin's mean height).
     expect(e.pressureL2PerParticle).toBeCloseTo(0.1 * Math.sqrt(3), 3);
     expect(e.pressureL2).toBeCloseTo(0.1 * Math.sqrt(3), 2);
+    expect(e.gradientRatio).toBeCloseTo(1, 10); // a shift leaves the gradient alone
+  });
+
+  it('a profile 20 % too steep has a gradient ratio of 1.2', () => {
+    expect(hydrostaticError(column((y) => 1.2 * hydrostatic(y)), tank, H).gradientRatio).toBeCloseTo(1.2, 10);
+  });
+
+  it('averages samples: a column ringing ± 10 % about the profile averages to no error', () => {
+    const up = column((y) => 1.1 * hydrostatic(y)), down = column((y) => 0.9 * hydrostatic(y));
+    expect(hydrostaticError(up, tank, H).pressureL2).toBeCloseTo(0.1, 2);
+    const e = hydrostaticError([up, down], tank, H);
+    expect(e.pressureL2).toBeLessThan(1e-12);
+    expect(e.samples).toBe(2);
+  });
+
+  it("the column's acoustic period is 4H over the force's speed of sound √(k/2)", () => {
+    expect(columnPeriod(0.1, 200)).toBeCloseTo(0.04, 12);
   });
 });
 
