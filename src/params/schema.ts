@@ -2,6 +2,7 @@ import type { SceneId } from '../scenes/types.ts';
 import type { SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
+import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 
 /**
  * The one parameter schema: name, type, unit, default, range, label and help of every control.
@@ -89,7 +90,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
   k: {
     kind: 'number', unit: 'm²/s²', default: 200, min: 0.01, max: 1e6, step: 1,
-    label: 'stiffness k', help: 'p = p0 + k(ρ − ρ0); the speed of sound is √k. Stiffer is less compressible and needs a smaller dt.', group: 'fluid', effect: 'physics',
+    label: 'stiffness k', help: 'p = p0 + k(ρ − ρ0): the equation of state\'s speed of sound is √k, the symmetrised pressure force\'s √(k/2). Stiffer is less compressible and needs a smaller dt.', group: 'fluid', effect: 'physics',
   },
   p0: { kind: 'number', unit: 'Pa', default: 0, min: -1e6, max: 1e6, step: 1, label: 'rest pressure p0', help: 'Pressure at rest density.', group: 'fluid', effect: 'physics' },
   viscosity: {
@@ -117,7 +118,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   adaptive: {
     kind: 'boolean', default: true, label: 'adaptive time step',
-    help: 'dt = min(0.4 h/(c + |v|max), 0.125 h²/ν, 0.25 √(h/|a|max)) each step, at most dt. Off: every step is dt.', group: 'time', effect: 'physics',
+    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step, at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
   },
   dt: {
     kind: 'number', unit: 's', default: 2e-4, min: 1e-6, max: 1 / 30, step: 1e-5,
