@@ -13,7 +13,7 @@ const config = {
   particles: Number(args.get('particles') ?? 16384),
   width: Number(args.get('width') ?? 960),
   height: Number(args.get('height') ?? 540),
-  samples: Number(args.get('samples') ?? 5),
+  samples: Number(args.get('samples') ?? 15),
 };
 console.log(`bench: pruning, ${config.particles} particles per scene, ${config.width}×${config.height}`);
 const { result, browserVersion } = await runInHeadlessPage<{ adapter: string; points: PruningPoint[] }>({
@@ -23,17 +23,17 @@ const { result, browserVersion } = await runInHeadlessPage<{ adapter: string; po
   arg: config,
   gpu: args.has('gpu'),
 });
-const scenes = [...new Set(result.points.map((p) => p.scene))];
-const rows = scenes.map((s) => {
-  const on = result.points.find((p) => p.scene === s && p.prune)!;
-  const off = result.points.find((p) => p.scene === s && !p.prune)!;
+const cases = [...new Set(result.points.map((p) => p.label))];
+const rows = cases.map((s) => {
+  const on = result.points.find((p) => p.label === s && p.prune)!;
+  const off = result.points.find((p) => p.label === s && !p.prune)!;
   const saving = (a: number, b: number) => `${(100 * (1 - a / b)).toFixed(0)} %`;
   return `| ${s} | ${on.particles.toLocaleString('en')} | ${off.stepMs.toFixed(2)} | ${on.stepMs.toFixed(2)} | ${saving(on.stepMs, off.stepMs)} | ${off.frameMs.toFixed(2)} | ${on.frameMs.toFixed(2)} | ${saving(on.frameMs, off.frameMs)} |`;
 });
 const markdown = [
-  `Pruning benchmark on **${result.adapter}**, ${browserVersion}, ${new Date().toISOString().slice(0, 10)}: each scene at its defaults, ${config.width}×${config.height}, median of ${config.samples} frames (GPU timestamps).`,
+  `Pruning benchmark on **${result.adapter}**, ${browserVersion}, ${new Date().toISOString().slice(0, 10)}: each scene at its defaults and one lean setup, ${config.width}×${config.height}, median of ${config.samples} frames per build, the two builds sampled alternately (GPU timestamps).`,
   '',
-  '| scene | particles | step, full [ms] | step, pruned [ms] | saved | frame, full [ms] | frame, pruned [ms] | saved |',
+  '| case | particles | step, full [ms] | step, pruned [ms] | saved | frame, full [ms] | frame, pruned [ms] | saved |',
   '|---|---:|---:|---:|---:|---:|---:|---:|',
   ...rows,
 ].join('\n');

@@ -5,7 +5,7 @@
  * screen rectangle. Writes bench/results/render-<adapter>.json and .md.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
+import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
 import type { RenderBenchConfig, RenderBenchPoint } from './browser/render-bench.ts';
 
 const args = parseArgs(process.argv.slice(2));
@@ -19,12 +19,23 @@ const config: RenderBenchConfig = {
   settleSteps: Number(args.get('settle') ?? 800),
 };
 console.log(`bench: render benchmark ${config.width}×${config.height}, N = ${config.counts.join(', ')}, iterations ${config.iterations.join(', ')}`);
-const { result, browserVersion } = await runInHeadlessPage<{ adapter: string; points: RenderBenchPoint[] }>({
-  pagePath: '/scripts/headless/page.html',
-  modulePath: '/bench/browser/render-bench.ts',
-  exportName: 'runRenderBenchmark',
-  arg: config,
-  gpu: args.has('gpu'),
+const MODULE = '/bench/browser/render-bench.ts';
+const SETTLE_CHUNK = 50;
+const { result, browserVersion } = await withHeadlessPage({ pagePath: '/scripts/headless/page.html', gpu: args.has('gpu') }, async (call, browserVersion) => {
+  const points: RenderBenchPoint[] = [];
+  let adapter = '';
+  for (const count of config.counts) {
+    const prepared = await call<{ adapter: string; particles: number }>(MODULE, 'prepareRenderScene', count);
+    adapter = prepared.adapter;
+    for (let done = 0; done < config.settleSteps; ) {
+      done = await call<number>(MODULE, 'settleRenderScene', Math.min(SETTLE_CHUNK, config.settleSteps - done));
+      process.stdout.write(`\rbench: N=${prepared.particles}: settling, ${done}/${config.settleSteps} steps   `);
+    }
+    process.stdout.write('\n');
+    points.push(...(await call<RenderBenchPoint[]>(MODULE, 'measureRenderScene', config)));
+  }
+  await call(MODULE, 'closeRenderBenchmark', null);
+  return { result: { adapter, points }, browserVersion };
 });
 const passes = [...new Set(result.points.flatMap((p) => Object.keys(p.perPassMs)))];
 const rows = result.points.map(

@@ -1,11 +1,13 @@
 /**
- * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --h 2 --tag name --gpu]
+ * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --h 2 --cells 2 --tag name --gpu --node]
  *
  * Median GPU ms per step and per pass for each particle count and sort path, in headless Chromium
- * (SwiftShader unless --gpu). Writes bench/results/step-<tag>-<adapter>.json and .md.
+ * (SwiftShader unless --gpu), or with --node in Node itself through Dawn (the `webgpu` package: the
+ * same simulation modules, no browser). Writes bench/results/step-<tag>-<adapter>.json and .md.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
+import { ensureVulkanEnvironment, installNodeWebGpu } from './lib/node-webgpu.ts';
 import type { StepBenchConfig, StepBenchResult } from './browser/step-bench.ts';
 import type { SortMethod } from '../src/sim/simulation.ts';
 
@@ -21,17 +23,25 @@ const config: StepBenchConfig = {
   maxSteps: 50,
   minMs: 1500,
 };
-const tag = String(args.get('tag') ?? 'current');
+const node = args.has('node');
+const tag = `${String(args.get('tag') ?? 'current')}${node ? '-node' : ''}`;
+if (node) ensureVulkanEnvironment(args.has('gpu'));
 
 console.log(`bench: step benchmark, N = ${config.counts.join(', ')}, sorts = ${config.sorts.join(', ')}, h = ${config.hOverSpacing} × spacing, voxels of h/${config.cellsPerH}`);
 const started = Date.now();
-const { result, browserVersion } = await runInHeadlessPage<StepBenchResult>({
-  pagePath: '/scripts/headless/page.html',
-  modulePath: '/bench/browser/step-bench.ts',
-  exportName: 'runStepBenchmark',
-  arg: config,
-  gpu: args.has('gpu'),
-});
+const { result, browserVersion } = node
+  ? await (async () => {
+      const runtime = await installNodeWebGpu();
+      const { runStepBenchmark } = (await import('./browser/step-bench.ts')) as typeof import('./browser/step-bench.ts');
+      return { result: await runStepBenchmark(config), browserVersion: runtime };
+    })()
+  : await runInHeadlessPage<StepBenchResult>({
+      pagePath: '/scripts/headless/page.html',
+      modulePath: '/bench/browser/step-bench.ts',
+      exportName: 'runStepBenchmark',
+      arg: config,
+      gpu: args.has('gpu'),
+    });
 
 const record = {
   kind: 'step-benchmark',
@@ -77,3 +87,5 @@ const base = `step-${slug(tag)}-${slug(result.adapter)}`;
 writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify(record, null, 2) + '\n');
 writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
 console.log(`\n${markdown}\n\nbench: wrote bench/results/${base}.json and .md in ${record.wallSeconds.toFixed(0)} s`);
+// Dawn keeps the event loop alive after the device is gone.
+if (node) process.exit(0);

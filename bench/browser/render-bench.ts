@@ -29,47 +29,79 @@ export interface RenderBenchPoint {
 
 const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 
-export async function runRenderBenchmark(config: RenderBenchConfig): Promise<{ adapter: string; points: RenderBenchPoint[] }> {
-  const gpu = await acquireGpu(navigator.gpu);
+/** The open benchmark: one device, and the scene of the particle count being measured. */
+let bench: {
+  gpu: Awaited<ReturnType<typeof acquireGpu>>;
+  profiler: GpuProfiler;
+  scene?: { sim: Simulation; setup: ReturnType<typeof buildScene>; radius: number; steps: number };
+} | undefined;
+
+/**
+ * The benchmark runs as several page calls (the Node side makes them), so that no call lasts
+ * long: the settling of 262,144 particles takes minutes on SwiftShader.
+ */
+export async function prepareRenderScene(particles: number): Promise<{ adapter: string; particles: number }> {
+  if (!bench) {
+    const gpu = await acquireGpu(navigator.gpu);
+    bench = { gpu, profiler: new GpuProfiler(gpu.device) };
+  }
+  bench.scene?.sim.destroy();
+  const values = { ...sceneDefaults('dam-break'), particles };
+  const setup = buildScene('dam-break', values);
+  const sim = await Simulation.create(bench.gpu.device, { params: setup.params, positions: setup.positions });
+  bench.scene = { sim, setup, radius: values.radius * setup.params.particleSpacing, steps: 0 };
+  return { adapter: adapterLabel(bench.gpu.adapterDescription), particles: sim.particleCount };
+}
+
+/** Advances the scene by `steps` (the dam break collapses, so the fluid covers part of the screen). */
+export async function settleRenderScene(steps: number): Promise<number> {
+  const scene = bench!.scene!;
+  scene.sim.step(steps);
+  await bench!.gpu.device.queue.onSubmittedWorkDone();
+  scene.steps += steps;
+  return scene.steps;
+}
+
+/** Per-pass GPU times of rendering the current state, for each iteration count, culled and not. */
+export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width' | 'height' | 'iterations' | 'frames'>): Promise<RenderBenchPoint[]> {
+  const { gpu, profiler } = bench!;
+  const { sim, setup, radius } = bench!.scene!;
   const { device } = gpu;
-  const profiler = new GpuProfiler(device);
-  const points: RenderBenchPoint[] = [];
   const format: GPUTextureFormat = 'rgba8unorm';
   const target = device.createTexture({ size: [config.width, config.height], format, usage: GPUTextureUsage.RENDER_ATTACHMENT });
-  for (const particles of config.counts) {
-    const values = { ...sceneDefaults('dam-break'), particles };
-    const setup = buildScene('dam-break', values);
-    const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions });
-    sim.step(config.settleSteps);
-    await device.queue.onSubmittedWorkDone();
-    const renderer = await Renderer.create(device, format, { particleRadius: values.radius * setup.params.particleSpacing });
-    renderer.resize(config.width, config.height);
-    const { domain } = setup.scene;
-    const camera = new OrbitCamera(framingPose(domain.min, domain.max, setup.scene.camera.yaw, setup.scene.camera.pitch)).matrices(config.width / config.height);
-    for (const iterations of config.iterations)
-      for (const cull of [true, false]) {
-        await renderer.setSettings({ smoothingIterations: iterations, cullToFluid: cull });
-        const totals: number[] = [];
-        const perPass = new Map<string, number[]>();
-        for (let f = 0; f < config.frames; f++) {
-          const encoder = device.createCommandEncoder();
-          profiler.begin();
-          renderer.encode(encoder, target.createView(), { particles: sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity }, profiler);
-          profiler.resolve(encoder);
-          device.queue.submit([encoder.finish()]);
-          const timings = (await profiler.collect()) ?? [];
-          totals.push(timings.reduce((s, t) => s + t.ms, 0));
-          for (const t of timings) perPass.set(t.label, [...(perPass.get(t.label) ?? []), t.ms]);
-        }
-        const point = { particles: sim.particleCount, iterations, cull, frameMs: median(totals), perPassMs: Object.fromEntries([...perPass].map(([k, v]) => [k, median(v)])) };
-        points.push(point);
-        console.log(`bench: render N=${point.particles} iterations=${iterations} cull=${cull}: ${point.frameMs.toFixed(2)} ms/frame ${JSON.stringify(point.perPassMs)}`);
+  const renderer = await Renderer.create(device, format, { particleRadius: radius });
+  renderer.resize(config.width, config.height);
+  const { domain } = setup.scene;
+  const camera = new OrbitCamera(framingPose(domain.min, domain.max, setup.scene.camera.yaw, setup.scene.camera.pitch)).matrices(config.width / config.height);
+  const points: RenderBenchPoint[] = [];
+  for (const iterations of config.iterations)
+    for (const cull of [true, false]) {
+      await renderer.setSettings({ smoothingIterations: iterations, cullToFluid: cull });
+      const totals: number[] = [];
+      const perPass = new Map<string, number[]>();
+      for (let f = 0; f < config.frames; f++) {
+        const encoder = device.createCommandEncoder();
+        profiler.begin();
+        renderer.encode(encoder, target.createView(), { particles: sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity }, profiler);
+        profiler.resolve(encoder);
+        device.queue.submit([encoder.finish()]);
+        const timings = (await profiler.collect()) ?? [];
+        totals.push(timings.reduce((s, t) => s + t.ms, 0));
+        for (const t of timings) perPass.set(t.label, [...(perPass.get(t.label) ?? []), t.ms]);
       }
-    renderer.destroy();
-    sim.destroy();
-  }
+      const point = { particles: sim.particleCount, iterations, cull, frameMs: median(totals), perPassMs: Object.fromEntries([...perPass].map(([k, v]) => [k, median(v)])) };
+      points.push(point);
+      console.log(`bench: render N=${point.particles} iterations=${iterations} cull=${cull}: ${point.frameMs.toFixed(2)} ms/frame ${JSON.stringify(point.perPassMs)}`);
+    }
+  renderer.destroy();
   target.destroy();
-  profiler.destroy();
-  device.destroy();
-  return { adapter: adapterLabel(gpu.adapterDescription), points };
+  return points;
+}
+
+/** Frees everything the benchmark holds. */
+export function closeRenderBenchmark(): void {
+  bench?.scene?.sim.destroy();
+  bench?.profiler.destroy();
+  bench?.gpu.device.destroy();
+  bench = undefined;
 }
