@@ -1,5 +1,5 @@
 /**
- * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --h 2 --cells 2 --tag name --gpu --node]
+ * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --h 2 --cells 2 --no-list --tag name --gpu --node]
  *
  * Median GPU ms per step and per pass for each particle count and sort path, in headless Chromium
  * (SwiftShader unless --gpu), or with --node in Node itself through Dawn (the `webgpu` package: the
@@ -18,6 +18,7 @@ const config: StepBenchConfig = {
   sorts: list('sorts', 'counting,bitonic') as SortMethod[],
   hOverSpacing: Number(args.get('h') ?? 2),
   cellsPerH: Number(args.get('cells') ?? 2) === 1 ? 1 : 2,
+  neighbourList: !args.has('no-list'),
   warmupSteps: Number(args.get('warmup') ?? 5),
   minSteps: Number(args.get('steps') ?? 5),
   maxSteps: 50,
@@ -73,7 +74,7 @@ const ratios = config.counts
   })
   .filter((s) => s !== null);
 const markdown = [
-  `Step benchmark (${tag}) on **${result.adapter}**, ${browserVersion}, ${record.date.slice(0, 10)}; h = ${config.hOverSpacing} × spacing, voxels of h/${config.cellsPerH}, median of ≥ ${config.minSteps} steps, GPU timestamps.`,
+  `Step benchmark (${tag}) on **${result.adapter}**, ${browserVersion}, ${record.date.slice(0, 10)}; h = ${config.hOverSpacing} × spacing, voxels of h/${config.cellsPerH}${config.neighbourList ? '' : ', no neighbour list (forces walk the grid)'}, median of ≥ ${config.minSteps} steps, GPU timestamps.`,
   '',
   `| particles | sort | neighbours | ms/step | µs/particle-step | ${passes.join(' | ')} |`,
   `|---:|---|---:|---:|---:|${passes.map(() => '---:').join('|')}|`,

@@ -16,6 +16,8 @@ export interface StepBenchConfig {
   hOverSpacing: number;
   /** Voxels per h of the GPU grid (1 or 2). */
   cellsPerH: 1 | 2;
+  /** The force pass over the density pass's neighbour list (true), or walking the grid (false). */
+  neighbourList: boolean;
   warmupSteps: number;
   /** Timed steps: at least minSteps, and more until minMs of GPU time is covered (at most maxSteps). */
   minSteps: number;
@@ -70,7 +72,7 @@ export async function runStepBenchmark(config: StepBenchConfig): Promise<StepBen
     const positions = fillBoxes(fluid, params.particleSpacing, 7);
     const meanNeighbours = meanNeighbourCount(positions, params);
     for (const sort of config.sorts) {
-      const sim = await Simulation.create(device, { params, positions, sort, cellsPerH: config.cellsPerH });
+      const sim = await Simulation.create(device, { params, positions, sort, cellsPerH: config.cellsPerH, neighbourList: config.neighbourList });
       console.log(`bench: N=${count} ${sort}: warm-up ${config.warmupSteps} steps`);
       sim.step(config.warmupSteps);
       await device.queue.onSubmittedWorkDone();

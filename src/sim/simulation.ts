@@ -44,6 +44,12 @@ export interface SimulationSetup {
    * a term out changes nothing but the cost.
    */
   readonly prune?: boolean;
+  /**
+   * Let the density pass hand the force pass a neighbour list (default true). False gives the list
+   * no room, so every particle's force loop walks the grid as before the list existed — for
+   * measuring what the list saves (npm run bench -- --no-list).
+   */
+  readonly neighbourList?: boolean;
 }
 
 /** The particle state read back to the CPU (tests, analysis); arrays in the GPU's current order. */
@@ -104,6 +110,7 @@ export class Simulation {
   private interactionCompiled: boolean;
   private readonly prune: boolean;
   private readonly cellsPerH: 1 | 2;
+  private readonly neighbourList: boolean;
   private gpuGrid: GridSpec;
   private timestep?: TimestepPass;
   private statsPass?: StatsPass;
@@ -132,13 +139,14 @@ export class Simulation {
     this.interactionCompiled = setup.interaction ?? false;
     this.prune = setup.prune ?? true;
     this.cellsPerH = setup.cellsPerH ?? CELLS_PER_H;
+    this.neighbourList = setup.neighbourList ?? true;
     this.gpuGrid = gridForDomain(setup.params.domain, setup.params.smoothingRadius / this.cellsPerH);
     const count = setup.positions.length / 3;
-    checkCapacity(device.limits, count, this.gpuGrid.cellCount, neighbourStride(setup.params));
+    checkCapacity(device.limits, count, this.gpuGrid.cellCount, this.listStride(setup.params));
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.stepState = this.buffers.create({ label: 'step state', size: STEP_STATE.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
 
-    this.particles = new ParticleBuffers(this.buffers, count, neighbourStride(setup.params));
+    this.particles = new ParticleBuffers(this.buffers, count, this.listStride(setup.params));
     this.grid = new GridBuffers(this.buffers, this.gpuGrid.cellCount);
     this.uploadParticles(setup.positions, setup.velocities);
     this.writeParams();
@@ -228,11 +236,11 @@ export class Simulation {
   async setParameters(params: SphParameters): Promise<void> {
     const constants = deriveConstants(params);
     const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
-    checkCapacity(this.device.limits, this.particles.count, grid.cellCount, neighbourStride(params));
+    checkCapacity(this.device.limits, this.particles.count, grid.cellCount, this.listStride(params));
     this.params = params;
     this.constants = constants;
     this.gpuGrid = grid;
-    let rebind = this.particles.setNeighbourStride(neighbourStride(params));
+    let rebind = this.particles.setNeighbourStride(this.listStride(params));
     if (grid.cellCount !== this.grid.cellCount) {
       this.grid.destroy();
       this.grid = new GridBuffers(this.buffers, grid.cellCount);
@@ -272,9 +280,9 @@ export class Simulation {
       this.snapshotStaging = undefined;
     }
     if (count !== this.particles.count) {
-      checkCapacity(this.device.limits, count, this.gpuGrid.cellCount, neighbourStride(this.params));
+      checkCapacity(this.device.limits, count, this.gpuGrid.cellCount, this.listStride(this.params));
       this.particles.destroy();
-      this.particles = new ParticleBuffers(this.buffers, count, neighbourStride(this.params));
+      this.particles = new ParticleBuffers(this.buffers, count, this.listStride(this.params));
       this.rebind();
       this.writeParams();
     }
@@ -463,8 +471,13 @@ export class Simulation {
     this.statsPass?.bind(r);
   }
 
+  /** u32s per particle of the neighbour list: a count, the slots, one spare; no slots without the list. */
+  private listStride(params: SphParameters): number {
+    return this.neighbourList ? neighbourStride(params) : 2;
+  }
+
   private writeParams(): void {
-    this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction));
+    this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction, this.particles.neighbourStride));
     // The wall table exists only while ghost walls are compiled in (a reflecting-walls scene has
     // none); unpruned reflecting walls get an all-zero table (ghost walls of zero strength).
     if (this.features.ghostWalls) {

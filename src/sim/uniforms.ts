@@ -136,6 +136,8 @@ export function packSimParams(
   grid: GridSpec,
   particleCount: number,
   interaction: Interaction = NO_INTERACTION,
+  /** u32s per particle of the neighbour list buffer (count, slots, spare); neighbourStride(p) by default. */
+  stride: number = neighbourStride(p),
 ): ArrayBuffer {
   const h = p.smoothingRadius;
   return SIM_PARAMS.pack({
@@ -169,7 +171,7 @@ export function packSimParams(
     kinematicViscosity: p.viscosity / p.restDensity,
     artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
     wallInset: wallInset(p),
-    neighbourStride: neighbourStride(p),
+    neighbourStride: stride,
     _pad2: 0,
   });
 }
