@@ -9,10 +9,11 @@ override ADAPTIVE: bool = false;
 override PISTON: bool = false;
 override CHUNK: u32 = 256u;
 
-const CFL_FACTOR: f32 = 0.4;
-const VISCOUS_FACTOR: f32 = 0.05;
-const FORCE_FACTOR: f32 = 0.25;
-const MIN_DT: f32 = 1e-7;
+// λc, λν, λf and the floor of dt: set from src/physics/timestep.ts (the one definition).
+override CFL_FACTOR: f32;
+override VISCOUS_FACTOR: f32;
+override FORCE_FACTOR: f32;
+override MIN_DT: f32;
 
 struct StepPartial {
   maxSpeed: f32,

@@ -7,6 +7,7 @@ import { acquireGpu, adapterLabel } from '../../src/gpu/device.ts';
 import { GpuProfiler } from '../../src/gpu/profiler.ts';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { Renderer } from '../../src/render/renderer.ts';
+import { renderSettings } from '../../src/app/render-settings.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
@@ -52,14 +53,7 @@ export async function runPruningBenchmark(config: { particles: number; width: nu
     const builds = await Promise.all(
       [true, false].map(async (prune) => {
         const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions, interaction: SCENES[id].interaction && v.interaction, prune });
-        const renderer = await Renderer.create(device, 'rgba8unorm', {
-          view: v.view,
-          colorMode: v.color,
-          smoothingIterations: v.iterations,
-          particleRadius: v.radius * setup.params.particleSpacing,
-          absorption: v.absorption,
-          prune,
-        });
+        const renderer = await Renderer.create(device, 'rgba8unorm', { ...renderSettings(v, setup), prune });
         renderer.resize(config.width, config.height);
         sim.step(20);
         return { prune, sim, renderer, steps: [] as number[], frames: [] as number[], perPass: new Map<string, number[]>() };

@@ -5,7 +5,7 @@ import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
 type DensityFlags = { GHOST_WALLS: boolean; PISTON: boolean };
 
-/** 2.0 Density by poly6 over the 27 voxels around each particle (plus the ghost walls when used). */
+/** 2.0 Density by poly6 over the voxels within h of each particle (27 of h or 125 of h/2), plus the ghost walls when used. */
 export class DensityPass implements SimStage {
   readonly label = 'density';
   private resources?: SimResources;

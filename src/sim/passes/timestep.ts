@@ -3,6 +3,7 @@ import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
+import { CFL_FACTOR, FORCE_FACTOR, MIN_TIME_STEP, VISCOUS_FACTOR } from '../../physics/timestep.ts';
 
 const CHUNK = 256;
 type TimestepFlags = { ADAPTIVE: boolean; PISTON: boolean };
@@ -23,7 +24,7 @@ export class TimestepPass implements SimStage {
     device: GPUDevice,
     private readonly registry: BufferRegistry,
   ) {
-    const options = { shader: 'timestep', bindings: ['uniform', 'read-only-storage', 'storage', 'storage'], constants: { CHUNK } } as const;
+    const options = { shader: 'timestep', bindings: ['uniform', 'read-only-storage', 'storage', 'storage'], constants: { CHUNK, CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
     this.reduce = new KernelVariants(device, { ...options, label: 'timestep reduce', entryPoint: 'reducePartials' });
     this.advance = new KernelVariants(device, { ...options, label: 'timestep advance', entryPoint: 'advance' });
   }
