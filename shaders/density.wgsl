@@ -31,27 +31,36 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let i = threadIndex(gid, workgroups);
   if (i >= params.particleCount) { return; }
   let xi = positions[i].xyz;
-  let c = cellCoords(xi);
+  let search = rowSearch(xi);
+  let c = search.cell;
   let dims = vec3i(params.gridDims);
+  // Loop invariants in locals: Subzero reloads uniforms inside loops. The sum is Σ(1 − q²)³; the
+  // kernel's factor multiplies it once, at the end.
+  let h2 = params.h2;
+  let invH2 = params.invH * params.invH;
   var sum = 0.0;
   let base = i * params.neighbourStride;
   let capacity = params.neighbourStride - 2u;
   var found = 0u;
   let R = SEARCH_RADIUS;
   for (var z = max(c.z - R, 0); z <= min(c.z + R, dims.z - 1); z++) {
+    let dz2 = slabDistance2(search.q.z, z);
+    if (dz2 >= search.reach2) { continue; }
     for (var y = max(c.y - R, 0); y <= min(c.y + R, dims.y - 1); y++) {
-      let range = rowRange(xi, y, z, c.x);
+      let range = rowRange(search, y, z, dz2);
       for (var j = range.x; j < range.y; j++) {
         let d = xi - positions[j].xyz;
         let r2 = dot(d, d);
-        if (r2 < params.h2) {
-          sum += poly6(r2);
+        if (r2 < h2) {
+          let w = 1.0 - r2 * invH2;
+          sum += w * w * w;
           neighbourList[base + 1u + min(found, capacity)] = j;
           found++;
         }
       }
     }
   }
+  sum *= params.poly6Scaled;
   if (GHOST_WALLS) {
     var xMin = params.domainMin.x;
     if (PISTON) { xMin = pistonPosition(state.pistonTime); }

@@ -87,12 +87,14 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     for (var k = 1u; k <= listed; k++) { addPair(&sums, me, neighbourList[base + k]); }
   } else {
     // More neighbours than the list holds (a strongly compressed start): walk the grid.
-    let c = cellCoords(xi);
+    let search = rowSearch(xi);
+    let c = search.cell;
     let dims = vec3i(params.gridDims);
     let R = SEARCH_RADIUS;
     for (var z = max(c.z - R, 0); z <= min(c.z + R, dims.z - 1); z++) {
+      let dz2 = slabDistance2(search.q.z, z);
       for (var y = max(c.y - R, 0); y <= min(c.y + R, dims.y - 1); y++) {
-        let range = rowRange(xi, y, z, c.x);
+        let range = rowRange(search, y, z, dz2);
         for (var j = range.x; j < range.y; j++) { addPair(&sums, me, j); }
       }
     }
