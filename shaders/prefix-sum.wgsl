@@ -2,7 +2,9 @@
 //
 // Each thread scans CHUNK consecutive values serially and writes its chunk's total to the next
 // level; the host repeats this on the totals until one thread can scan them, then adds each level's
-// scanned totals back down (addChunkOffsets). No workgroup barriers: on SwiftShader a barrier-based
+// scanned totals back down (addChunkOffsets). The voxel counts (level 0) arrive with their chunk
+// totals already counted by the grid insert, so level 0 is scanned once, last, each chunk starting
+// from its scanned total (scanChunksFromOffsets): one read and write per voxel instead of two. No workgroup barriers: on SwiftShader a barrier-based
 // workgroup scan costs ~2 µs per element against ~60 ns for a serial one, and on a GPU the number
 // of cells is small next to the particle work, so the simple scheme is not the bottleneck.
 
@@ -32,6 +34,21 @@ fn scanChunks(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups
     sum += v;
   }
   chunkTotals[chunk] = sum;
+}
+
+// Level 0, after its chunk totals were scanned: the final exclusive sums, chunk by chunk.
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn scanChunksFromOffsets(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let chunk = threadIndex(gid, workgroups);
+  let begin = chunk * CHUNK;
+  if (begin >= level.count) { return; }
+  let end = min(begin + CHUNK, level.count);
+  var sum = chunkTotals[chunk];
+  for (var k = begin; k < end; k++) {
+    let v = data[k];
+    data[k] = sum;
+    sum += v;
+  }
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)

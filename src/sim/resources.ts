@@ -96,7 +96,7 @@ export class GridBuffers {
     this.cellStart = registry.create({ label: 'cell start', size: (cellCount + 1) * 4, usage: STORAGE | COPY });
     this.scanSizes = scanLevelSizes(cellCount + 1);
     this.scanTotals = this.scanSizes.map((size, l) =>
-      registry.create({ label: `scan totals ${l}`, size: Math.ceil(size / SCAN_CHUNK) * 4, usage: STORAGE }),
+      registry.create({ label: `scan totals ${l}`, size: Math.ceil(size / SCAN_CHUNK) * 4, usage: STORAGE | GPUBufferUsage.COPY_DST }),
     );
   }
 
@@ -106,10 +106,13 @@ export class GridBuffers {
   }
 }
 
-/** Level sizes of the hierarchical scan: n, ⌈n/C⌉, ⌈n/C²⌉, … down to the first that fits one chunk. */
+/**
+ * Level sizes of the hierarchical scan: n, ⌈n/C⌉, ⌈n/C²⌉, … down to the first that fits one chunk,
+ * and always at least two levels (level 0's chunk totals are scanned as level 1).
+ */
 export function scanLevelSizes(n: number): number[] {
   const sizes = [n];
-  while (sizes[sizes.length - 1] > SCAN_CHUNK) sizes.push(Math.ceil(sizes[sizes.length - 1] / SCAN_CHUNK));
+  while (sizes.length < 2 || sizes[sizes.length - 1] > SCAN_CHUNK) sizes.push(Math.ceil(sizes[sizes.length - 1] / SCAN_CHUNK));
   return sizes;
 }
 

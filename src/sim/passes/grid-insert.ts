@@ -1,8 +1,9 @@
 import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { SCAN_CHUNK } from '../constants.ts';
 import { ComputeKernel } from '../kernel.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-/** 1.0 Grid insert (counting path): each particle's voxel and its rank among its voxel's particles. */
+/** 1.0 Grid insert (counting path): each particle's voxel and its rank among its voxel's particles; the particles per chunk of voxels. */
 export class GridInsertPass implements SimStage {
   readonly label = 'grid-insert';
   private resources?: SimResources;
@@ -15,20 +16,22 @@ export class GridInsertPass implements SimStage {
         label: 'grid-insert',
         shader: 'grid-insert',
         entryPoint: 'countCells',
-        bindings: ['uniform', 'read-only-storage', 'storage', 'storage', 'storage'],
+        bindings: ['uniform', 'read-only-storage', 'storage', 'storage', 'storage', 'storage'],
+        constants: { CHUNK: SCAN_CHUNK },
       }),
     );
   }
 
   bind(r: SimResources): void {
     this.resources = r;
-    this.kernel.bind([r.params, r.particles.current.positions, r.particles.cellOfParticle, r.particles.rankInCell, r.grid.cellStart]);
+    this.kernel.bind([r.params, r.particles.current.positions, r.particles.cellOfParticle, r.particles.rankInCell, r.grid.cellStart, r.grid.scanTotals[0]]);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
     const r = this.resources!;
-    // The per-voxel counters start at zero every step (cellStart holds the counts until the scan).
+    // The counters start at zero every step (cellStart holds the counts until the scan).
     encoder.clearBuffer(r.grid.cellStart);
+    encoder.clearBuffer(r.grid.scanTotals[0]);
     computePass(encoder, this.label, profiler, (pass) => this.kernel.dispatch(pass, r.particles.count));
   }
 }
