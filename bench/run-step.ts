@@ -17,7 +17,7 @@ const config: StepBenchConfig = {
   counts: list('counts', '4096,16384,65536,262144').map(Number),
   sorts: list('sorts', 'counting,bitonic') as SortMethod[],
   hOverSpacing: Number(args.get('h') ?? 2),
-  cellsPerH: Number(args.get('cells') ?? 2) === 1 ? 1 : 2,
+  cellsPerH: ([1, 2, 3] as const).find((c) => c === Number(args.get('cells') ?? 2)) ?? 2,
   neighbourList: !args.has('no-list'),
   warmupSteps: Number(args.get('warmup') ?? 5),
   minSteps: Number(args.get('steps') ?? 5),

@@ -14,8 +14,8 @@ export interface StepBenchConfig {
   counts: number[];
   sorts: SortMethod[];
   hOverSpacing: number;
-  /** Voxels per h of the GPU grid (1 or 2). */
-  cellsPerH: 1 | 2;
+  /** Voxels per h of the GPU grid (1, 2 or 3). */
+  cellsPerH: 1 | 2 | 3;
   /** The force pass over the density pass's neighbour list (true), or walking the grid (false). */
   neighbourList: boolean;
   warmupSteps: number;
@@ -65,6 +65,9 @@ function meanNeighbourCount(positions: Float32Array, params: ReturnType<typeof b
 export async function runStepBenchmark(config: StepBenchConfig): Promise<StepBenchResult> {
   const gpu = await acquireGpu(navigator.gpu);
   const { device } = gpu;
+  // A validation error makes a step a no-op that times as ~0 ms: the run must fail instead.
+  const gpuErrors: string[] = [];
+  device.addEventListener('uncapturederror', (e) => gpuErrors.push((e as GPUUncapturedErrorEvent).error.message));
   const profiler = new GpuProfiler(device);
   const points: StepBenchPoint[] = [];
   for (const count of config.counts) {
@@ -104,6 +107,7 @@ export async function runStepBenchmark(config: StepBenchConfig): Promise<StepBen
         wallMsPerStep: wall / wallSteps,
         usPerParticleStep: (1000 * (gpuMsPerStep ?? wall / wallSteps)) / count,
       };
+      if (gpuErrors.length > 0) throw new Error(`bench: N=${count} ${sort}: WebGPU errors: ${gpuErrors.slice(0, 3).join('; ')}`);
       points.push(point);
       console.log(
         `bench: N=${count} ${sort}: ${gpuMsPerStep?.toFixed(2) ?? '-'} ms/step GPU, ${point.wallMsPerStep.toFixed(2)} ms/step wall, ` +

@@ -36,8 +36,8 @@ export interface SimulationSetup {
   readonly sort?: SortMethod;
   /** Compile the user's push into the step (setInteraction then moves it). */
   readonly interaction?: boolean;
-  /** Voxels per smoothing radius of the GPU grid (1 or 2; default CELLS_PER_H). */
-  readonly cellsPerH?: 1 | 2;
+  /** Voxels per smoothing radius of the GPU grid (1, 2 or 3; default CELLS_PER_H). */
+  readonly cellsPerH?: 1 | 2 | 3;
   /**
    * Leave out what the parameters do not use (default true). False compiles every term in and
    * runs it at zero strength — for measuring what the pruning saves, and for testing that leaving
@@ -109,7 +109,7 @@ export class Simulation {
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
   private readonly prune: boolean;
-  private readonly cellsPerH: 1 | 2;
+  private readonly cellsPerH: 1 | 2 | 3;
   private readonly neighbourList: boolean;
   private gpuGrid: GridSpec;
   private timestep?: TimestepPass;
