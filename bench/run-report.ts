@@ -1,12 +1,13 @@
 /**
  * npm run report [-- --quick] [--gpu]
+ * npm run report -- --replot bench/results/report-<adapter>.json   (the plots again, from a run's data)
  *
  * Error against run time: the validation sweep (dam break against Martin & Moyce 1952, the
  * hydrostatic tank, convergence to the finest run) and the stability map of fixed stepping, in
  * headless Chromium (SwiftShader unless --gpu). Writes bench/results/report-<adapter>.json, .csv
  * and .md, and the plots docs/report-*.png and docs/stability-map.png.
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
 import type { RunResult } from '../src/validation/sweep.ts';
 import { planSettings, type SweepPlan, type RunSetting } from '../src/validation/plan.ts';
@@ -34,6 +35,24 @@ const mapConfig = {
 };
 
 const MODULE = '/bench/browser/report.ts';
+
+/** Writes the report's PNGs (data URLs from the page) into docs/. */
+function writePlots(plots: Record<string, string>): void {
+  mkdirSync(new URL('../docs/', import.meta.url), { recursive: true });
+  for (const [name, url] of Object.entries(plots)) writeFileSync(new URL(`../docs/${name}`, import.meta.url), Buffer.from(url.split(',')[1], 'base64'));
+}
+
+const replot = args.get('replot');
+if (typeof replot === 'string') {
+  // The plots only, drawn again from a full run's results (no simulation).
+  const saved = JSON.parse(readFileSync(replot, 'utf8')) as { adapter: string; runs: RunResult[]; stabilityMap: { points: MapPoint[]; h: number } };
+  const plots = await withHeadlessPage({ pagePath: '/scripts/headless/page.html' }, (call) =>
+    call<Record<string, string>>(MODULE, 'renderPlots', { runs: saved.runs, map: saved.stabilityMap.points, h: saved.stabilityMap.h, adapter: saved.adapter }),
+  );
+  writePlots(plots);
+  console.log(`report: drew ${Object.keys(plots).map((n) => `docs/${n}`).join(', ')} again from ${replot}`);
+  process.exit(0);
+}
 const started = Date.now();
 console.log(`report: ${quick ? 'quick' : 'full'} sweep, ${plan.particles.join('/')} particles × k ${plan.stiffness.join('/')} × dt ${plan.timeSteps.join('/')} × ${plan.cases.join(', ')}`);
 const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html', gpu }, async (call, browserVersion) => {
@@ -140,11 +159,9 @@ const markdown = [
 ].join('\n');
 
 mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
-mkdirSync(new URL('../docs/', import.meta.url), { recursive: true });
 const base = `report-${slug(adapter)}${quick ? '-quick' : ''}`;
 writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify(record, null, 2) + '\n');
 writeFileSync(new URL(`./results/${base}.csv`, import.meta.url), csv + '\n');
 writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
-if (!quick)
-  for (const [name, url] of Object.entries(plots)) writeFileSync(new URL(`../docs/${name}`, import.meta.url), Buffer.from(url.split(',')[1], 'base64'));
+if (!quick) writePlots(plots);
 console.log(`\n${markdown}\n\nreport: wrote bench/results/${base}.{json,csv,md}${quick ? '' : ' and docs/report-*.png, docs/stability-map.png'} in ${record.wallSeconds.toFixed(0)} s`);

@@ -109,6 +109,7 @@ export interface StabilityCell {
 /** The stability map of fixed stepping over (k, dt), with the CFL bound dt = 0.4 h/√k drawn over it. */
 export function stabilityMapChart(canvas: HTMLCanvasElement, cells: readonly StabilityCell[], h: number, title: string): Chart {
   const ks = [...new Set(cells.map((c) => c.k))].sort((a, b) => a - b);
+  const dts = [...new Set(cells.map((c) => c.dt))].sort((a, b) => a - b);
   const bound = ks.flatMap((k, i) => {
     const pts = [{ x: k, y: (0.4 * h) / Math.sqrt(k) }];
     // A finer line between the measured k.
@@ -133,9 +134,10 @@ export function stabilityMapChart(canvas: HTMLCanvasElement, cells: readonly Sta
       responsive: false,
       devicePixelRatio: 1,
       plugins: { title: { display: true, text: title }, legend: { position: 'right' } },
+      // Ticks at the measured k and dt (a log axis's own ticks leave some of them unlabelled).
       scales: {
-        x: { type: 'logarithmic', title: { display: true, text: 'stiffness k [m²/s²]' } },
-        y: { type: 'logarithmic', title: { display: true, text: 'fixed time step dt [s]' } },
+        x: { type: 'logarithmic', title: { display: true, text: 'stiffness k [m²/s²]' }, afterBuildTicks: (axis) => (axis.ticks = ks.map((value) => ({ value }))), ticks: { callback: (v) => String(v) } },
+        y: { type: 'logarithmic', title: { display: true, text: 'fixed time step dt [s]' }, afterBuildTicks: (axis) => (axis.ticks = dts.map((value) => ({ value }))), ticks: { callback: (v) => Number(v).toPrecision(2) } },
       },
     },
   });
