@@ -34,7 +34,8 @@ const baseCommit = git('rev-parse', '--short', base);
 const afterLabel =
   typeof afterArg === 'string'
     ? git('rev-parse', '--short', afterArg)
-    : `${git('rev-parse', '--short', 'HEAD')}${git('status', '--porcelain', '--untracked-files=no') !== '' ? ' + working tree' : ''}`;
+    : // Results, docs and the README do not change what is measured.
+      `${git('rev-parse', '--short', 'HEAD')}${git('status', '--porcelain', '--untracked-files=no', '--', '.', ':!bench/results', ':!docs', ':!README.md') !== '' ? ' + working tree' : ''}`;
 const name = String(args.get('name') ?? `${baseCommit}-vs-${afterLabel}`);
 
 /** A detached worktree of `commit` that shares this checkout's node_modules. */

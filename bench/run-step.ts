@@ -5,7 +5,7 @@
  * (SwiftShader unless --gpu), or with --node in Node itself through Dawn (the `webgpu` package: the
  * same simulation modules, no browser). Writes bench/results/step-<tag>-<adapter>.json and .md.
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
 import { ensureVulkanEnvironment, installNodeWebGpu } from './lib/node-webgpu.ts';
 import type { StepBenchConfig, StepBenchResult } from './browser/step-bench.ts';
@@ -14,9 +14,10 @@ import type { SortMethod } from '../src/sim/simulation.ts';
 const args = parseArgs(process.argv.slice(2));
 const list = (key: string, fallback: string) => String(args.get(key) ?? fallback).split(',');
 const config: StepBenchConfig = {
-  counts: list('counts', '4096,16384,65536,262144').map(Number),
+  counts: list('counts', '4096,32768,65536,262144').map(Number),
   sorts: list('sorts', 'counting,bitonic') as SortMethod[],
-  hOverSpacing: Number(args.get('h') ?? 2),
+  // h = 1.7 s: ~20 neighbours, the load the performance target is stated for.
+  hOverSpacing: Number(args.get('h') ?? 1.7),
   cellsPerH: ([1, 2, 3] as const).find((c) => c === Number(args.get('cells') ?? 2)) ?? 2,
   neighbourList: !args.has('no-list'),
   warmupSteps: Number(args.get('warmup') ?? 5),
@@ -81,7 +82,38 @@ const markdown = [
   ...rows,
   '',
   ratios.length > 0 ? `Bitonic / counting time per step: ${ratios.join(', ')}.` : '',
+  ...abSummary(result.adapter),
 ].join('\n');
+
+/** The before/after of each optimisation measured on this adapter (npm run bench:ab), as a table. */
+function abSummary(adapter: string): string[] {
+  const dir = new URL('./results/', import.meta.url);
+  if (!existsSync(dir)) return [];
+  type Ab = { name: string; date: string; base: string; after: string; adapter: string; summary: { count: number; medianRatio: number; passRatios: Record<string, number>; beforePassMs: Record<string, number> }[] };
+  const abs = readdirSync(dir)
+    .filter((f) => f.startsWith('ab-') && f.endsWith('.json'))
+    .map((f) => JSON.parse(readFileSync(new URL(f, dir), 'utf8')) as Ab)
+    .filter((a) => a.adapter === adapter)
+    .sort((a, b) => a.date.localeCompare(b.date));
+  if (abs.length === 0) return [];
+  const cell = (a: Ab, count: number) => {
+    const s = a.summary.find((x) => x.count === count);
+    if (!s) return '';
+    // The pass that changed most, among those with at least 2 % of the step (tiny ones are noise).
+    const total = Object.values(s.beforePassMs).reduce((x, y) => x + y, 0);
+    const [pass, ratio] = Object.entries(s.passRatios).filter(([l]) => s.beforePassMs[l] >= 0.02 * total).sort((x, y) => Math.abs(Math.log(y[1])) - Math.abs(Math.log(x[1])))[0] ?? ['', 1];
+    return `step ×${s.medianRatio.toFixed(2)}, ${pass} ×${ratio.toFixed(2)}`;
+  };
+  const counts = [...new Set(abs.flatMap((a) => a.summary.map((s) => s.count)))].sort((a, b) => a - b);
+  return [
+    '',
+    'Before/after of the optimisations on this adapter (npm run bench:ab, bench/results/ab-*.md: median after/before ratio of alternating rounds, and the pass with ≥ 2 % of the step that changed most):',
+    '',
+    `| change | before → after | ${counts.map((c) => c.toLocaleString('en')).join(' | ')} |`,
+    `|---|---|${counts.map(() => '---').join('|')}|`,
+    ...abs.map((a) => `| ${a.name} (${a.date.slice(0, 10)}) | ${a.base} → ${a.after} | ${counts.map((c) => cell(a, c)).join(' | ')} |`),
+  ];
+}
 
 mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
 const base = `step-${slug(tag)}-${slug(result.adapter)}`;
