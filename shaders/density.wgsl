@@ -20,10 +20,11 @@ override PISTON: bool = false;
 @group(0) @binding(8) var<storage, read_write> neighbourList: array<u32>;
 
 // The density loop also writes each particle's neighbour list for the force pass (the sorted
-// slots within h, itself included — its pair terms are zero), which then visits neighbours only:
-// on SIMD hardware a loop over candidates runs its whole body for every candidate some lane accepts.
-// The store is unconditional within the accepted branch: past the list's capacity every further
-// index lands on one spare slot, and the count says the list overflowed.
+// slots within h; not itself, whose pair terms are zero — one iteration fewer per particle there,
+// forces −6 % measured), which then visits neighbours only: on SIMD hardware a loop over
+// candidates runs its whole body for every candidate some lane accepts. The store needs no bounds
+// branch: past the list's capacity every further index lands on one spare slot, and the count says
+// the list overflowed.
 
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -54,8 +55,10 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
         if (r2 < h2) {
           let w = 1.0 - r2 * invH2;
           sum += w * w * w;
-          neighbourList[base + 1u + min(found, capacity)] = j;
-          found++;
+          if (j != i) {
+            neighbourList[base + 1u + min(found, capacity)] = j;
+            found++;
+          }
         }
       }
     }

@@ -98,9 +98,9 @@ const FLOAT32_MAX = 3.4028234663852886e38;
 
 /**
  * u32s per particle of the neighbour list the density pass writes for the force pass: a count,
- * room for 1.5× the neighbours (itself included) of a lattice at rest, (4/3)π(h/s)³ + 1, plus 8
- * (compression adds a few; a particle with more falls back to the grid loop, correct but slower),
- * and one spare slot the overflow writes into.
+ * room for 1.5× the particles within h of a lattice particle at rest ((4/3)π(h/s)³ + 1, itself
+ * counted, though the list leaves it out) plus 8 (compression adds a few; a particle with more
+ * falls back to the grid loop, correct but slower), and one spare slot the overflow writes into.
  */
 export function neighbourStride(p: SphParameters): number {
   const expected = (4 / 3) * Math.PI * (p.smoothingRadius / p.particleSpacing) ** 3 + 1;
