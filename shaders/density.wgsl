@@ -21,7 +21,7 @@ override PISTON: bool = false;
 
 // The density loop also writes each particle's neighbour list for the force pass (the sorted
 // slots within h; not itself, whose pair terms are zero — one iteration fewer per particle there,
-// forces −6 % measured), which then visits neighbours only: on SIMD hardware a loop over
+// forces ×0.92 measured), which then visits neighbours only: on SIMD hardware a loop over
 // candidates runs its whole body for every candidate some lane accepts. The store needs no bounds
 // branch: past the list's capacity every further index lands on one spare slot, and the count says
 // the list overflowed.
