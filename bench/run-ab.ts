@@ -1,10 +1,12 @@
 /**
  * npm run bench:ab -- --base <commit> [--after <commit>] [--counts 32768,262144] [--rounds 3] [--h 1.7] [--name label]
+ * npm run bench:ab -- --without bench/ablations/<optimisation>.patch [...]
  *
  * Before/after of the step, measured in one sitting: the step benchmark (counting sort) of a base
  * commit, checked out into a temporary git worktree, and of this working tree (or of --after, in
- * a second worktree), run alternately
- * (A B, then B A, …) so that a drift of the host's speed falls on both sides. SwiftShader's speed
+ * a second worktree). With --without, "before" is HEAD with the patch applied: the build without
+ * one optimisation that was kept (an ablation), for optimisations that no commit isolates. The two
+ * run alternately (A B, then B A, …) so that a drift of the host's speed falls on both sides. SwiftShader's speed
  * on a shared host moves by tens of per cent within minutes, so each round's after/before ratio
  * (runs seconds apart) is the figure, and the median of the rounds' ratios is the result.
  * Writes bench/results/ab-<name>-<adapter>.json and .md.
@@ -17,8 +19,9 @@ import { machineDescription, parseArgs, slug } from './lib/headless.ts';
 import type { StepBenchPoint } from './browser/step-bench.ts';
 
 const args = parseArgs(process.argv.slice(2));
-const base = args.get('base');
-if (typeof base !== 'string') throw new Error('bench:ab needs --base <commit>');
+const ablation = args.get('without');
+const base = typeof ablation === 'string' ? 'HEAD' : args.get('base');
+if (typeof base !== 'string') throw new Error('bench:ab needs --base <commit> or --without <patch>');
 const counts = String(args.get('counts') ?? '32768,262144').split(',').map(Number);
 const rounds = Number(args.get('rounds') ?? 3);
 const hOverSpacing = String(args.get('h') ?? 1.7);
@@ -30,13 +33,13 @@ const git = (...a: string[]) => {
   return r.stdout.trim();
 };
 const afterArg = args.get('after');
-const baseCommit = git('rev-parse', '--short', base);
+const baseCommit = `${git('rev-parse', '--short', base)}${typeof ablation === 'string' ? ` without ${ablation}` : ''}`;
 const afterLabel =
   typeof afterArg === 'string'
     ? git('rev-parse', '--short', afterArg)
     : // Results, docs and the README do not change what is measured.
       `${git('rev-parse', '--short', 'HEAD')}${git('status', '--porcelain', '--untracked-files=no', '--', '.', ':!bench/results', ':!docs', ':!README.md') !== '' ? ' + working tree' : ''}`;
-const name = String(args.get('name') ?? `${baseCommit}-vs-${afterLabel}`);
+const name = String(args.get('name') ?? (typeof ablation === 'string' ? ablation.replace(/^.*\//, '').replace(/\.patch$/, '') : `${baseCommit}-vs-${afterLabel}`));
 
 /** A detached worktree of `commit` that shares this checkout's node_modules. */
 function worktreeOf(commit: string): string {
@@ -48,6 +51,13 @@ function worktreeOf(commit: string): string {
 const worktrees: string[] = [];
 const beforeDir = worktreeOf(base);
 worktrees.push(beforeDir);
+if (typeof ablation === 'string') {
+  const r = spawnSync('git', ['apply', join(repo, ablation)], { cwd: beforeDir, encoding: 'utf8' });
+  if (r.status !== 0) {
+    git('worktree', 'remove', '--force', beforeDir);
+    throw new Error(`${ablation} does not apply to HEAD: ${r.stderr}`);
+  }
+}
 const afterDir = typeof afterArg === 'string' ? worktreeOf(afterArg) : repo;
 if (afterDir !== repo) worktrees.push(afterDir);
 
