@@ -66,12 +66,6 @@ fn pistonVelocity(t: f32) -> f32 {
   return params.pistonAmplitude * 0.5 * params.pistonOmega * sin(params.pistonOmega * t);
 }
 
-// Poly6 density kernel (Müller et al. 2003, eq. 20), from the squared distance.
-fn poly6(r2: f32) -> f32 {
-  let x = 1.0 - r2 * params.invH * params.invH;
-  return params.poly6Scaled * x * x * x;
-}
-
 fn cellCoords(p: vec3f) -> vec3i {
   let c = vec3i(floor((p - params.gridOrigin) / params.cellSize));
   return clamp(c, vec3i(0), vec3i(params.gridDims) - vec3i(1));

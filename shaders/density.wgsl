@@ -35,8 +35,8 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let search = rowSearch(xi);
   let c = search.cell;
   let dims = vec3i(params.gridDims);
-  // Loop invariants in locals: Subzero reloads uniforms inside loops. The sum is Σ(1 − q²)³; the
-  // kernel's factor multiplies it once, at the end.
+  // Poly6 (Müller et al. 2003, eq. 20) in q = r/h: W = poly6Scaled (1 − q²)³. The loop sums
+  // (1 − q²)³; the factor multiplies the sum once, at the end.
   let h2 = params.h2;
   let invH2 = params.invH * params.invH;
   var sum = 0.0;

@@ -1,9 +1,9 @@
 // Shared by the neighbour loops (density, forces), which bind `cellStart`.
 //
 // A particle's search works in voxel units from the grid origin, set up once per particle, so that
-// a row costs a square root, two floors and two loads — no division and no re-derived bounds. (Row
-// overhead is a third of the density pass on SwiftShader, whose Subzero JIT hoists little out of
-// loops: bench/results/ablation-*.md.)
+// a row costs a square root, two floors and two loads — no division and no re-derived bounds (the
+// rows had been a third of the density pass on SwiftShader; density ×0.8 with this set-up,
+// bench/results/ab-row-search-*.md).
 struct RowSearch {
   q: vec3f,       // the particle's position in voxels from the grid origin
   reach2: f32,    // (h / cellSize)²: the search radius in voxels, squared
