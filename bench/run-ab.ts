@@ -1,8 +1,8 @@
 /**
- * npm run bench:ab -- --base <commit> [--after <commit>] [--counts 32768,262144] [--rounds 3] [--h 1.7] [--name label]
+ * npm run bench:ab -- --base <commit> [--after <commit>] [--counts 32768,262144] [--rounds 3] [--h 1.7] [--sort counting|bitonic] [--name label]
  * npm run bench:ab -- --without bench/ablations/<optimisation>.patch [...]
  *
- * Before/after of the step, measured in one sitting: the step benchmark (counting sort) of a base
+ * Before/after of the step, measured in one sitting: the step benchmark (counting sort unless --sort) of a base
  * commit, checked out into a temporary git worktree, and of this working tree (or of --after, in
  * a second worktree). With --without, "before" is HEAD with the patch applied: the build without
  * one optimisation that was kept (an ablation), for optimisations that no commit isolates. The two
@@ -25,6 +25,7 @@ if (typeof base !== 'string') throw new Error('bench:ab needs --base <commit> or
 const counts = String(args.get('counts') ?? '32768,262144').split(',').map(Number);
 const rounds = Number(args.get('rounds') ?? 3);
 const hOverSpacing = String(args.get('h') ?? 1.7);
+const sort = String(args.get('sort') ?? 'counting');
 const repo = new URL('..', import.meta.url).pathname;
 
 const git = (...a: string[]) => {
@@ -73,7 +74,7 @@ interface Run {
 /** One step benchmark in `dir`; returns its single point. */
 function benchIn(dir: string, count: number): { point: StepBenchPoint; adapter: string; date: string } {
   const tag = 'ab-scratch';
-  const r = spawnSync('npx', ['tsx', 'bench/run-step.ts', '--counts', String(count), '--sorts', 'counting', '--h', hOverSpacing, '--tag', tag], {
+  const r = spawnSync('npx', ['tsx', 'bench/run-step.ts', '--counts', String(count), '--sorts', sort, '--h', hOverSpacing, '--tag', tag], {
     cwd: dir,
     encoding: 'utf8',
   });
@@ -143,6 +144,7 @@ const record = {
   adapter,
   machine: machineDescription(),
   hOverSpacing: Number(hOverSpacing),
+  sort,
   rounds,
   summary,
   runs,
@@ -150,7 +152,7 @@ const record = {
 };
 const f2 = (x: number) => x.toFixed(2);
 const markdown = [
-  `Before/after of the step (${name}) on **${adapter}**, ${record.date.slice(0, 10)}: before = ${baseCommit}, after = ${record.after}; counting sort, h = ${hOverSpacing} × spacing, ${rounds} rounds run alternately (A B, B A, …), each run the median of ≥ 5 steps (GPU timestamps). The ratio is after/before per round, runs seconds apart; its median is the result.`,
+  `Before/after of the step (${name}) on **${adapter}**, ${record.date.slice(0, 10)}: before = ${baseCommit}, after = ${record.after}; ${sort} sort, h = ${hOverSpacing} × spacing, ${rounds} rounds run alternately (A B, B A, …), each run the median of ≥ 5 steps (GPU timestamps). The ratio is after/before per round, runs seconds apart; its median is the result.`,
   '',
   `| particles | before µs/particle-step | after µs/particle-step | after/before per round | median ratio |`,
   `|---:|---:|---:|---|---:|`,

@@ -1,6 +1,12 @@
-// 1.2 Grid index, bitonic path (the slides' method): the start of each voxel's run in the sorted
-// keys, by binary search (lower bound), one thread per voxel. cellStart has cellCount + 1 entries;
-// the last is the particle count, so voxel c's run is cellStart[c] .. cellStart[c + 1].
+// 1.2 Grid index, bitonic path: the start of each voxel's run in the sorted keys. cellStart has
+// cellCount + 1 entries; the last is the particle count, so voxel c's run is
+// cellStart[c] .. cellStart[c + 1], and an empty voxel's run is empty where the next run begins.
+//
+// One thread per sorted slot s (and one for s = N): the voxels whose runs begin at s are those
+// after the previous slot's voxel up to s's own, (key[s − 1], key[s]] — so each voxel is written
+// once, by the slot where the keys step past it. The slides find each voxel's start by a binary
+// search per voxel instead: log2 N loads for every voxel of a grid that is mostly empty
+// (bench/results/ab-grid-index-*.md).
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> sortedKeys: array<u32>;
@@ -8,13 +14,10 @@
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
-  let cell = threadIndex(gid, workgroups);
-  if (cell > params.cellCount) { return; }
-  var lo = 0u;
-  var hi = params.particleCount;
-  while (lo < hi) {
-    let mid = (lo + hi) / 2u;
-    if (sortedKeys[mid] < cell) { lo = mid + 1u; } else { hi = mid; }
-  }
-  cellStart[cell] = lo;
+  let s = threadIndex(gid, workgroups);
+  let n = params.particleCount;
+  if (s > n) { return; }
+  let first = select(0u, sortedKeys[s - 1u] + 1u, s > 0u);
+  let last = select(params.cellCount, sortedKeys[s], s < n);
+  for (var c = first; c <= last; c++) { cellStart[c] = s; }
 }

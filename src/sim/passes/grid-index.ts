@@ -2,7 +2,7 @@ import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { ComputeKernel } from '../kernel.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-/** 1.2 Grid index (bitonic path): each voxel's first sorted slot, by binary search. */
+/** 1.2 Grid index (bitonic path): each voxel's first sorted slot, written by the slot where the sorted keys step past it. */
 export class GridIndexPass implements SimStage {
   readonly label = 'grid-index';
   private resources?: SimResources;
@@ -26,6 +26,6 @@ export class GridIndexPass implements SimStage {
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
     const r = this.resources!;
-    computePass(encoder, this.label, profiler, (pass) => this.kernel.dispatch(pass, r.grid.cellCount + 1));
+    computePass(encoder, this.label, profiler, (pass) => this.kernel.dispatch(pass, r.particles.count + 1));
   }
 }
