@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness/page.ts';
 import type { SortCase, SortComparison } from './fixtures/sort-paths.ts';
+import { SCAN_CHUNK } from '../../src/sim/constants.ts';
 
 const FIXTURE = '/tests/browser/fixtures/sort-paths.ts';
 
@@ -12,6 +13,7 @@ describe('counting sort and bitonic sort give identical sorted keys, sources and
     ['on-faces', (r) => expect(r.nonEmptyCells).toBeGreaterThan(50)],
     ['non-power-of-two', (r) => expect(r.count).toBe(1000)],
     ['single', (r) => expect(r.nonEmptyCells).toBe(1)],
+    ['small-grid', (r) => expect(r.cellCount + 1).toBeLessThanOrEqual(SCAN_CHUNK)],
   ];
   for (const [which, extra] of cases) {
     it(which, async () => {
