@@ -1,11 +1,11 @@
 // Builds .device/ (git-ignored), what a device machine without network needs for the step
-// benchmark on its GPU: the bundled benchmark (bench/device/step.ts with the WGSL inlined),
+// benchmark on its GPU: the bundled benchmark (bench/device/step.ts with the WGSL inlined, by Vite),
 // the webgpu package's entry and Linux dawn.node, this machine's node binary (xz), and the Vulkan
 // loader packages (apt-get download, amd64). Then `run` it with carry [".device"] and the
 // command `bash bench/device/run.sh`.
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, mkdirSync, readFileSync, rmSync, statSync } from 'node:fs';
-import { build } from 'esbuild';
+import { copyFileSync, mkdirSync, rmSync, statSync } from 'node:fs';
+import { build } from 'vite';
 
 const root = new URL('../../', import.meta.url).pathname;
 const out = `${root}.device`;
@@ -13,15 +13,16 @@ rmSync(out, { recursive: true, force: true });
 mkdirSync(`${out}/webgpu/dist/linux-x64`, { recursive: true });
 mkdirSync(`${out}/debs`, { recursive: true });
 
-// WGSL `?raw` imports become strings, as Vite makes them.
-const rawText = {
-  name: 'raw-text',
-  setup(b) {
-    b.onResolve({ filter: /\?raw$/ }, (args) => ({ path: new URL(args.path.replace(/\?raw$/, ''), `file://${args.resolveDir}/`).pathname, namespace: 'raw' }));
-    b.onLoad({ filter: /.*/, namespace: 'raw' }, (args) => ({ contents: readFileSync(args.path, 'utf8'), loader: 'text' }));
-  },
-};
-await build({ entryPoints: [`${root}bench/device/step.ts`], bundle: true, platform: 'node', format: 'esm', target: 'node20', outfile: `${out}/step.mjs`, plugins: [rawText], logLevel: 'warning' });
+// Vite (the project's bundler) in SSR mode: one Node ES module, the WGSL `?raw` imports inlined
+// as in the app, every import bundled (the webgpu entry is loaded at run time, see step.ts).
+await build({
+  configFile: false,
+  root,
+  logLevel: 'warn',
+  publicDir: false,
+  ssr: { noExternal: true },
+  build: { ssr: 'bench/device/step.ts', outDir: out, emptyOutDir: false, target: 'node20', minify: false, rollupOptions: { output: { entryFileNames: 'step.mjs', inlineDynamicImports: true } } },
+});
 copyFileSync(`${root}node_modules/webgpu/index.js`, `${out}/webgpu/index.js`);
 copyFileSync(`${root}node_modules/webgpu/package.json`, `${out}/webgpu/package.json`);
 copyFileSync(`${root}node_modules/webgpu/dist/linux-x64/dawn.node`, `${out}/webgpu/dist/linux-x64/dawn.node`);
