@@ -17,6 +17,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { machineDescription, parseArgs, slug } from './lib/headless.ts';
 import type { StepBenchPoint } from './browser/step-bench.ts';
+import type { AbRecord, AbSummary } from './lib/ab-record.ts';
+import { median } from './lib/median.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const ablation = args.get('without');
@@ -49,18 +51,6 @@ function worktreeOf(commit: string): string {
   symlinkSync(join(repo, 'node_modules'), join(dir, 'node_modules'));
   return dir;
 }
-const worktrees: string[] = [];
-const beforeDir = worktreeOf(base);
-worktrees.push(beforeDir);
-if (typeof ablation === 'string') {
-  const r = spawnSync('git', ['apply', join(repo, ablation)], { cwd: beforeDir, encoding: 'utf8' });
-  if (r.status !== 0) {
-    git('worktree', 'remove', '--force', beforeDir);
-    throw new Error(`${ablation} does not apply to HEAD: ${r.stderr}`);
-  }
-}
-const afterDir = typeof afterArg === 'string' ? worktreeOf(afterArg) : repo;
-if (afterDir !== repo) worktrees.push(afterDir);
 
 interface Run {
   side: 'before' | 'after';
@@ -89,7 +79,16 @@ function benchIn(dir: string, count: number): { point: StepBenchPoint; adapter: 
 
 const runs: Run[] = [];
 const started = Date.now();
+const worktrees: string[] = [];
 try {
+  const beforeDir = worktreeOf(base);
+  worktrees.push(beforeDir);
+  if (typeof ablation === 'string') {
+    const r = spawnSync('git', ['apply', join(repo, ablation)], { cwd: beforeDir, encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(`${ablation} does not apply to HEAD: ${r.stderr}`);
+  }
+  const afterDir = typeof afterArg === 'string' ? worktreeOf(afterArg) : repo;
+  if (afterDir !== repo) worktrees.push(afterDir);
   for (let round = 1; round <= rounds; round++) {
     for (const count of counts) {
       // A B in odd rounds, B A in even ones.
@@ -105,16 +104,11 @@ try {
   for (const dir of worktrees) git('worktree', 'remove', '--force', dir);
 }
 
-const median = (values: number[]) => {
-  const s = [...values].sort((a, b) => a - b);
-  const m = s.length >> 1;
-  return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
-};
 const find = (side: Run['side'], round: number, count: number) => runs.find((r) => r.side === side && r.round === round && r.count === count)!.point;
 const ms = (p: StepBenchPoint) => p.gpuMsPerStep ?? p.wallMsPerStep;
 const passes = [...new Set(runs.flatMap((r) => Object.keys(r.point.perPassMs)))];
 
-const summary = counts.map((count) => {
+const summary: AbSummary[] = counts.map((count) => {
   const pairs = Array.from({ length: rounds }, (_, i) => ({ before: find('before', i + 1, count), after: find('after', i + 1, count) }));
   const ratios = pairs.map((p) => ms(p.after) / ms(p.before));
   const passRatios = Object.fromEntries(
@@ -149,7 +143,7 @@ const record = {
   summary,
   runs,
   wallSeconds: (Date.now() - started) / 1000,
-};
+} satisfies AbRecord & Record<string, unknown>;
 const f2 = (x: number) => x.toFixed(2);
 const markdown = [
   `Before/after of the step (${name}) on **${adapter}**, ${record.date.slice(0, 10)}: before = ${baseCommit}, after = ${record.after}; ${sort} sort, h = ${hOverSpacing} × spacing, ${rounds} rounds run alternately (A B, B A, …), each run the median of ≥ 5 steps (GPU timestamps). The ratio is after/before per round, runs seconds apart; its median is the result.`,

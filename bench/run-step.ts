@@ -9,6 +9,7 @@ import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 
 import { machineDescription, parseArgs, runInHeadlessPage, slug } from './lib/headless.ts';
 import { ensureVulkanEnvironment, installNodeWebGpu } from './lib/node-webgpu.ts';
 import type { StepBenchConfig, StepBenchResult } from './browser/step-bench.ts';
+import type { AbRecord } from './lib/ab-record.ts';
 import type { SortMethod } from '../src/sim/simulation.ts';
 
 const args = parseArgs(process.argv.slice(2));
@@ -89,14 +90,13 @@ const markdown = [
 function abSummary(adapter: string): string[] {
   const dir = new URL('./results/', import.meta.url);
   if (!existsSync(dir)) return [];
-  type Ab = { name: string; date: string; base: string; after: string; adapter: string; summary: { count: number; medianRatio: number; passRatios: Record<string, number>; beforePassMs: Record<string, number> }[] };
   const abs = readdirSync(dir)
     .filter((f) => f.startsWith('ab-') && f.endsWith('.json'))
-    .map((f) => JSON.parse(readFileSync(new URL(f, dir), 'utf8')) as Ab)
+    .map((f) => JSON.parse(readFileSync(new URL(f, dir), 'utf8')) as AbRecord)
     .filter((a) => a.adapter === adapter)
     .sort((a, b) => a.date.localeCompare(b.date));
   if (abs.length === 0) return [];
-  const cell = (a: Ab, count: number) => {
+  const cell = (a: AbRecord, count: number) => {
     const s = a.summary.find((x) => x.count === count);
     if (!s) return '';
     // The pass that changed most, among those with at least 2 % of the step (tiny ones are noise).

@@ -9,6 +9,7 @@ import { deriveConstants } from '../../src/physics/parameters.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
 import { Simulation, type SortMethod } from '../../src/sim/simulation.ts';
 import { benchBlock } from './blocks.ts';
+import { median } from '../lib/median.ts';
 
 export interface StepBenchConfig {
   counts: number[];
@@ -50,12 +51,6 @@ export interface StepBenchResult {
   config: StepBenchConfig;
   points: StepBenchPoint[];
 }
-
-const median = (values: number[]) => {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
-};
 
 function meanNeighbourCount(positions: Float32Array, params: ReturnType<typeof benchBlock>['params']): number {
   const lists = findNeighbors(Float64Array.from(positions), positions.length / 3, deriveConstants(params).grid, params.smoothingRadius);

@@ -7,16 +7,15 @@
  *   node step.mjs <out.json> [counts, default 32768,262144,1048576]
  */
 import { writeFileSync } from 'node:fs';
+import { installWebGpuGlobals } from '../lib/webgpu-globals.ts';
 
 const [out, countsArg] = process.argv.slice(2);
 if (!out) throw new Error('usage: node step.mjs <out.json> [counts]');
 // Loaded at run time from beside the bundle (dawn.node cannot be bundled; a computed specifier
 // keeps the bundler off it).
 const webgpuEntry = new URL('./webgpu/index.js', import.meta.url).href;
-const { create, globals } = (await import(webgpuEntry)) as typeof import('webgpu');
-Object.assign(globalThis, globals);
 const userAgent = `Node ${process.version}, Dawn (webgpu package)`;
-Object.defineProperty(globalThis, 'navigator', { value: { gpu: create([]), userAgent }, configurable: true });
+installWebGpuGlobals((await import(webgpuEntry)) as typeof import('webgpu'), userAgent);
 
 // After the globals: the simulation modules read GPUBufferUsage when they load.
 const { runStepBenchmark } = await import('../browser/step-bench.ts');

@@ -10,6 +10,7 @@ import { existsSync, realpathSync } from 'node:fs';
 import { createRequire, register } from 'node:module';
 import { dirname, join } from 'node:path';
 import { findBrowser } from '../../scripts/headless/browser.ts';
+import { installWebGpuGlobals } from './webgpu-globals.ts';
 
 /** Where Chromium keeps libvulkan.so.1 and vk_swiftshader_icd.json (Debian: /usr/lib/chromium). */
 function swiftShaderDirectory(): string {
@@ -46,10 +47,8 @@ export function ensureVulkanEnvironment(gpu: boolean): void {
  */
 export async function installNodeWebGpu(): Promise<string> {
   register('./raw-loader.mjs', import.meta.url);
-  const { create, globals } = await import('webgpu');
-  Object.assign(globalThis, globals);
   const version = (createRequire(import.meta.url)('webgpu/package.json') as { version: string }).version;
   const userAgent = `Node ${process.version}, Dawn (webgpu ${version})`;
-  Object.defineProperty(globalThis, 'navigator', { value: { gpu: create([]), userAgent }, configurable: true });
+  installWebGpuGlobals(await import('webgpu'), userAgent);
   return userAgent;
 }
