@@ -9,14 +9,19 @@
 //
 // Terms a scene does not use are compiled out (override constants), not multiplied by zero.
 // The step's dt comes from the GPU-side StepState (fixed, or computed by the timestep pass); |a| is
-// left in velocity.w for the next adaptive dt; particles that got further than h out of the box are
-// counted (an exploding run shows there first).
+// left in velocity.w for the next adaptive dt.
+//
+// DFSPH compiles it without PRESSURE and INTEGRATE: the non-pressure accelerations only, and the
+// predicted velocity v* = v + a dt written to velocitiesOut (the positions move after the density
+// solve, in dfsph-integrate.wgsl).
 
 override VISCOSITY: bool = true;
 override INTERACTION: bool = false;
 override PISTON: bool = false;
 override GHOST_WALLS: bool = false;
 override ARTIFICIAL_VISCOSITY: bool = false;
+override PRESSURE: bool = true;
+override INTEGRATE: bool = true;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;   // sorted (x, 1/ρ)
@@ -56,7 +61,9 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let vj = packedVelocities[j];
   // ∇W = spikyGradScaled (1 − q)² r⃗/r;  (p_i + p_j)/(2ρ_j) = p_i/2 · (1/ρ_j) + p_j/(2ρ_j).
   let gradFactor = params.spikyGradScaled * w * w * invR;
-  (*sums).pressure -= ((me.halfP * invRhoJ + vj.w) * gradFactor) * d;
+  if (PRESSURE) {
+    (*sums).pressure -= ((me.halfP * invRhoJ + vj.w) * gradFactor) * d;
+  }
   if (VISCOSITY) {
     (*sums).viscosity += (vj.xyz - me.v) * (params.viscLaplacianScaled * w * invRhoJ);
   }
@@ -81,31 +88,14 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let pI = pressureOf(rhoI);
   let me = Particle(xi, vi, rhoI, 0.5 * pI);
   var sums = PairSums(vec3f(0.0), vec3f(0.0), vec3f(0.0));
-  let base = i * params.neighbourStride;
-  let listed = neighbourList[base];
-  if (listed <= params.neighbourStride - 2u) {
-    for (var k = 1u; k <= listed; k++) { addPair(&sums, me, neighbourList[base + k]); }
-  } else {
-    // More neighbours than the list holds (a strongly compressed start): walk the grid.
-    let search = rowSearch(xi);
-    let c = search.cell;
-    let dims = vec3i(params.gridDims);
-    let R = SEARCH_RADIUS;
-    for (var z = max(c.z - R, 0); z <= min(c.z + R, dims.z - 1); z++) {
-      let dz2 = slabDistance2(search.q.z, z);
-      for (var y = max(c.y - R, 0); y <= min(c.y + R, dims.y - 1); y++) {
-        let range = rowRange(search, y, z, dz2);
-        for (var j = range.x; j < range.y; j++) { addPair(&sums, me, j); }
-      }
-    }
-  }
+  forEachNeighbour(&sums, me, i);
   var pressureSum = sums.pressure;
   let viscositySum = sums.viscosity;
   let artificialSum = sums.artificial;
   let dt = state.dt;
   var xMin = params.domainMin.x;
   if (PISTON) { xMin = pistonPosition(state.pistonTime); }
-  if (GHOST_WALLS) {
+  if (GHOST_WALLS && PRESSURE) {
     // Mirror ghosts (ρ_j = ρ_i, p_j = p_i): −Σ m (2 p_i)/(2ρ_i) ∇W / ρ_i = −(m p_i/ρ_i²) F(d) n̂.
     pressureSum -= (pI / rhoI) * ghostTerms(xi, xMin).force;
   }
@@ -121,26 +111,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     let falloff = max(1.0 - toPoint / params.interactionRadius, 0.0);
     a += params.interactionStrength * falloff * falloff * (params.interactionVelocity - vi);
   }
-  var v = vi + a * dt;
-  var x = xi + v * dt;
-
-  // Walls, axis by axis (which handles edges and corners): a centre closer than s/2 to a face is
-  // put back at s/2 and its normal velocity relative to the wall reflected with restitution e. The
-  // piston is where it will be at the end of this step.
-  var low = params.domainMin + vec3f(params.wallInset);
-  let high = params.domainMax - vec3f(params.wallInset);
-  var wallVelocity = vec3f(0.0);
-  if (PISTON) {
-    let t = state.pistonTime + dt;
-    low.x = pistonPosition(t) + params.wallInset;
-    wallVelocity.x = pistonVelocity(t);
+  let v = vi + a * dt;
+  if (!INTEGRATE) {
+    velocitiesOut[i] = vec4f(v, length(a));
+    return;
   }
-  let below = x < low;
-  let above = x > high;
-  v = select(v, wallVelocity - params.restitution * (v - wallVelocity), below & (v < wallVelocity));
-  v = select(v, -params.restitution * v, above & (v > vec3f(0.0)));
-  let inside = clamp(x, low, high);
-  if (any(abs(x - inside) > vec3f(params.h))) { atomicAdd(&state.escaped, 1u); }
-  positionsOut[i] = vec4f(inside, 0.0);
-  velocitiesOut[i] = vec4f(v, length(a));
+  let moved = wallContact(xi + v * dt, v, dt);
+  positionsOut[i] = vec4f(moved.x, 0.0);
+  velocitiesOut[i] = vec4f(moved.v, length(a));
 }

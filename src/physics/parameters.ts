@@ -2,6 +2,7 @@ import { boxSize, type Box, type Vec3 } from './vec.ts';
 import { kernelCoefficients, poly6, type KernelCoefficients } from './kernels.ts';
 import { gridForDomain, type GridSpec } from './grid.ts';
 import { wallTable, type WallTable } from './walls.ts';
+import { DFSPH_DEFAULTS, type DfsphSettings, type Solver } from './dfsph.ts';
 
 /**
  * The physical parameters of one SPH run, in SI units. This is what the CPU reference and the GPU
@@ -57,6 +58,22 @@ export interface SphParameters {
    * domain (the grid covers the whole domain; the piston only moves the wall particles meet).
    */
   readonly piston?: { readonly amplitude: number; readonly period: number };
+  /**
+   * The pressure solver (default 'wcsph'): Müller's weakly compressible state equation, or
+   * divergence-free SPH (src/physics/dfsph.ts), which makes the fluid incompressible to the given
+   * tolerances and needs no stiffness (k then only sets the artificial viscosity's c = √k).
+   */
+  readonly solver?: Solver;
+  /** DFSPH's tolerances and iteration limit (DFSPH_DEFAULTS where omitted). */
+  readonly dfsph?: DfsphSettings;
+}
+
+export function solverOf(p: SphParameters): Solver {
+  return p.solver ?? 'wcsph';
+}
+
+export function dfsphSettings(p: SphParameters): DfsphSettings {
+  return p.dfsph ?? DFSPH_DEFAULTS;
 }
 
 /**
@@ -126,6 +143,12 @@ export function validateParameters(p: SphParameters): void {
   }
   if (!Number.isFinite(p.restPressure)) throw new RangeError(`restPressure must be finite, got ${p.restPressure}`);
   if (p.timeStepping !== 'fixed' && p.timeStepping !== 'adaptive') throw new RangeError(`timeStepping must be 'fixed' or 'adaptive', got ${String(p.timeStepping)}`);
+  if (p.solver !== undefined && p.solver !== 'wcsph' && p.solver !== 'dfsph') throw new RangeError(`solver must be 'wcsph' or 'dfsph', got ${String(p.solver)}`);
+  if (p.dfsph) {
+    const { densityTolerance: eta, divergenceTolerance: etaV, maxIterations } = p.dfsph;
+    if (!(eta >= 0 && eta < 1) || !(etaV >= 0 && etaV < 1)) throw new RangeError(`DFSPH tolerances must be in [0, 1), got ${eta} and ${etaV}`);
+    if (!Number.isInteger(maxIterations) || maxIterations < 2) throw new RangeError(`DFSPH maxIterations must be a whole number ≥ 2, got ${maxIterations}`);
+  }
   if (p.wallModel !== 'reflect' && p.wallModel !== 'ghost') throw new RangeError(`wallModel must be 'reflect' or 'ghost', got ${String(p.wallModel)}`);
   if (!(p.wallRestitution >= 0 && p.wallRestitution <= 1))
     throw new RangeError(`wallRestitution must be in [0, 1], got ${p.wallRestitution}`);

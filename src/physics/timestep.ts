@@ -1,4 +1,4 @@
-import type { SphParameters } from './parameters.ts';
+import { solverOf, type SphParameters } from './parameters.ts';
 
 /**
  * Adaptive time step of explicit weakly compressible SPH:
@@ -37,8 +37,13 @@ export function forceSoundSpeed2(stiffness: number): number {
   return stiffness / 2;
 }
 
+/**
+ * The speed of sound the time step must resolve: the equation of state's √k for WCSPH; none for
+ * DFSPH, whose pressure is solved implicitly, so that only the flow speed limits its step
+ * (dt = λc h/|v|max, Bender & Koschier 2017, eq. 19 with the kernel support as length).
+ */
 export function soundSpeed(p: SphParameters): number {
-  return Math.sqrt(p.stiffness);
+  return solverOf(p) === 'dfsph' ? 0 : Math.sqrt(p.stiffness);
 }
 
 export function adaptiveTimeStep(p: SphParameters, maxSpeed: number, maxAcceleration: number): { dt: number; limitedBy: TimeStepLimit } {

@@ -65,7 +65,7 @@ export function wallPlanes(p: SphParameters, time: number): { axis: number; posi
   ]);
 }
 
-function wallDistances(walls: ReturnType<typeof wallPlanes>, x: Float64Array, i: number): WallDistance[] {
+export function wallDistances(walls: ReturnType<typeof wallPlanes>, x: Float64Array, i: number): WallDistance[] {
   return walls.map((w) => ({ axis: w.axis, inward: w.inward, d: (x[3 * i + w.axis] - w.position) * w.inward }));
 }
 

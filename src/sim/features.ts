@@ -1,10 +1,13 @@
-import type { SphParameters } from '../physics/parameters.ts';
+import { solverOf, type SphParameters } from '../physics/parameters.ts';
+import type { Solver } from '../physics/dfsph.ts';
 
 /**
  * The terms and passes a step is built with, derived from the parameters: what a scene does not
  * use is not compiled (override constants) or not encoded at all.
  */
 export interface StepFeatures {
+  /** The pressure solver whose passes follow the shared grid, sort and neighbour search. */
+  readonly solver: Solver;
   /** The viscosity sum (off when μ = 0). */
   readonly viscosity: boolean;
   /** The user's push. */
@@ -21,6 +24,7 @@ export interface StepFeatures {
 
 export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatures {
   return {
+    solver: solverOf(p),
     viscosity: p.viscosity > 0,
     interaction,
     piston: p.piston !== undefined && p.piston.amplitude > 0,

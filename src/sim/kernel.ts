@@ -71,6 +71,17 @@ export class ComputeKernel {
   /** Dispatches `threads` threads with bind group `group` (and its dynamic offset, if it has one). */
   dispatch(pass: GPUComputePassEncoder, threads: number, group = 0, dynamicOffset?: number): void {
     if (threads <= 0) return;
+    this.setUp(pass, group, dynamicOffset);
+    dispatchThreads(pass, threads, WORKGROUP_SIZE, this.device.limits.maxComputeWorkgroupsPerDimension);
+  }
+
+  /** Dispatches the workgroups a GPU pass wrote at `offset` of `args` (x, y, z: u32). */
+  dispatchIndirect(pass: GPUComputePassEncoder, args: GPUBuffer, offset: number, group = 0): void {
+    this.setUp(pass, group);
+    pass.dispatchWorkgroupsIndirect(args, offset);
+  }
+
+  private setUp(pass: GPUComputePassEncoder, group: number, dynamicOffset?: number): void {
     pass.setPipeline(this.pipeline);
     if (dynamicOffset === undefined) pass.setBindGroup(0, this.groups[group]);
     else pass.setBindGroup(0, this.groups[group], [dynamicOffset]);
@@ -78,6 +89,5 @@ export class ComputeKernel {
       if (!this.wallsGroup) throw new Error(`${this.label}: compiled with ghost walls but no wall table is bound`);
       pass.setBindGroup(1, this.wallsGroup);
     }
-    dispatchThreads(pass, threads, WORKGROUP_SIZE, this.device.limits.maxComputeWorkgroupsPerDimension);
   }
 }

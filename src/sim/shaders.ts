@@ -18,6 +18,14 @@ import ghostWalls from '../../shaders/ghost-walls.wgsl?raw';
 import ghostWallsOff from '../../shaders/ghost-walls-off.wgsl?raw';
 import neighbourRows from '../../shaders/neighbour-rows.wgsl?raw';
 import stats from '../../shaders/stats.wgsl?raw';
+import neighbourVisit from '../../shaders/neighbour-visit.wgsl?raw';
+import wallContact from '../../shaders/wall-contact.wgsl?raw';
+import dfsphCommon from '../../shaders/dfsph-common.wgsl?raw';
+import dfsphFactor from '../../shaders/dfsph-factor.wgsl?raw';
+import dfsphError from '../../shaders/dfsph-error.wgsl?raw';
+import dfsphCheck from '../../shaders/dfsph-check.wgsl?raw';
+import dfsphApply from '../../shaders/dfsph-apply.wgsl?raw';
+import dfsphIntegrate from '../../shaders/dfsph-integrate.wgsl?raw';
 
 const PASS_SOURCES = {
   'grid-insert': gridInsert,
@@ -31,18 +39,44 @@ const PASS_SOURCES = {
   forces,
   timestep,
   stats,
+  'dfsph-factor': dfsphFactor,
+  'dfsph-error': dfsphError,
+  'dfsph-check': dfsphCheck,
+  'dfsph-apply': dfsphApply,
+  'dfsph-integrate': dfsphIntegrate,
 } as const;
 
 export type SimShaderName = keyof typeof PASS_SOURCES;
 
-/** Passes that do not bind SimParams, and so compile without common.wgsl. */
-const GENERIC: ReadonlySet<SimShaderName> = new Set(['prefix-sum', 'bitonic-sort']);
+/** The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their stub. */
+type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'wall-contact' | 'dfsph-common';
 
-/** The neighbour loops: they include the row ranges and the ghost-wall terms (or the terms' stub). */
-const NEIGHBOUR_LOOPS: ReadonlySet<SimShaderName> = new Set(['density', 'forces']);
+const NEIGHBOUR_LOOP: readonly Part[] = ['common', 'neighbour-rows', 'walls'];
+const DFSPH_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'dfsph-common', 'neighbour-visit'];
+
+/** Passes not listed compile after common.wgsl alone. */
+const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
+  // These do not bind SimParams.
+  'prefix-sum': [],
+  'bitonic-sort': [],
+  density: NEIGHBOUR_LOOP,
+  forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'wall-contact'],
+  'dfsph-factor': DFSPH_LOOP,
+  'dfsph-error': DFSPH_LOOP,
+  'dfsph-apply': DFSPH_LOOP,
+  'dfsph-check': ['common', 'dfsph-common'],
+  'dfsph-integrate': ['common', 'wall-contact'],
+};
 
 export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean } = {}): string {
-  const walls = options.ghostWalls ? ghostWalls : ghostWallsOff;
-  const parts = GENERIC.has(name) ? [dispatch] : NEIGHBOUR_LOOPS.has(name) ? [dispatch, common, neighbourRows, walls] : [dispatch, common];
+  const sources: Record<Part, string> = {
+    common,
+    'neighbour-rows': neighbourRows,
+    walls: options.ghostWalls ? ghostWalls : ghostWallsOff,
+    'neighbour-visit': neighbourVisit,
+    'wall-contact': wallContact,
+    'dfsph-common': dfsphCommon,
+  };
+  const parts = [dispatch, ...(PARTS[name] ?? ['common']).map((part) => sources[part])];
   return `${parts.join('\n')}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
 }

@@ -4,7 +4,7 @@ import { deriveConstants, type DerivedConstants, type SphParameters } from '../p
 import { checkCapacity } from './capacity.ts';
 import { CELLS_PER_H } from './constants.ts';
 import { gridForDomain, type GridSpec } from '../physics/grid.ts';
-import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourStride, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourStride, packDfsphParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
 import { stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
@@ -20,6 +20,12 @@ import { DensityPass } from './passes/density.ts';
 import { ForcesPass } from './passes/forces.ts';
 import { TimestepPass } from './passes/timestep.ts';
 import { StatsPass, type FluidStats } from './passes/stats.ts';
+import { DfsphFactorPass } from './passes/dfsph-factor.ts';
+import { DfsphSolvePass } from './passes/dfsph-solve.ts';
+import { DfsphIntegratePass } from './passes/dfsph-integrate.ts';
+import { DfsphBuffers } from './dfsph-buffers.ts';
+import { WORKGROUP_SIZE } from './constants.ts';
+import { dfsphSettings, solverOf } from '../physics/parameters.ts';
 
 export type { StepStateReadback };
 
@@ -82,6 +88,13 @@ export interface GridReadback {
 
 type StageSet = { passes: SimStage[]; destroy(): void };
 
+/** A pass whose shader variant follows the features (terms compiled in or out). */
+type FeaturedStage = SimStage & { setFeatures(f: StepFeatures): Promise<void> };
+
+function isFeatured(stage: SimStage): stage is FeaturedStage {
+  return typeof (stage as Partial<FeaturedStage>).setFeatures === 'function';
+}
+
 /** A wall table of zeros, with a valid range (ghost walls compiled in at zero strength). */
 function zeroWallTable(): ArrayBuffer {
   const table = new Float32Array(WALL_TABLE.size / 4);
@@ -96,9 +109,12 @@ function zeroWallTable(): ArrayBuffer {
  * steps into a command encoder. DOM-free: it needs only a GPUDevice, so the same code runs in a
  * page, under Node (Dawn) and in tests.
  *
- * One step (all compute passes, no CPU work or readback):
- *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density → forces
- *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density → forces
+ * One step (all compute passes, no CPU work or readback): the shared front half
+ *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density
+ *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density
+ * then the solver's passes
+ *   WCSPH: forces (pressure, viscosity, gravity, integration, walls)
+ *   DFSPH: dfsph factor → divergence solve → non-pressure forces (v*) → density solve → dfsph integrate
  * then timestep (the clock, and with adaptive stepping the next dt from GPU max-reductions).
  */
 export class Simulation {
@@ -106,6 +122,8 @@ export class Simulation {
   private readonly paramsBuffer: GPUBuffer;
   private readonly stepState: GPUBuffer;
   private wallsBuffer?: GPUBuffer;
+  /** DFSPH's buffers, while the solver is DFSPH. */
+  private dfsph?: DfsphBuffers;
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
   private readonly prune: boolean;
@@ -120,6 +138,7 @@ export class Simulation {
   /** The wall table was created or dropped: the passes' bind groups must follow. */
   private rebindWalls = false;
   private snapshotBusy = false;
+  /** The passes of each sort method built so far, for the current solver. */
   private readonly stageSets = new Map<SortMethod, StageSet>();
   private particles: ParticleBuffers;
   private grid: GridBuffers;
@@ -148,6 +167,7 @@ export class Simulation {
 
     this.particles = new ParticleBuffers(this.buffers, count, this.listStride(setup.params));
     this.grid = new GridBuffers(this.buffers, this.gpuGrid.cellCount);
+    this.followSolver();
     this.uploadParticles(setup.positions, setup.velocities);
     this.writeParams();
   }
@@ -205,7 +225,7 @@ export class Simulation {
   get features(): StepFeatures {
     const derived = stepFeatures(this.params, this.interactionCompiled);
     if (this.prune) return derived;
-    return { viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
+    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
   }
 
   /** Encodes one step. With a recording profiler, each pass is timed under its label. */
@@ -237,10 +257,18 @@ export class Simulation {
     const constants = deriveConstants(params);
     const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
     checkCapacity(this.device.limits, this.particles.count, grid.cellCount, this.listStride(params));
+    const solverChanged = solverOf(params) !== solverOf(this.params);
     this.params = params;
     this.constants = constants;
     this.gpuGrid = grid;
     let rebind = this.particles.setNeighbourStride(this.listStride(params));
+    if (solverChanged) {
+      // Another solver's passes and buffers: drop this one's, build the other's.
+      this.followSolver();
+      for (const set of this.stageSets.values()) set.destroy();
+      this.stageSets.clear();
+      rebind = true;
+    }
     if (grid.cellCount !== this.grid.cellCount) {
       this.grid.destroy();
       this.grid = new GridBuffers(this.buffers, grid.cellCount);
@@ -249,6 +277,7 @@ export class Simulation {
     if (rebind) this.rebind();
     this.writeParams();
     this.writeTimeStep();
+    await this.stagesFor(this.sort);
     await this.prepareFeatures();
   }
 
@@ -283,6 +312,7 @@ export class Simulation {
       checkCapacity(this.device.limits, count, this.gpuGrid.cellCount, this.listStride(this.params));
       this.particles.destroy();
       this.particles = new ParticleBuffers(this.buffers, count, this.listStride(this.params));
+      this.followSolver(true);
       this.rebind();
       this.writeParams();
     }
@@ -403,6 +433,13 @@ export class Simulation {
     };
   }
 
+  /** DFSPH's factor α' of each particle in the last step, in `current`'s order (tests and analysis). */
+  async readDfsphFactors(): Promise<Float32Array> {
+    if (!this.dfsph) throw new Error('readDfsphFactors: the solver is not DFSPH');
+    const [factors] = await this.readBuffers([this.dfsph.factors]);
+    return new Float32Array(factors).filter((_, k) => k % 4 === 3);
+  }
+
   /** Just the GPU-side step state (dt, time, counters). */
   async readStepState(): Promise<StepStateReadback> {
     const [bytes] = await this.readBuffers([this.stepState]);
@@ -428,7 +465,7 @@ export class Simulation {
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid };
+    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid, dfsph: this.dfsph };
   }
 
   /** Selects (compiling on first use) the variants of every pass for the current features. */
@@ -438,30 +475,56 @@ export class Simulation {
       this.rebind();
     }
     const f = this.features;
-    const featured = [...this.stageSets.values()].flatMap((set) => set.passes).filter((p) => p instanceof ForcesPass || p instanceof DensityPass);
-    await Promise.all([...featured.map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
+    const passes = [...this.stageSets.values()].flatMap((set) => set.passes);
+    for (const pass of passes) if (pass instanceof DfsphSolvePass) pass.maxIterations = dfsphSettings(this.params).maxIterations;
+    await Promise.all([...passes.filter(isFeatured).map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
   }
 
   private async stagesFor(sort: SortMethod): Promise<StageSet> {
     const existing = this.stageSets.get(sort);
     if (existing) return existing;
     const d = this.device;
-    const [reorder, density, forces] = await Promise.all([
-      ReorderPass.create(d),
-      DensityPass.create(d, this.features, this.cellsPerH),
-      ForcesPass.create(d, this.features, this.cellsPerH),
-    ]);
+    const [reorder, density, solver] = await Promise.all([ReorderPass.create(d), DensityPass.create(d, this.features, this.cellsPerH), this.solverStages()]);
     let set: StageSet;
     if (sort === 'counting') {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
-      set = { passes: [insert, scan, scatter, reorder, density, forces], destroy: () => scan.destroy() };
+      set = { passes: [insert, scan, scatter, reorder, density, ...solver], destroy: () => scan.destroy() };
     } else {
       const [bitonic, index] = await Promise.all([BitonicSortPass.create(d, this.buffers), GridIndexPass.create(d)]);
-      set = { passes: [bitonic, index, reorder, density, forces], destroy: () => bitonic.destroy() };
+      set = { passes: [bitonic, index, reorder, density, ...solver], destroy: () => bitonic.destroy() };
     }
     for (const pass of set.passes) pass.bind(this.resources);
+    for (const pass of set.passes) if (pass instanceof DfsphSolvePass) pass.maxIterations = dfsphSettings(this.params).maxIterations;
     this.stageSets.set(sort, set);
     return set;
+  }
+
+  /** The passes after the density pass: the pressure solver's. */
+  private async solverStages(): Promise<SimStage[]> {
+    const d = this.device;
+    const f = this.features;
+    const forces = ForcesPass.create(d, f, this.cellsPerH);
+    if (f.solver === 'wcsph') return [await forces];
+    return Promise.all([
+      DfsphFactorPass.create(d, f, this.cellsPerH),
+      DfsphSolvePass.create(d, 'divergence', f, this.cellsPerH),
+      forces,
+      DfsphSolvePass.create(d, 'density', f, this.cellsPerH),
+      DfsphIntegratePass.create(d, f),
+    ]);
+  }
+
+  /**
+   * DFSPH's buffers exist exactly while the solver is DFSPH (remade, warm start zeroed, when
+   * `resize` says the particle count changed); the caller rebinds.
+   */
+  private followSolver(resize = false): void {
+    const wanted = solverOf(this.params) === 'dfsph';
+    if (this.dfsph && (!wanted || resize)) {
+      this.dfsph.destroy();
+      this.dfsph = undefined;
+    }
+    if (wanted && !this.dfsph) this.dfsph = new DfsphBuffers(this.buffers, this.particles.count);
   }
 
   private rebind(): void {
@@ -478,6 +541,10 @@ export class Simulation {
 
   private writeParams(): void {
     this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction, this.particles.neighbourStride));
+    if (this.dfsph) {
+      const limits = this.device.limits;
+      this.device.queue.writeBuffer(this.dfsph.params, 0, packDfsphParams(this.params, this.particles.count, WORKGROUP_SIZE, limits.maxComputeWorkgroupsPerDimension));
+    }
     // The wall table exists only while ghost walls are compiled in (a reflecting-walls scene has
     // none); unpruned reflecting walls get an all-zero table (ghost walls of zero strength).
     if (this.features.ghostWalls) {
@@ -516,6 +583,7 @@ export class Simulation {
     q.writeBuffer(this.particles.current.velocities, 0, vel4);
     q.writeBuffer(this.particles.current.ids, 0, ids);
     q.writeBuffer(this.particles.density, 0, new Float32Array(n));
+    if (this.dfsph) q.writeBuffer(this.dfsph.warmStart, 0, new Float32Array(2 * n));
     q.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
     this.writeTimeStep();
   }

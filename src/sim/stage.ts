@@ -1,5 +1,6 @@
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import type { GridBuffers, ParticleBuffers } from './resources.ts';
+import type { DfsphBuffers } from './dfsph-buffers.ts';
 
 /** What the passes bind to: the uniform parameters and the current particle and grid buffers. */
 export interface SimResources {
@@ -10,6 +11,14 @@ export interface SimResources {
   readonly walls?: GPUBuffer;
   readonly particles: ParticleBuffers;
   readonly grid: GridBuffers;
+  /** DFSPH's own buffers (DFSPH scenes only). */
+  readonly dfsph?: DfsphBuffers;
+}
+
+/** The DFSPH buffers of `r`, for a DFSPH pass (which the simulation builds only with them). */
+export function dfsphOf(r: SimResources): DfsphBuffers {
+  if (!r.dfsph) throw new Error('a DFSPH pass was bound without the DFSPH buffers');
+  return r.dfsph;
 }
 
 /**

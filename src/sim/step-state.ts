@@ -10,11 +10,36 @@ export interface StepStateReadback {
   readonly nonFinite: number;
   /** Which limit set the last dt (adaptive stepping). */
   readonly limitedBy: TimeStepLimit;
+  /** DFSPH's solves in the last step, and their corrections summed over all steps (zero with WCSPH). */
+  readonly solves: {
+    readonly divergence: SolveStats;
+    readonly density: SolveStats;
+  };
+}
+
+export interface SolveStats {
+  /** Corrections applied in the last step. */
+  readonly iterations: number;
+  /** The mean error the last step's solve ended at. */
+  readonly error: number;
+  /** Corrections summed over all steps since the reset. */
+  readonly totalIterations: number;
 }
 
 export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
   const view = new DataView(bytes);
   const f = (name: keyof typeof STEP_STATE.byName) => view.getFloat32(STEP_STATE.byName[name].offset, true);
   const u = (name: keyof typeof STEP_STATE.byName) => view.getUint32(STEP_STATE.byName[name].offset, true);
-  return { dt: f('dt'), time: f('time'), steps: u('steps'), escaped: u('escaped'), nonFinite: u('nonFinite'), limitedBy: TIME_STEP_LIMITS[u('limitedBy')] ?? 'sound' };
+  return {
+    dt: f('dt'),
+    time: f('time'),
+    steps: u('steps'),
+    escaped: u('escaped'),
+    nonFinite: u('nonFinite'),
+    limitedBy: TIME_STEP_LIMITS[u('limitedBy')] ?? 'sound',
+    solves: {
+      divergence: { iterations: u('divergenceIterations'), error: f('divergenceError'), totalIterations: u('divergenceIterationsTotal') },
+      density: { iterations: u('densityIterations'), error: f('densityError'), totalIterations: u('densityIterationsTotal') },
+    },
+  };
 }

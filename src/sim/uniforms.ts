@@ -1,5 +1,7 @@
 import { structLayout } from '../gpu/struct-layout.ts';
-import { wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { dfsphSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { soundSpeed } from '../physics/timestep.ts';
+import { DIVERGENCE_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 
@@ -51,6 +53,29 @@ export const STEP_STATE = structLayout('StepState', [
   ['escaped', 'u32'],
   ['nonFinite', 'u32'],
   ['limitedBy', 'u32'],
+  ['divergenceIterations', 'u32'],
+  ['densityIterations', 'u32'],
+  ['divergenceError', 'f32'],
+  ['densityError', 'f32'],
+  ['divergenceIterationsTotal', 'u32'],
+  ['densityIterationsTotal', 'u32'],
+  ['_pad0', 'u32'],
+  ['_pad1', 'u32'],
+]);
+
+/** Host layout of `struct DfsphParams` in shaders/dfsph-common.wgsl (DFSPH scenes only). */
+export const DFSPH_PARAMS = structLayout('DfsphParams', [
+  ['workgroups', 'vec2u'],
+  ['partialCount', 'u32'],
+  ['maxIterations', 'u32'],
+  ['densityTolerance', 'f32'],
+  ['divergenceTolerance', 'f32'],
+  ['warmStart', 'f32'],
+  ['surfaceDensity', 'f32'],
+  ['divergenceRelaxation', 'f32'],
+  ['_pad0', 'f32'],
+  ['_pad1', 'f32'],
+  ['_pad2', 'f32'],
 ]);
 
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
@@ -167,11 +192,34 @@ export function packSimParams(
     interactionStrength: interaction.strength,
     pistonAmplitude: p.piston?.amplitude ?? 0,
     pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
-    soundSpeed: Math.sqrt(p.stiffness),
+    soundSpeed: soundSpeed(p),
     kinematicViscosity: p.viscosity / p.restDensity,
     artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
     wallInset: wallInset(p),
     neighbourStride: stride,
+    _pad2: 0,
+  });
+}
+
+/**
+ * DFSPH's uniforms: its tolerances, and the dispatch of one thread per particle as the host folds
+ * it (dispatchThreads), which the convergence check writes as the solve loops' indirect arguments.
+ */
+export function packDfsphParams(p: SphParameters, particleCount: number, workgroupSize: number, maxPerDimension: number): ArrayBuffer {
+  const groups = Math.ceil(particleCount / workgroupSize);
+  const x = Math.min(groups, maxPerDimension);
+  const settings = dfsphSettings(p);
+  return DFSPH_PARAMS.pack({
+    workgroups: [x, Math.ceil(groups / x)],
+    partialCount: x * Math.ceil(groups / x),
+    maxIterations: settings.maxIterations,
+    densityTolerance: settings.densityTolerance,
+    divergenceTolerance: settings.divergenceTolerance,
+    warmStart: WARM_START_FRACTION,
+    surfaceDensity: SURFACE_DENSITY_RATIO * p.restDensity,
+    divergenceRelaxation: DIVERGENCE_RELAXATION,
+    _pad0: 0,
+    _pad1: 0,
     _pad2: 0,
   });
 }
@@ -183,4 +231,5 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: BITONIC_STAGE, shader: 'bitonic-sort.wgsl' },
   { layout: STEP_STATE, shader: 'common.wgsl' },
   { layout: WALL_TABLE, shader: 'ghost-walls.wgsl' },
+  { layout: DFSPH_PARAMS, shader: 'dfsph-common.wgsl' },
 ] as const;

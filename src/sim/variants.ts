@@ -49,7 +49,15 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
   }
 
   dispatch(pass: GPUComputePassEncoder, threads: number, group = 0): void {
+    this.selected.dispatch(pass, threads, group);
+  }
+
+  dispatchIndirect(pass: GPUComputePassEncoder, args: GPUBuffer, offset: number, group = 0): void {
+    this.selected.dispatchIndirect(pass, args, offset, group);
+  }
+
+  private get selected(): ComputeKernel {
     if (!this.current) throw new Error(`${this.options.label}: no variant selected`);
-    this.current.dispatch(pass, threads, group);
+    return this.current;
   }
 }

@@ -3,20 +3,23 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type ForceFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean };
+type ForceFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean; PRESSURE: boolean; INTEGRATE: boolean };
 
 /**
  * 3.0 Forces (pressure, viscosity, gravity, ghost walls, the user's push), then integration and
  * walls, in one pass as in the slides' "force update": the new state is written to `current` in
  * sorted order, so no separate acceleration buffer or integration pass is needed. The sorted ids
  * are then copied to `current` as well, which keeps the ids out of the (binding-limited) shader.
+ * With DFSPH it computes the non-pressure terms only and writes the predicted velocity v* to
+ * `current` (the density solve then corrects it in place).
  */
 export class ForcesPass implements SimStage {
-  readonly label = 'forces';
+  readonly label: string;
   private resources?: SimResources;
   private readonly kernels: KernelVariants<ForceFlags>;
 
-  private constructor(device: GPUDevice, searchRadius: number) {
+  private constructor(device: GPUDevice, searchRadius: number, features: StepFeatures) {
+    this.label = features.solver === 'wcsph' ? 'forces' : 'non-pressure forces';
     this.kernels = new KernelVariants(device, {
       label: 'forces',
       shader: 'forces',
@@ -27,7 +30,7 @@ export class ForcesPass implements SimStage {
 
   /** searchRadius: voxels searched on each side (the grid's voxels per h). */
   static async create(device: GPUDevice, features: StepFeatures, searchRadius: number): Promise<ForcesPass> {
-    const pass = new ForcesPass(device, searchRadius);
+    const pass = new ForcesPass(device, searchRadius, features);
     await pass.setFeatures(features);
     return pass;
   }
@@ -39,6 +42,8 @@ export class ForcesPass implements SimStage {
       PISTON: f.piston,
       GHOST_WALLS: f.ghostWalls,
       ARTIFICIAL_VISCOSITY: f.artificialViscosity,
+      PRESSURE: f.solver === 'wcsph',
+      INTEGRATE: f.solver === 'wcsph',
     });
   }
 

@@ -1,0 +1,59 @@
+// DFSPH factor (Bender & Koschier 2017, eq. 11, per unit density): with the neighbours j and the
+// ghost walls' gradient sum G_i = Σ_ghosts ∇W_ib (shaders/ghost-walls.wgsl),
+//   α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²),
+// the Jacobi diagonal of both solves: a stiffness s_i that moves particle i by
+// Δv_i = −s_i (Σ_j m ∇W_ij + m G_i) and its neighbours by Δv_j = m s_i ∇W_ij changes its density
+// rate by −s_i / α'_i. The ghosts are walls, which do not move, so they enter the first sum only.
+// Also starts both solves from the last step's stiffness (warm start): the sums each particle
+// accumulated, carried in the previous step's order (current), gathered into this step's.
+
+override GHOST_WALLS: bool = false;
+override PISTON: bool = false;
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)
+@group(0) @binding(2) var<storage, read> cellStart: array<u32>;
+@group(0) @binding(3) var<storage, read> neighbourList: array<u32>;
+@group(0) @binding(4) var<storage, read_write> state: StepState;
+@group(0) @binding(5) var<storage, read_write> factors: array<vec4f>;    // sorted (G, α')
+@group(0) @binding(6) var<storage, read_write> accumulated: array<vec2f>; // sorted (divergence, density)
+@group(0) @binding(7) var<storage, read> warmStart: array<vec2f>;       // current order
+@group(0) @binding(8) var<storage, read> sortedSource: array<u32>;
+@group(0) @binding(9) var<uniform> dfsph: DfsphParams;
+
+struct Particle {
+  x: vec3f,
+}
+
+struct PairSums {
+  gradient: vec3f,  // Σ_j m ∇W_ij
+  squares: f32,     // Σ_j |m ∇W_ij|²
+}
+
+fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
+  let d = me.x - packedPositions[j].xyz;
+  let r2 = dot(d, d);
+  if (r2 >= params.h2 || r2 == 0.0) { return; }
+  let invR = inverseSqrt(r2);
+  let w = 1.0 - r2 * invR * params.invH;
+  let g = (params.mass * params.spikyGradScaled * w * w * invR) * d;
+  (*sums).gradient += g;
+  (*sums).squares += dot(g, g);
+}
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let i = threadIndex(gid, workgroups);
+  if (i >= params.particleCount) { return; }
+  let xi = packedPositions[i].xyz;
+  var sums = PairSums(vec3f(0.0), 0.0);
+  forEachNeighbour(&sums, Particle(xi), i);
+  var xMin = params.domainMin.x;
+  if (PISTON) { xMin = pistonPosition(state.pistonTime); }
+  let ghost = ghostTerms(xi, xMin).force;
+  let total = sums.gradient + params.mass * ghost;
+  let denominator = dot(total, total) + sums.squares;
+  // A particle with no neighbour and no wall within h has nothing to correct (α' = 0).
+  factors[i] = vec4f(ghost, select(0.0, 1.0 / denominator, denominator > 0.0));
+  accumulated[i] = dfsph.warmStart * warmStart[sortedSource[i]];
+}

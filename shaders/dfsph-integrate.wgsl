@@ -1,0 +1,26 @@
+// DFSPH, end of the step: the positions move with the velocities the density solve made
+// divergence-free to its tolerance, x ← x + dt v*, then the walls (shaders/wall-contact.wgsl).
+// Writes the state to `current` in sorted order, as the WCSPH force pass does, and the stiffness
+// each particle accumulated this step for the next step's warm start (in the same order).
+
+override PISTON: bool = false;
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)
+@group(0) @binding(2) var<storage, read_write> velocities: array<vec4f>; // v* (xyz), |a| of the non-pressure terms (w)
+@group(0) @binding(3) var<storage, read_write> positionsOut: array<vec4f>;
+@group(0) @binding(4) var<storage, read_write> state: StepState;
+@group(0) @binding(5) var<storage, read> accumulated: array<vec2f>;
+@group(0) @binding(6) var<storage, read_write> warmStart: array<vec2f>;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let i = threadIndex(gid, workgroups);
+  if (i >= params.particleCount) { return; }
+  let dt = state.dt;
+  let v = velocities[i];
+  let moved = wallContact(packedPositions[i].xyz + v.xyz * dt, v.xyz, dt);
+  positionsOut[i] = vec4f(moved.x, 0.0);
+  velocities[i] = vec4f(moved.v, v.w);
+  warmStart[i] = accumulated[i];
+}

@@ -1,0 +1,217 @@
+import { spikyGradFactor } from '../physics/kernels.ts';
+import { ghostTerms } from '../physics/walls.ts';
+import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { DIVERGENCE_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { findNeighbors, type NeighborLists } from './neighbors.ts';
+import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
+
+/**
+ * The float64 reference of the DFSPH step (Bender & Koschier, SCA 2015 and IEEE TVCG 2017), pass
+ * for pass the GPU's (src/sim/passes/dfsph-*.ts, shaders/dfsph-*.wgsl):
+ *   neighbours → density → factor → divergence solve → non-pressure forces → v* → density solve
+ *   → positions and walls.
+ *
+ * For particle i with neighbours j (mass m each) and the ghost walls' gradient sum
+ * G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts):
+ *   density rate  Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i
+ *   factor        α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²)      (eq. 11 over ρ_i)
+ *   correction    Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i              (eq. 9, s_i = dt κ_i/ρ_i)
+ * With α' the Jacobi diagonal, s_i cancels particle i's own error:
+ *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
+ *   density solve     s_i = (ρ*_i − ρ0)/dt · α'_i,  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),  until mean max(ρ* − ρ0, 0)/ρ0 ≤ η
+ * The density solve corrects compression only (a liquid is not pulled together by the air); so
+ * does the divergence solve at a free surface (ρ_i below SURFACE_DENSITY_RATIO ρ0); inside, it
+ * corrects both signs, relaxed by ω = DIVERGENCE_RELAXATION (src/physics/dfsph.ts). Each solve
+ * starts from WARM_START_FRACTION of the stiffness the particle accumulated in the previous step.
+ * The ghosts are walls: they do not move (except the piston's) and take the particle's own s.
+ */
+
+/** The particle state and the stiffness each particle accumulated in the last step (the warm start). */
+export interface DfsphState extends ParticleState {
+  /** Per particle: the divergence solve's accumulated s. */
+  readonly divergenceStiffness: Float64Array;
+  /** Per particle: the density solve's accumulated s. */
+  readonly densityStiffness: Float64Array;
+}
+
+export interface SolveRecord {
+  /** Corrections applied (the warm start not counted). */
+  readonly iterations: number;
+  /** The mean error the solve stopped at. */
+  readonly error: number;
+}
+
+export interface DfsphStepRecord {
+  readonly density: Float64Array;
+  /** α'_i. */
+  readonly factor: Float64Array;
+  readonly divergenceSolve: SolveRecord;
+  readonly densitySolve: SolveRecord;
+  /** Velocities after the divergence solve, xyz per particle. */
+  readonly divergenceFreeVelocity: Float64Array;
+  /** Viscosity, artificial viscosity and gravity, xyz per particle. */
+  readonly nonPressureAcceleration: Float64Array;
+  readonly wallContacts: number;
+}
+
+export function createDfsphState(state: ParticleState): DfsphState {
+  return { ...state, divergenceStiffness: new Float64Array(state.count), densityStiffness: new Float64Array(state.count) };
+}
+
+interface SolveContext {
+  readonly state: DfsphState;
+  readonly neighbors: NeighborLists;
+  readonly density: Float64Array;
+  readonly factor: Float64Array;
+  /** G_i, xyz per particle. */
+  readonly ghost: Float64Array;
+  readonly p: SphParameters;
+  readonly c: DerivedConstants;
+  readonly dt: number;
+}
+
+/** α'_i and G_i. */
+function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphParameters, c: DerivedConstants): { factor: Float64Array; ghost: Float64Array } {
+  const { position: x, count } = state;
+  const m = c.particleMass;
+  const factor = new Float64Array(count);
+  const ghost = new Float64Array(3 * count);
+  const walls = c.walls ? wallPlanes(p, state.time) : [];
+  for (let i = 0; i < count; i++) {
+    let gx = 0, gy = 0, gz = 0, squares = 0;
+    for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
+      const j = neighbors.indices[s];
+      const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      const f = m * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+      gx += f * dx; gy += f * dy; gz += f * dz;
+      squares += f * f * (dx * dx + dy * dy + dz * dz);
+    }
+    if (walls.length > 0) ghost.set(ghostTerms(c.walls!, wallDistances(walls, x, i)).force, 3 * i);
+    const tx = gx + m * ghost[3 * i], ty = gy + m * ghost[3 * i + 1], tz = gz + m * ghost[3 * i + 2];
+    const denominator = tx * tx + ty * ty + tz * tz + squares;
+    factor[i] = denominator > 0 ? 1 / denominator : 0;
+  }
+  return { factor, ghost };
+}
+
+/** Dρ_i/Dt of the velocities v (xyz per particle). */
+function densityRate(ctx: SolveContext, v: Float64Array, i: number): number {
+  const { position: x } = ctx.state;
+  const { neighbors, c } = ctx;
+  const m = c.particleMass;
+  let rate = 0;
+  for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
+    const j = neighbors.indices[s];
+    const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+    const f = spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+    rate += m * f * ((v[3 * i] - v[3 * j]) * dx + (v[3 * i + 1] - v[3 * j + 1]) * dy + (v[3 * i + 2] - v[3 * j + 2]) * dz);
+  }
+  // The x = min wall moves with the piston: the ghosts' x gradient is attributed to the nearer x wall.
+  const piston = pistonWall(ctx.p, ctx.state.time);
+  const wallU = x[3 * i] - piston.x < ctx.p.domain.max[0] - x[3 * i] ? piston.u : 0;
+  const g = ctx.ghost;
+  rate += m * ((v[3 * i] - wallU) * g[3 * i] + v[3 * i + 1] * g[3 * i + 1] + v[3 * i + 2] * g[3 * i + 2]);
+  return rate;
+}
+
+/** Δv of the stiffnesses s, added to v. */
+function applyStiffness(ctx: SolveContext, v: Float64Array, s: Float64Array): void {
+  const { position: x, count } = ctx.state;
+  const { neighbors, c, ghost } = ctx;
+  const m = c.particleMass;
+  const dv = new Float64Array(3 * count);
+  for (let i = 0; i < count; i++) {
+    let ax = 0, ay = 0, az = 0;
+    for (let k = neighbors.offsets[i]; k < neighbors.offsets[i + 1]; k++) {
+      const j = neighbors.indices[k];
+      const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      const f = (s[i] + s[j]) * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+      ax += f * dx; ay += f * dy; az += f * dz;
+    }
+    dv[3 * i] = -m * (ax + s[i] * ghost[3 * i]);
+    dv[3 * i + 1] = -m * (ay + s[i] * ghost[3 * i + 1]);
+    dv[3 * i + 2] = -m * (az + s[i] * ghost[3 * i + 2]);
+  }
+  for (let k = 0; k < 3 * count; k++) v[k] += dv[k];
+}
+
+/**
+ * One solve on v (modified): the warm start, then corrections until the mean error is at most the
+ * tolerance after the minimum number of corrections, or the maximum is reached. `accumulated` gets
+ * every correction's s added (it holds the warm start on entry).
+ */
+function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Array, accumulated: Float64Array): SolveRecord {
+  const { count } = ctx.state;
+  const { p, dt, density, factor } = ctx;
+  const settings = dfsphSettings(p);
+  const rho0 = p.restDensity;
+  const tolerance = kind === 'density' ? settings.densityTolerance : settings.divergenceTolerance;
+  const minIterations = kind === 'density' ? MIN_DENSITY_ITERATIONS : MIN_DIVERGENCE_ITERATIONS;
+  applyStiffness(ctx, v, accumulated);
+  const s = new Float64Array(count);
+  for (let iteration = 0; ; iteration++) {
+    let errorSum = 0;
+    for (let i = 0; i < count; i++) {
+      const rate = densityRate(ctx, v, i);
+      if (kind === 'density') {
+        const excess = Math.max(density[i] + dt * rate - rho0, 0);
+        s[i] = (excess / dt) * factor[i];
+        errorSum += excess / rho0;
+      } else {
+        const r = density[i] < SURFACE_DENSITY_RATIO * rho0 ? Math.max(rate, 0) : rate;
+        s[i] = DIVERGENCE_RELAXATION * r * factor[i];
+        errorSum += (Math.abs(r) * dt) / rho0;
+      }
+    }
+    const error = errorSum / count;
+    if ((error <= tolerance && iteration >= minIterations) || iteration >= settings.maxIterations) return { iterations: iteration, error };
+    applyStiffness(ctx, v, s);
+    for (let i = 0; i < count; i++) accumulated[i] += s[i];
+  }
+}
+
+/** One DFSPH step of p.timeStep. Mutates `state` (positions, velocities, time, warm start). */
+export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): DfsphStepRecord {
+  const { count } = state;
+  const dt = p.timeStep;
+  const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
+  const density = computeDensity(state, neighbors, c, p);
+  const { factor, ghost } = computeFactor(state, neighbors, p, c);
+  const ctx: SolveContext = { state, neighbors, density, factor, ghost, p, c, dt };
+  const divergenceStiffness = state.divergenceStiffness.map((s) => WARM_START_FRACTION * s);
+  const densityStiffness = state.densityStiffness.map((s) => WARM_START_FRACTION * s);
+
+  const v = state.velocity;
+  const divergence = solve(ctx, 'divergence', v, divergenceStiffness);
+  const divergenceFreeVelocity = Float64Array.from(v);
+
+  const forces = computeAccelerations(state, density, new Float64Array(count), neighbors, p, c);
+  const nonPressureAcceleration = new Float64Array(3 * count);
+  for (let k = 0; k < 3 * count; k++) {
+    nonPressureAcceleration[k] = forces.viscosity[k] + forces.artificial[k] + p.gravity[k % 3];
+    v[k] += dt * nonPressureAcceleration[k];
+  }
+  const densityRecord = solve(ctx, 'density', v, densityStiffness);
+
+  for (let k = 0; k < 3 * count; k++) state.position[k] += dt * v[k];
+  state.time += dt;
+  const wallContacts = applyWalls(state, p);
+  state.divergenceStiffness.set(divergenceStiffness);
+  state.densityStiffness.set(densityStiffness);
+  return { density, factor, divergenceSolve: divergence, densitySolve: densityRecord, divergenceFreeVelocity, nonPressureAcceleration, wallContacts };
+}
+
+/** The divergence solve's error measure of the state as it is: mean |Dρ/Dt| dt/ρ0 (compression only at a free surface). */
+export function meanDivergenceError(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): number {
+  const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
+  const density = computeDensity(state, neighbors, c, p);
+  const { factor, ghost } = computeFactor(state, neighbors, p, c);
+  const ctx: SolveContext = { state: createDfsphState(state), neighbors, density, factor, ghost, p, c, dt: p.timeStep };
+  let sum = 0;
+  for (let i = 0; i < state.count; i++) {
+    const rate = densityRate(ctx, state.velocity, i);
+    const r = density[i] < SURFACE_DENSITY_RATIO * p.restDensity ? Math.max(rate, 0) : rate;
+    sum += (Math.abs(r) * p.timeStep) / p.restDensity;
+  }
+  return sum / state.count;
+}

@@ -1,0 +1,45 @@
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import type { StepFeatures } from '../features.ts';
+import { KernelVariants } from '../variants.ts';
+import { computePass, dfsphOf, type SimResources, type SimStage } from '../stage.ts';
+
+type FactorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+
+/** DFSPH 2.1: the factor α' of both solves, the walls' gradient sum, and the warm start (shaders/dfsph-factor.wgsl). */
+export class DfsphFactorPass implements SimStage {
+  readonly label = 'dfsph factor';
+  private resources?: SimResources;
+  private readonly kernels: KernelVariants<FactorFlags>;
+
+  private constructor(device: GPUDevice, searchRadius: number) {
+    this.kernels = new KernelVariants(device, {
+      label: 'dfsph factor',
+      shader: 'dfsph-factor',
+      constants: { SEARCH_RADIUS: searchRadius },
+      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage', 'read-only-storage', 'read-only-storage', 'uniform'],
+    });
+  }
+
+  static async create(device: GPUDevice, features: StepFeatures, searchRadius: number): Promise<DfsphFactorPass> {
+    const pass = new DfsphFactorPass(device, searchRadius);
+    await pass.setFeatures(features);
+    return pass;
+  }
+
+  setFeatures(f: StepFeatures): Promise<void> {
+    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls });
+  }
+
+  bind(r: SimResources): void {
+    this.resources = r;
+    const p = r.particles;
+    const d = dfsphOf(r);
+    this.kernels.bind([r.params, p.packedPositions, r.grid.cellStart, p.neighbourList, r.stepState, d.factors, d.accumulated, d.warmStart, p.sortedSource, d.params]);
+    this.kernels.bindWalls(r.walls);
+  }
+
+  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+    const r = this.resources!;
+    computePass(encoder, this.label, profiler, (pass) => this.kernels.dispatch(pass, r.particles.count));
+  }
+}

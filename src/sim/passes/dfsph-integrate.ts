@@ -1,0 +1,43 @@
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import type { StepFeatures } from '../features.ts';
+import { KernelVariants } from '../variants.ts';
+import { computePass, dfsphOf, type SimResources, type SimStage } from '../stage.ts';
+
+type IntegrateFlags = { PISTON: boolean };
+
+/** DFSPH 4.0: positions from the density solve's velocities, the walls, the warm start kept (shaders/dfsph-integrate.wgsl). */
+export class DfsphIntegratePass implements SimStage {
+  readonly label = 'dfsph integrate';
+  private resources?: SimResources;
+  private readonly kernels: KernelVariants<IntegrateFlags>;
+
+  private constructor(device: GPUDevice) {
+    this.kernels = new KernelVariants(device, {
+      label: 'dfsph integrate',
+      shader: 'dfsph-integrate',
+      bindings: ['uniform', 'read-only-storage', 'storage', 'storage', 'storage', 'read-only-storage', 'storage'],
+    });
+  }
+
+  static async create(device: GPUDevice, features: StepFeatures): Promise<DfsphIntegratePass> {
+    const pass = new DfsphIntegratePass(device);
+    await pass.setFeatures(features);
+    return pass;
+  }
+
+  setFeatures(f: StepFeatures): Promise<void> {
+    return this.kernels.select({ PISTON: f.piston });
+  }
+
+  bind(r: SimResources): void {
+    this.resources = r;
+    const p = r.particles;
+    const d = dfsphOf(r);
+    this.kernels.bind([r.params, p.packedPositions, p.current.velocities, p.current.positions, r.stepState, d.accumulated, d.warmStart]);
+  }
+
+  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+    const r = this.resources!;
+    computePass(encoder, this.label, profiler, (pass) => this.kernels.dispatch(pass, r.particles.count));
+  }
+}

@@ -1,0 +1,105 @@
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS } from '../../physics/dfsph.ts';
+import type { StepFeatures } from '../features.ts';
+import { ComputeKernel } from '../kernel.ts';
+import { KernelVariants } from '../variants.ts';
+import { SOLVE_CONTROL_BYTES } from '../dfsph-buffers.ts';
+import { computePass, dfsphOf, type SimResources, type SimStage } from '../stage.ts';
+
+type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+
+/**
+ * One of DFSPH's two solves (Bender & Koschier 2017, Algorithms 2 and 3), on the GPU without a
+ * readback: the warm start, then up to maxIterations times
+ *   error (dfsph-error.wgsl) → check (dfsph-check.wgsl) → correction (dfsph-apply.wgsl),
+ * and a last error and check. The error and correction passes are dispatched indirectly from the
+ * solve's control, which the check zeroes once the mean error is below the tolerance: the
+ * iterations left do nothing.
+ * - 'divergence': Dρ/Dt → 0 on the velocities at the start of the step (packedVelocities);
+ * - 'density': ρ* → ρ0 on the predicted velocities v* (current.velocities, written by the force
+ *   pass in DFSPH's non-pressure mode).
+ */
+export class DfsphSolvePass implements SimStage {
+  readonly label: string;
+  private resources?: SimResources;
+  private readonly error: KernelVariants<ErrorFlags>;
+  private readonly apply: KernelVariants<Record<string, never>>;
+  private readonly warm: KernelVariants<Record<string, never>>;
+
+  private constructor(
+    device: GPUDevice,
+    readonly solve: 'divergence' | 'density',
+    searchRadius: number,
+    private readonly begin: ComputeKernel,
+    private readonly check: ComputeKernel,
+  ) {
+    this.label = `${solve} solve`;
+    const density = solve === 'density' ? 1 : 0;
+    const loop = ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage'] as const;
+    this.error = new KernelVariants(device, {
+      label: `${solve} error`,
+      shader: 'dfsph-error',
+      constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density },
+      bindings: [...loop, 'storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'uniform'],
+    });
+    const correction = (warm: number) =>
+      new KernelVariants<Record<string, never>>(device, {
+        label: warm ? `${solve} warm start` : `${solve} correction`,
+        shader: 'dfsph-apply',
+        constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density, WARM_START: warm },
+        bindings: [...loop, 'read-only-storage', 'read-only-storage', 'storage', 'storage'],
+      });
+    this.apply = correction(0);
+    this.warm = correction(1);
+  }
+
+  static async create(device: GPUDevice, solve: 'divergence' | 'density', features: StepFeatures, searchRadius: number): Promise<DfsphSolvePass> {
+    const constants = { DENSITY_SOLVE: solve === 'density' ? 1 : 0, MIN_ITERATIONS: solve === 'density' ? MIN_DENSITY_ITERATIONS : MIN_DIVERGENCE_ITERATIONS };
+    const options = { shader: 'dfsph-check', constants, bindings: ['uniform', 'uniform', 'read-only-storage', 'storage', 'storage'] } as const;
+    const [begin, check] = await Promise.all([
+      ComputeKernel.create(device, { ...options, label: `${solve} begin`, entryPoint: 'begin' }),
+      ComputeKernel.create(device, { ...options, label: `${solve} check`, entryPoint: 'check' }),
+    ]);
+    const pass = new DfsphSolvePass(device, solve, searchRadius, begin, check);
+    await Promise.all([pass.setFeatures(features), pass.apply.select({}), pass.warm.select({})]);
+    return pass;
+  }
+
+  setFeatures(f: StepFeatures): Promise<void> {
+    return this.error.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls });
+  }
+
+  /** The most corrections per step (re-read at every encode, so a new limit needs no rebuild). */
+  maxIterations = 0;
+
+  bind(r: SimResources): void {
+    this.resources = r;
+    const p = r.particles;
+    const d = dfsphOf(r);
+    const velocities = this.solve === 'divergence' ? p.packedVelocities : p.current.velocities;
+    const loop = [r.params, p.packedPositions, r.grid.cellStart, p.neighbourList];
+    this.error.bind([...loop, r.stepState, d.factors, velocities, d.stiffness, d.partials, d.params]);
+    this.error.bindWalls(r.walls);
+    this.apply.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
+    this.warm.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
+    const control = [r.params, d.params, d.partials, d.control, r.stepState];
+    this.begin.bind(control);
+    this.check.bind(control);
+  }
+
+  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+    const r = this.resources!;
+    const control = dfsphOf(r).control;
+    const offset = this.solve === 'density' ? SOLVE_CONTROL_BYTES : 0;
+    const n = r.particles.count;
+    computePass(encoder, this.label, profiler, (pass) => {
+      this.begin.dispatch(pass, 1);
+      this.warm.dispatch(pass, n);
+      for (let k = 0; k <= this.maxIterations; k++) {
+        this.error.dispatchIndirect(pass, control, offset);
+        this.check.dispatch(pass, 1);
+        if (k < this.maxIterations) this.apply.dispatchIndirect(pass, control, offset);
+      }
+    });
+  }
+}

@@ -1,0 +1,42 @@
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness/page.ts';
+import type { DfsphStepErrors } from './fixtures/dfsph-step.ts';
+
+const FIXTURE = '/tests/browser/fixtures/dfsph-step.ts';
+
+describe('GPU DFSPH step against the float64 reference', () => {
+  const page = usePage();
+
+  // Tolerances, float32 against float64: the density and α' are sums of ~30 O(1) terms (~1e-6
+  // relative; 1e-4 allowed, as for WCSPH). The velocity goes through 2 × 4 corrections, each a
+  // difference of stiffness sums: ~1e-5 of the velocity scale, 1e-3 allowed. The solves' mean
+  // errors are means of such terms: 1e-3 relative. `velocityChangeMax` shows the solves did
+  // something the comparison could miss (the largest correction is O(1) of the scale).
+  it('two steps with fixed iteration counts (warm start included) match', async () => {
+    const e = await page().run<DfsphStepErrors>(FIXTURE, 'dfsphStepErrors', { steps: 2, maxIterations: 4 });
+    console.log('DFSPH, two steps:', JSON.stringify(e));
+    expect(e.count).toBe(4096);
+    expect(e.gpu.divergence.iterations).toBe(4);
+    expect(e.gpu.density.iterations).toBe(4);
+    expect(e.gpu.density.totalIterations).toBe(8);
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.factorMaxRel).toBeLessThan(1e-4);
+    expect(e.velocityChangeMax).toBeGreaterThan(0.1);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+    expect(Math.abs(e.gpu.divergence.error / e.cpu.divergence.error - 1)).toBeLessThan(1e-3);
+    expect(Math.abs(e.gpu.density.error / e.cpu.density.error - 1)).toBeLessThan(1e-3);
+  });
+
+  it('with the paper\'s tolerances the GPU stops where the reference does', async () => {
+    const e = await page().run<DfsphStepErrors>(FIXTURE, 'dfsphStepErrors', { steps: 2, maxIterations: 100, tolerances: true });
+    console.log('DFSPH, tolerances:', JSON.stringify(e));
+    // The stopping test compares a float32 mean with the tolerance: within one iteration of the
+    // reference's count (equal unless the mean lands within ~1e-6 of η).
+    expect(Math.abs(e.gpu.divergence.iterations - e.cpu.divergence.iterations)).toBeLessThanOrEqual(1);
+    expect(Math.abs(e.gpu.density.iterations - e.cpu.density.iterations)).toBeLessThanOrEqual(1);
+    expect(e.gpu.density.iterations).toBeGreaterThanOrEqual(2);
+    expect(e.gpu.density.error).toBeLessThanOrEqual(1e-4);
+    expect(e.gpu.divergence.error).toBeLessThanOrEqual(1e-3);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+});
