@@ -56,15 +56,16 @@ struct StepState {
   nonFinite: u32,          // set when a step produced a NaN or Inf speed or acceleration
   limitedBy: u32,          // which limit set dt: 0 sound, 1 viscosity, 2 force, 3 maximum, 4 minimum
   // DFSPH (shaders/dfsph-check.wgsl): corrections each solve applied in the last step, the mean
-  // error it ended at, and the corrections summed over all steps (zero with WCSPH).
+  // error it ended at, the corrections summed over all steps, and the steps whose solve the
+  // iteration limit stopped above its tolerance (zero with WCSPH).
   divergenceIterations: u32,
   densityIterations: u32,
   divergenceError: f32,
   densityError: f32,
   divergenceIterationsTotal: u32,
   densityIterationsTotal: u32,
-  _pad0: u32,
-  _pad1: u32,
+  divergenceUnconverged: u32,
+  densityUnconverged: u32,
 }
 
 // Position and velocity of the x = min wall at time t (the piston; PISTON passes only).

@@ -1,8 +1,10 @@
 // DFSPH convergence check, between an iteration's error pass and its correction: one workgroup
 // reduces the error pass's partial sums to the mean error, and stops the solve once it is at most
-// the tolerance after MIN_ITERATIONS corrections, or after maxIterations. Stopping zeroes the
-// solve's indirect dispatch arguments, so the passes of the remaining iterations do nothing, and
-// records the iterations and the final error in the step state. `begin` re-arms the solve.
+// the tolerance after MIN_ITERATIONS corrections, or at the iteration limit the host encoded.
+// Stopping zeroes the solve's indirect dispatch arguments, so the passes of the remaining
+// iterations do nothing, and records the iterations and the final error in the step state (and,
+// when the limit stopped a solve above its tolerance, counts the step as unconverged: the host
+// then encodes more iterations, src/sim/dfsph-budget.ts). `begin` re-arms the solve.
 
 override DENSITY_SOLVE: bool = false;
 override MIN_ITERATIONS: u32 = 1u;
@@ -44,16 +46,20 @@ fn check(@builtin(local_invocation_index) local: u32) {
   let error = sums[0] / f32(params.particleCount);
   let iteration = control[c].iteration;
   let tolerance = select(dfsph.divergenceTolerance, dfsph.densityTolerance, DENSITY_SOLVE);
-  if ((error <= tolerance && iteration >= MIN_ITERATIONS) || iteration >= dfsph.maxIterations) {
+  let converged = error <= tolerance && iteration >= MIN_ITERATIONS;
+  if (converged || iteration >= dfsph.iterationLimit[c]) {
     control[c].workgroups = vec3u(0u);
+    let unconverged = select(1u, 0u, error <= tolerance);
     if (DENSITY_SOLVE) {
       state.densityIterations = iteration;
       state.densityError = error;
       state.densityIterationsTotal += iteration;
+      state.densityUnconverged += unconverged;
     } else {
       state.divergenceIterations = iteration;
       state.divergenceError = error;
       state.divergenceIterationsTotal += iteration;
+      state.divergenceUnconverged += unconverged;
     }
   } else {
     control[c].iteration = iteration + 1u;

@@ -4,8 +4,8 @@
 // Host layout: DFSPH_PARAMS in src/sim/uniforms.ts.
 struct DfsphParams {
   workgroups: vec2u,        // one thread per particle, as the host folds the dispatch (x, y)
+  iterationLimit: vec2u,    // corrections the host encoded per step (divergence, density): at most maxIterations
   partialCount: u32,        // workgroups of that dispatch: the error sums the check reduces
-  maxIterations: u32,
   densityTolerance: f32,    // η: mean max(ρ* − ρ0, 0)/ρ0
   divergenceTolerance: f32, // η_v: mean |Dρ/Dt| dt/ρ0
   warmStart: f32,           // fraction of the last step's stiffness a solve starts from
@@ -13,7 +13,6 @@ struct DfsphParams {
   divergenceRelaxation: f32, // ω of the divergence solve's Jacobi step
   _pad0: f32,
   _pad1: f32,
-  _pad2: f32,
 }
 
 // One solve's loop, read by the GPU as the indirect dispatch arguments of the solve's passes: the

@@ -55,5 +55,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let denominator = dot(total, total) + sums.squares;
   // A particle with no neighbour and no wall within h has nothing to correct (α' = 0).
   factors[i] = vec4f(ghost, select(0.0, 1.0 / denominator, denominator > 0.0));
-  accumulated[i] = dfsph.warmStart * warmStart[sortedSource[i]];
+  // The density solve's stiffness is kept per unit dt (dfsph-integrate.wgsl): the pressure it
+  // stands for needs a correction of its acceleration × this step's dt.
+  accumulated[i] = dfsph.warmStart * warmStart[sortedSource[i]] * vec2f(1.0, state.dt);
 }

@@ -22,5 +22,6 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let moved = wallContact(packedPositions[i].xyz + v.xyz * dt, v.xyz, dt);
   positionsOut[i] = vec4f(moved.x, 0.0);
   velocities[i] = vec4f(moved.v, v.w);
-  warmStart[i] = accumulated[i];
+  // The density solve's stiffness per unit dt, so that the next step scales it to its own dt.
+  warmStart[i] = accumulated[i] / vec2f(1.0, dt);
 }

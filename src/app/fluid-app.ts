@@ -6,9 +6,12 @@ import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
 import { renderSettings } from './render-settings.ts';
 import { SCENES } from '../scenes/catalog.ts';
-import { buildScene, sceneDefaults, type SceneSetup } from '../scenes/setup.ts';
+import { SOLVER_DEFAULTS, buildScene, sceneDefaults, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { Simulation } from '../sim/simulation.ts';
+import type { StepStateReadback } from '../sim/step-state.ts';
+import { solverOf } from '../physics/parameters.ts';
+import type { Solver } from '../physics/dfsph.ts';
 import type { Interaction } from '../sim/uniforms.ts';
 import { CFL_FACTOR, cflNumber, initialTimeStep, soundSpeed, type TimeStepLimit } from '../physics/timestep.ts';
 import { Emitter } from './emitter.ts';
@@ -33,6 +36,9 @@ export interface FrameStats {
   /** The current dt [s] and, with adaptive stepping, which limit set it. */
   readonly dt: number;
   readonly limitedBy: TimeStepLimit | null;
+  /** The pressure solver, and with DFSPH its solves in the last step read back. */
+  readonly solver: Solver;
+  readonly solves: StepStateReadback['solves'] | null;
   /** Simulated seconds per wall second over the last frames (1: real time). */
   readonly speed: number;
   /** Particles put back after getting more than h out of the box since the last reset. */
@@ -250,8 +256,10 @@ export class FluidApp {
       }
       const next: ParamValues =
         accepted.scene !== undefined && accepted.scene !== this.values.scene
-          ? { ...sceneDefaults(accepted.scene), ...keepPageValues(this.values), ...accepted }
-          : { ...this.values, ...accepted };
+          ? { ...sceneDefaults(accepted.scene, accepted.solver), ...keepPageValues(this.values), ...accepted }
+          : accepted.solver !== undefined && accepted.solver !== this.values.solver
+            ? { ...this.values, ...SOLVER_DEFAULTS[accepted.solver], ...accepted }
+            : { ...this.values, ...accepted };
       const keys = (Object.keys(next) as ParamKey[]).filter((k) => next[k] !== this.values[k]);
       if (keys.length > 0) await this.apply(next, keys);
       return errors;
@@ -453,6 +461,8 @@ export class FluidApp {
       simTime: this.simTime,
       dt,
       limitedBy: p.timeStepping === 'adaptive' ? (this.lastFluidStats?.step.limitedBy ?? null) : null,
+      solver: solverOf(p),
+      solves: solverOf(p) === 'dfsph' ? (this.lastFluidStats?.step.solves ?? null) : null,
       speed: this.currentSpeed(),
       escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,

@@ -18,7 +18,8 @@ export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>
   for (const layer of layers) Object.assign(merged, layer);
   const scene = checkValue('scene', merged.scene ?? 'dam-break');
   if (!scene.ok) errors.push(scene.error);
-  const values: ParamValues = sceneDefaults(scene.ok ? scene.value : 'dam-break');
+  const solver = merged.solver === undefined ? undefined : checkValue('solver', merged.solver);
+  const values: ParamValues = sceneDefaults(scene.ok ? scene.value : 'dam-break', solver?.ok ? solver.value : undefined);
   for (const layer of layers)
     for (const [key, raw] of Object.entries(layer) as [ParamKey, unknown][]) {
       if (key === 'scene' || raw === undefined) continue;

@@ -2,6 +2,11 @@ import { CFL_WARNING, type FrameStats } from './fluid-app.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 
+const SOLVER_NAMES: Record<FrameStats['solver'], string> = { wcsph: 'WCSPH', dfsph: 'DFSPH' };
+
+/** DFSPH has no speed of sound: its "sound" limit is the flow's CFL limit λ h/|v|max. */
+const limitName = (s: FrameStats) => (s.solver === 'dfsph' && s.limitedBy === 'sound' ? 'flow speed' : s.limitedBy);
+
 /** The statistics overlay: one line per figure, the per-pass breakdown on demand (click). */
 export class StatsOverlay {
   readonly element: HTMLElement;
@@ -32,8 +37,12 @@ export class StatsOverlay {
       `${this.smoothedFps.toFixed(0)} fps · frame ${s.frameMs.toFixed(1)} ms`,
       `step ${s.stepMs !== null ? `${s.stepMs.toFixed(2)} ms` : '–'} · render ${s.renderMs !== null ? `${s.renderMs.toFixed(2)} ms` : '–'} (GPU)`,
       `t = ${s.simTime.toFixed(3)} s · ${s.speed > 0 ? `${s.speed >= 0.995 ? 'real time' : `×${s.speed.toPrecision(2)} real time`}` : ''}`,
-      `dt = ${(s.dt * 1000).toPrecision(3)} ms${s.limitedBy ? ` (adaptive, ${s.limitedBy} limit)` : ' (fixed)'}`,
+      `${SOLVER_NAMES[s.solver]} · dt = ${(s.dt * 1000).toPrecision(3)} ms${s.limitedBy ? ` (adaptive, ${limitName(s)} limit)` : ' (fixed)'}`,
     ];
+    if (s.solves) {
+      const { divergence: dv, density: rho } = s.solves;
+      rows.push(`solver iterations: divergence ${dv.iterations} (error ${pct(dv.error)}), density ${rho.iterations} (error ${pct(rho.error)})`);
+    }
     if (s.fluid) {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
       rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);

@@ -4,7 +4,8 @@ import type { ParamKey, ParamValues } from './schema.ts';
 /**
  * Whether a control acts on the current scene and view (the panel hides the others): the push only
  * where the scene offers it, the colour only in views that show it, the smoothing only in views
- * that use the smoothed depth, the absorption only in the final view.
+ * that use the smoothed depth, the absorption only in the final view, each solver's settings only
+ * with that solver.
  */
 export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescriptor): boolean {
   switch (key) {
@@ -18,7 +19,16 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
       return v.view === 'final';
     case 'p0':
       // With the clamp at 0, a rest pressure only shifts where the clamp bites; it is for the plain EOS.
-      return !v.clamp;
+      return v.solver === 'wcsph' && !v.clamp;
+    case 'clamp':
+      return v.solver === 'wcsph';
+    case 'k':
+      // DFSPH has no equation of state; k remains the artificial viscosity's c = √k.
+      return v.solver === 'wcsph' || v.av > 0;
+    case 'eta':
+    case 'etav':
+    case 'maxiter':
+      return v.solver === 'dfsph';
     default:
       return true;
   }

@@ -3,6 +3,7 @@ import type { SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
 import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
+import { DFSPH_DEFAULTS, SOLVERS, type Solver } from '../physics/dfsph.ts';
 
 /**
  * The one parameter schema: name, type, unit, default, range, label and help of every control.
@@ -15,6 +16,10 @@ export interface ParamValues {
   seed: number;
   h: number;
   density: number;
+  solver: Solver;
+  eta: number;
+  etav: number;
+  maxiter: number;
   k: number;
   p0: number;
   viscosity: number;
@@ -86,6 +91,23 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   h: {
     kind: 'number', unit: '× spacing', default: 2, min: 1.2, max: 4, step: 0.05,
     label: 'smoothing radius h', help: 'Kernel support radius, in multiples of the particle spacing (2 gives ~33 neighbours, 1.7 ~20).', group: 'fluid', effect: 'reset',
+  },
+  solver: {
+    kind: 'enum', options: SOLVERS, default: 'wcsph', label: 'pressure solver',
+    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), incompressible to the tolerances below, dt limited by the flow speed.',
+    group: 'fluid', effect: 'reset',
+  },
+  eta: {
+    kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.densityTolerance, min: 0, max: 10, step: 0.001,
+    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean compression is at most this (0: always the maximum iterations).', group: 'fluid', effect: 'physics',
+  },
+  etav: {
+    kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.divergenceTolerance, min: 0, max: 10, step: 0.01,
+    label: 'divergence tolerance η_v', help: 'DFSPH: the divergence solve stops once the mean density change per step is at most this.', group: 'fluid', effect: 'physics',
+  },
+  maxiter: {
+    kind: 'number', integer: true, unit: '', default: DFSPH_DEFAULTS.maxIterations, min: 2, max: 1000, step: 1,
+    label: 'max solver iterations', help: 'DFSPH: the most corrections either solve applies in one step.', group: 'fluid', effect: 'physics',
   },
   density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
   k: {

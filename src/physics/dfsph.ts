@@ -38,7 +38,7 @@ export const MIN_DIVERGENCE_ITERATIONS = 1;
  * between steps: the whole previous correction overshoots where the compression is easing off,
  * and the solve has to take it back; half of it still saves most of the iterations.
  */
-export const WARM_START_FRACTION = 0.5;
+export const WARM_START_FRACTION = 1;
 
 /**
  * Particles whose density is below this fraction of ρ0 are at a free surface (their kernel

@@ -33,6 +33,8 @@ export interface DfsphState extends ParticleState {
   /** Per particle: the density solve's accumulated s. */
   readonly densityStiffness: Float64Array;
 }
+// (densityStiffness is kept per unit dt: the velocity correction that holds a pressure grows with
+// the step, so the warm start scales it to the next step's dt.)
 
 export interface SolveRecord {
   /** Corrections applied (the warm start not counted). */
@@ -179,7 +181,7 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   const { factor, ghost } = computeFactor(state, neighbors, p, c);
   const ctx: SolveContext = { state, neighbors, density, factor, ghost, p, c, dt };
   const divergenceStiffness = state.divergenceStiffness.map((s) => WARM_START_FRACTION * s);
-  const densityStiffness = state.densityStiffness.map((s) => WARM_START_FRACTION * s);
+  const densityStiffness = state.densityStiffness.map((s) => WARM_START_FRACTION * s * dt);
 
   const v = state.velocity;
   const divergence = solve(ctx, 'divergence', v, divergenceStiffness);
@@ -197,7 +199,7 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   state.time += dt;
   const wallContacts = applyWalls(state, p);
   state.divergenceStiffness.set(divergenceStiffness);
-  state.densityStiffness.set(densityStiffness);
+  state.densityStiffness.set(densityStiffness.map((s) => s / dt));
   return { density, factor, divergenceSolve: divergence, densitySolve: densityRecord, divergenceFreeVelocity, nonPressureAcceleration, wallContacts };
 }
 

@@ -1,13 +1,28 @@
 import { fillShapes, latticeCount, shapeVolume } from '../physics/fill.ts';
 import type { SphParameters } from '../physics/parameters.ts';
 import { forceSoundSpeed2 } from '../physics/timestep.ts';
-import { schemaDefaults, type ParamValues } from '../params/schema.ts';
+import { PARAMS, schemaDefaults, type ParamValues } from '../params/schema.ts';
 import { SCENES } from './catalog.ts';
 import type { SceneDescriptor, SceneId } from './types.ts';
+import type { Solver } from '../physics/dfsph.ts';
 
-/** The parameter values a scene starts with: the schema's defaults with the scene's own on top. */
-export function sceneDefaults(id: SceneId): ParamValues {
-  return { ...schemaDefaults(), ...SCENES[id].defaults, scene: id };
+/**
+ * What a solver changes in the defaults: DFSPH's step is limited by the flow speed, not the speed
+ * of sound, so its largest dt is that of an interactive frame's share rather than WCSPH's 0.2 ms.
+ */
+export const SOLVER_DEFAULTS: Readonly<Record<Solver, Partial<ParamValues>>> = {
+  wcsph: { dt: PARAMS.dt.default },
+  dfsph: { dt: 0.005 },
+};
+
+/**
+ * The parameter values a scene starts with: the schema's defaults, the scene's own, then those of
+ * its solver (`solver`, or the scene's default one).
+ */
+export function sceneDefaults(id: SceneId, solver?: Solver): ParamValues {
+  const base: ParamValues = { ...schemaDefaults(), ...SCENES[id].defaults, scene: id };
+  const chosen = solver ?? base.solver;
+  return { ...base, ...SOLVER_DEFAULTS[chosen], solver: chosen };
 }
 
 /**
@@ -86,6 +101,8 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     timeStepping: v.adaptive ? 'adaptive' : 'fixed',
     domain: scene.domain,
     piston: scene.piston,
+    solver: v.solver,
+    dfsph: { densityTolerance: v.eta / 100, divergenceTolerance: v.etav / 100, maxIterations: v.maxiter },
   };
 }
 
@@ -100,7 +117,8 @@ export interface SceneSetup {
 export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
   const scene = SCENES[id];
   const params = sphParameters(scene, v);
-  // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart).
-  const hydrostatic = { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) };
+  // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart): compressed by its weight
+  // with WCSPH, at ρ0 throughout with DFSPH (incompressible).
+  const hydrostatic = v.solver === 'wcsph' ? { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) } : undefined;
   return { scene, params, positions: fillShapes(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic), requestedParticles: v.particles };
 }

@@ -24,6 +24,7 @@ import { DfsphFactorPass } from './passes/dfsph-factor.ts';
 import { DfsphSolvePass } from './passes/dfsph-solve.ts';
 import { DfsphIntegratePass } from './passes/dfsph-integrate.ts';
 import { DfsphBuffers } from './dfsph-buffers.ts';
+import { DfsphBudget } from './dfsph-budget.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
 import { dfsphSettings, solverOf } from '../physics/parameters.ts';
 
@@ -124,6 +125,8 @@ export class Simulation {
   private wallsBuffer?: GPUBuffer;
   /** DFSPH's buffers, while the solver is DFSPH. */
   private dfsph?: DfsphBuffers;
+  /** DFSPH's encoded iterations per solve, following what the GPU reports. */
+  private budget: DfsphBudget;
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
   private readonly prune: boolean;
@@ -160,6 +163,7 @@ export class Simulation {
     this.cellsPerH = setup.cellsPerH ?? CELLS_PER_H;
     this.neighbourList = setup.neighbourList ?? true;
     this.gpuGrid = gridForDomain(setup.params.domain, setup.params.smoothingRadius / this.cellsPerH);
+    this.budget = new DfsphBudget(dfsphSettings(setup.params).maxIterations);
     const count = setup.positions.length / 3;
     checkCapacity(device.limits, count, this.gpuGrid.cellCount, this.listStride(setup.params));
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
@@ -258,6 +262,7 @@ export class Simulation {
     const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
     checkCapacity(this.device.limits, this.particles.count, grid.cellCount, this.listStride(params));
     const solverChanged = solverOf(params) !== solverOf(this.params);
+    if (dfsphSettings(params).maxIterations !== dfsphSettings(this.params).maxIterations) this.budget.setMaximum(dfsphSettings(params).maxIterations);
     this.params = params;
     this.constants = constants;
     this.gpuGrid = grid;
@@ -364,7 +369,7 @@ export class Simulation {
           positions: new Float32Array(bytes, 0, 4 * count),
           velocities: new Float32Array(bytes, 16 * count, 4 * count),
           density: new Float32Array(bytes, 32 * count, count),
-          step: decodeStepState(bytes.slice(36 * count)),
+          step: this.observe(decodeStepState(bytes.slice(36 * count))),
         };
       } finally {
         this.snapshotBusy = false;
@@ -405,8 +410,10 @@ export class Simulation {
   }
 
   /** After submit: the statistics encoded in this frame, or null. */
-  collectStats(): Promise<FluidStats | null> {
-    return this.statsPass ? this.statsPass.collect() : Promise.resolve(null);
+  async collectStats(): Promise<FluidStats | null> {
+    const stats = this.statsPass ? await this.statsPass.collect() : null;
+    if (stats) this.observe(stats.step);
+    return stats;
   }
 
   /** Names every buffer the simulation holds and its size (for memory accounting). */
@@ -429,7 +436,7 @@ export class Simulation {
       velocities: new Float32Array(velocities),
       ids: new Uint32Array(ids),
       density: new Float32Array(density),
-      step: decodeStepState(step),
+      step: this.observe(decodeStepState(step)),
     };
   }
 
@@ -443,7 +450,7 @@ export class Simulation {
   /** Just the GPU-side step state (dt, time, counters). */
   async readStepState(): Promise<StepStateReadback> {
     const [bytes] = await this.readBuffers([this.stepState]);
-    return decodeStepState(bytes);
+    return this.observe(decodeStepState(bytes));
   }
 
   /** The last step's sorted keys and indices (first N entries) and voxel starts. */
@@ -476,7 +483,7 @@ export class Simulation {
     }
     const f = this.features;
     const passes = [...this.stageSets.values()].flatMap((set) => set.passes);
-    for (const pass of passes) if (pass instanceof DfsphSolvePass) pass.maxIterations = dfsphSettings(this.params).maxIterations;
+    this.applyBudget();
     await Promise.all([...passes.filter(isFeatured).map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
   }
 
@@ -494,8 +501,8 @@ export class Simulation {
       set = { passes: [bitonic, index, reorder, density, ...solver], destroy: () => bitonic.destroy() };
     }
     for (const pass of set.passes) pass.bind(this.resources);
-    for (const pass of set.passes) if (pass instanceof DfsphSolvePass) pass.maxIterations = dfsphSettings(this.params).maxIterations;
     this.stageSets.set(sort, set);
+    this.applyBudget();
     return set;
   }
 
@@ -527,6 +534,20 @@ export class Simulation {
     if (wanted && !this.dfsph) this.dfsph = new DfsphBuffers(this.buffers, this.particles.count);
   }
 
+  /** The encoded iterations, into the solve passes and the uniforms the checks read. */
+  private applyBudget(): void {
+    const [divergence, density] = this.budget.limits;
+    for (const set of this.stageSets.values())
+      for (const pass of set.passes) if (pass instanceof DfsphSolvePass) pass.iterations = pass.solve === 'density' ? density : divergence;
+    this.writeParams();
+  }
+
+  /** Every readback of the step state lets the DFSPH budget follow the solves (no readback of its own). */
+  private observe(step: StepStateReadback): StepStateReadback {
+    if (this.dfsph && this.budget.observe(step)) this.applyBudget();
+    return step;
+  }
+
   private rebind(): void {
     const r = this.resources;
     for (const set of this.stageSets.values()) for (const pass of set.passes) pass.bind(r);
@@ -543,7 +564,7 @@ export class Simulation {
     this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction, this.particles.neighbourStride));
     if (this.dfsph) {
       const limits = this.device.limits;
-      this.device.queue.writeBuffer(this.dfsph.params, 0, packDfsphParams(this.params, this.particles.count, WORKGROUP_SIZE, limits.maxComputeWorkgroupsPerDimension));
+      this.device.queue.writeBuffer(this.dfsph.params, 0, packDfsphParams(this.params, this.particles.count, WORKGROUP_SIZE, limits.maxComputeWorkgroupsPerDimension, this.budget.limits));
     }
     // The wall table exists only while ghost walls are compiled in (a reflecting-walls scene has
     // none); unpruned reflecting walls get an all-zero table (ghost walls of zero strength).
@@ -585,6 +606,9 @@ export class Simulation {
     q.writeBuffer(this.particles.density, 0, new Float32Array(n));
     if (this.dfsph) q.writeBuffer(this.dfsph.warmStart, 0, new Float32Array(2 * n));
     q.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
+    // The step state's solve counters start again from zero: so does what the budget learnt.
+    this.budget.reset();
+    if (this.dfsph) this.applyBudget();
     this.writeTimeStep();
   }
 

@@ -24,6 +24,8 @@ export interface SolveStats {
   readonly error: number;
   /** Corrections summed over all steps since the reset. */
   readonly totalIterations: number;
+  /** Steps since the reset whose solve the encoded iteration limit stopped above its tolerance. */
+  readonly unconvergedSteps: number;
 }
 
 export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
@@ -38,8 +40,8 @@ export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
     nonFinite: u('nonFinite'),
     limitedBy: TIME_STEP_LIMITS[u('limitedBy')] ?? 'sound',
     solves: {
-      divergence: { iterations: u('divergenceIterations'), error: f('divergenceError'), totalIterations: u('divergenceIterationsTotal') },
-      density: { iterations: u('densityIterations'), error: f('densityError'), totalIterations: u('densityIterationsTotal') },
+      divergence: { iterations: u('divergenceIterations'), error: f('divergenceError'), totalIterations: u('divergenceIterationsTotal'), unconvergedSteps: u('divergenceUnconverged') },
+      density: { iterations: u('densityIterations'), error: f('densityError'), totalIterations: u('densityIterationsTotal'), unconvergedSteps: u('densityUnconverged') },
     },
   };
 }

@@ -59,15 +59,15 @@ export const STEP_STATE = structLayout('StepState', [
   ['densityError', 'f32'],
   ['divergenceIterationsTotal', 'u32'],
   ['densityIterationsTotal', 'u32'],
-  ['_pad0', 'u32'],
-  ['_pad1', 'u32'],
+  ['divergenceUnconverged', 'u32'],
+  ['densityUnconverged', 'u32'],
 ]);
 
 /** Host layout of `struct DfsphParams` in shaders/dfsph-common.wgsl (DFSPH scenes only). */
 export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['workgroups', 'vec2u'],
+  ['iterationLimit', 'vec2u'],
   ['partialCount', 'u32'],
-  ['maxIterations', 'u32'],
   ['densityTolerance', 'f32'],
   ['divergenceTolerance', 'f32'],
   ['warmStart', 'f32'],
@@ -75,7 +75,6 @@ export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['divergenceRelaxation', 'f32'],
   ['_pad0', 'f32'],
   ['_pad1', 'f32'],
-  ['_pad2', 'f32'],
 ]);
 
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
@@ -205,14 +204,21 @@ export function packSimParams(
  * DFSPH's uniforms: its tolerances, and the dispatch of one thread per particle as the host folds
  * it (dispatchThreads), which the convergence check writes as the solve loops' indirect arguments.
  */
-export function packDfsphParams(p: SphParameters, particleCount: number, workgroupSize: number, maxPerDimension: number): ArrayBuffer {
+export function packDfsphParams(
+  p: SphParameters,
+  particleCount: number,
+  workgroupSize: number,
+  maxPerDimension: number,
+  /** Corrections encoded per step (divergence, density). */
+  iterationLimit: readonly [number, number],
+): ArrayBuffer {
   const groups = Math.ceil(particleCount / workgroupSize);
   const x = Math.min(groups, maxPerDimension);
   const settings = dfsphSettings(p);
   return DFSPH_PARAMS.pack({
     workgroups: [x, Math.ceil(groups / x)],
     partialCount: x * Math.ceil(groups / x),
-    maxIterations: settings.maxIterations,
+    iterationLimit,
     densityTolerance: settings.densityTolerance,
     divergenceTolerance: settings.divergenceTolerance,
     warmStart: WARM_START_FRACTION,
@@ -220,7 +226,6 @@ export function packDfsphParams(p: SphParameters, particleCount: number, workgro
     divergenceRelaxation: DIVERGENCE_RELAXATION,
     _pad0: 0,
     _pad1: 0,
-    _pad2: 0,
   });
 }
 

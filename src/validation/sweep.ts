@@ -26,6 +26,10 @@ export interface RunResult {
   /** Median GPU time of a step from timestamp queries [ms] (null without them). */
   readonly gpuMsPerStep: number | null;
   readonly particleStepsPerSecond: number;
+  /** Steps per simulated second. */
+  readonly stepsPerSimSecond: number;
+  /** DFSPH: the solves' mean corrections per step over the run (null with WCSPH). */
+  readonly iterationsPerStep: { readonly divergence: number; readonly density: number } | null;
 }
 
 /** Physical settings shared by every run: water's viscosity, the default stabilisation. */
@@ -141,6 +145,11 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     wallPerSimSecond: time > 0 ? wall / time : NaN,
     gpuMsPerStep: gpuTimes.length ? median(gpuTimes) : null,
     particleStepsPerSecond: wall > 0 ? (sim.particleCount * steps) / wall : 0,
+    stepsPerSimSecond: time > 0 ? state.step.steps / time : NaN,
+    iterationsPerStep:
+      p.solver === 'dfsph' && state.step.steps > 0
+        ? { divergence: state.step.solves.divergence.totalIterations / state.step.steps, density: state.step.solves.density.totalIterations / state.step.steps }
+        : null,
   };
   profiler.destroy();
   sim.destroy();

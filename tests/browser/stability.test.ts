@@ -63,3 +63,47 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
     expect(r.inside).toBe(true);
   });
 });
+
+/**
+ * The same matrix for DFSPH (src/physics/dfsph.ts), whose step is limited by the flow speed and
+ * whose pressure needs no stiffness (the k cases do not apply), plus its own extremes: the density
+ * tolerance from 0.01 % to 1 %, and a maximum of two iterations that every step hits. The energy
+ * budget is the same: an incompressible solve must not create kinetic energy either.
+ */
+const DFSPH = { solver: 'dfsph' } as const;
+const DFSPH_CASES: (StabilityCase & { settles?: { maxCompression: number; meanSpeed: number } })[] = [
+  ...CASES.filter((c) => c.params?.stiffness === undefined).map((c) => ({ ...c, name: `DFSPH: ${c.name}`, params: { ...c.params, ...DFSPH } })),
+  { name: 'DFSPH: density tolerance 0.01 %', params: { ...DFSPH, dfsph: { densityTolerance: 1e-4, divergenceTolerance: 1e-3, maxIterations: 100 } }, simTime: 0.08, maxSteps: 400 },
+  { name: 'DFSPH: density tolerance 1 %', params: { ...DFSPH, dfsph: { densityTolerance: 1e-2, divergenceTolerance: 1e-2, maxIterations: 100 } }, simTime: 0.08, maxSteps: 400 },
+  { name: 'DFSPH: every step at the maximum of 2 iterations', params: { ...DFSPH, dfsph: { densityTolerance: 0, divergenceTolerance: 0, maxIterations: 2 } }, simTime: 0.08, maxSteps: 400 },
+];
+
+describe('DFSPH stability on the same extreme cases (adaptive time step)', () => {
+  const page = usePage();
+
+  for (const c of DFSPH_CASES) {
+    it(c.name, async () => {
+      const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', c);
+      console.log(
+        `${c.name}: ${r.particles} particles, ${r.steps} steps to t = ${r.simTime.toFixed(4)} s, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s ` +
+          `(limits: ${r.limitedBy.join(', ')}), energy excess ${r.energyExcess.toExponential(2)} J of ${r.energyScale.toExponential(2)} J, ` +
+          `final max compression ${(100 * r.finalMaxCompression).toFixed(2)} %, mean speed ${r.finalMeanSpeed.toFixed(3)} m/s, escaped ${r.escaped}`,
+      );
+      expect(r.finite).toBe(true);
+      expect(r.inside).toBe(true);
+      expect(r.energyExcess).toBeLessThanOrEqual(0.05 * r.energyScale + 1e-9);
+      if (c.settles) {
+        expect(r.finalMaxCompression).toBeLessThan(c.settles.maxCompression);
+        expect(r.finalMeanSpeed).toBeLessThan(c.settles.meanSpeed);
+      }
+    });
+  }
+
+  it('DFSPH: 262,144 particles step stably too', async () => {
+    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 25, params: DFSPH });
+    console.log(`DFSPH large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
+    expect(r.particles).toBeGreaterThan(250_000);
+    expect(r.finite).toBe(true);
+    expect(r.inside).toBe(true);
+  });
+});

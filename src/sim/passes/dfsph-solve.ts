@@ -10,7 +10,8 @@ type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
 
 /**
  * One of DFSPH's two solves (Bender & Koschier 2017, Algorithms 2 and 3), on the GPU without a
- * readback: the warm start, then up to maxIterations times
+ * readback: the warm start, then `iterations` times (src/sim/dfsph-budget.ts: what the recent
+ * steps needed, at most the user's maximum)
  *   error (dfsph-error.wgsl) → check (dfsph-check.wgsl) → correction (dfsph-apply.wgsl),
  * and a last error and check. The error and correction passes are dispatched indirectly from the
  * solve's control, which the check zeroes once the mean error is below the tolerance: the
@@ -69,8 +70,8 @@ export class DfsphSolvePass implements SimStage {
     return this.error.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls });
   }
 
-  /** The most corrections per step (re-read at every encode, so a new limit needs no rebuild). */
-  maxIterations = 0;
+  /** Corrections encoded per step (re-read at every encode, so a new budget needs no rebuild). */
+  iterations = 0;
 
   bind(r: SimResources): void {
     this.resources = r;
@@ -95,10 +96,10 @@ export class DfsphSolvePass implements SimStage {
     computePass(encoder, this.label, profiler, (pass) => {
       this.begin.dispatch(pass, 1);
       this.warm.dispatch(pass, n);
-      for (let k = 0; k <= this.maxIterations; k++) {
+      for (let k = 0; k <= this.iterations; k++) {
         this.error.dispatchIndirect(pass, control, offset);
         this.check.dispatch(pass, 1);
-        if (k < this.maxIterations) this.apply.dispatchIndirect(pass, control, offset);
+        if (k < this.iterations) this.apply.dispatchIndirect(pass, control, offset);
       }
     });
   }
