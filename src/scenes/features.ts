@@ -1,5 +1,6 @@
 import type { ParamValues } from '../params/schema.ts';
 import type { SceneDescriptor } from './types.ts';
+import type { Solver } from '../physics/dfsph.ts';
 
 /**
  * What a scene uses, from its descriptor and its parameter values: the simulation and the renderer
@@ -8,6 +9,7 @@ import type { SceneDescriptor } from './types.ts';
  */
 export interface SceneFeatures {
   // simulation
+  readonly solver: Solver;
   readonly viscosity: boolean;
   readonly artificialViscosity: boolean;
   readonly ghostWalls: boolean;
@@ -27,6 +29,7 @@ const FLOW_VIEWS = new Set(['final', 'smoothed-depth', 'normals']);
 export function sceneFeatures(scene: SceneDescriptor, v: ParamValues, options: { rendering?: boolean } = {}): SceneFeatures {
   const rendering = options.rendering ?? true;
   return {
+    solver: v.solver,
     viscosity: v.viscosity > 0,
     artificialViscosity: v.av > 0,
     ghostWalls: v.walls === 'ghost',

@@ -19,7 +19,17 @@ function checkAgainstDeclaration(r: FrameRecord): void {
     expect(label).toContain(`PISTON=${flag(f.piston)}`);
     expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
     expect(label).toContain(`INTERACTION=${flag(f.interaction)}`);
+    expect(label).toContain(`PRESSURE=${flag(f.solver === 'wcsph')}`);
+    expect(label).toContain(`INTEGRATE=${flag(f.solver === 'wcsph')}`);
   }
+  // One solver's passes and buffers only.
+  const dfsph = f.solver === 'dfsph';
+  for (const label of ['dfsph factor', 'divergence solve', 'density solve', 'dfsph integrate']) expect(r.passes.some((p) => p.label === label)).toBe(dfsph);
+  expect(r.passes.some((p) => p.label === 'forces')).toBe(!dfsph);
+  expect(r.passes.some((p) => p.label === 'non-pressure forces')).toBe(dfsph);
+  expect(r.buffers.some((b) => b.startsWith('dfsph'))).toBe(dfsph);
+  for (const label of pipelines.filter((l) => l.startsWith('divergence error[') || l.startsWith('density error[') || l.startsWith('dfsph factor[')))
+    expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
   for (const label of pipelines.filter((l) => l.startsWith('density['))) expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
   expect(pipelines.some((l) => l.startsWith('timestep reduce'))).toBe(f.adaptive);
   expect(r.buffers.includes('wall table')).toBe(f.ghostWalls);
@@ -42,6 +52,9 @@ describe('each scene builds only what it declares', () => {
     ['hydrostatic', { viscosity: 0, av: 0, walls: 'reflect', adaptive: false }, true],
     ['wave-tank', { view: 'depth' }, true],
     ['dam-break', { color: 'density' }, false],
+    ['dam-break', { solver: 'dfsph' }, true],
+    ['hydrostatic', { solver: 'dfsph', viscosity: 0, av: 0, walls: 'reflect' }, false],
+    ['wave-tank', { solver: 'dfsph', view: 'depth' }, true],
   ];
   for (const [scene, overrides, render] of cases) {
     it(`${scene} ${JSON.stringify(overrides)}${render ? '' : ', compute only'}`, async () => {
