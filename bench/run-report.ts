@@ -1,6 +1,8 @@
 /**
  * npm run report [-- --quick] [--gpu]
  * npm run report -- --replot bench/results/report-<adapter>.json   (the plots again, from a run's data)
+ * npm run report -- --add-dfsph bench/results/report-<adapter>.json (the DFSPH points of the full plan
+ *   only, merged into a saved run's WCSPH points, convergence reference and stability map)
  *
  * Error against run time: the validation sweep (dam break against Martin & Moyce 1952, the
  * hydrostatic tank, convergence to the finest run) and the stability map of fixed stepping, in
@@ -13,13 +15,22 @@ import type { RunResult } from '../src/validation/sweep.ts';
 import { planSettings, type SweepPlan, type RunSetting } from '../src/validation/plan.ts';
 import type { AdaptivePoint, MapPoint } from '../src/validation/stability-map.ts';
 import { curveDifference } from '../src/validation/metrics.ts';
-import { paretoFront, settingLabel } from '../src/validation/plots.ts';
+import { paretoFront, settingLabel, solverOfRun } from '../src/validation/plots.ts';
+import { SOLVERS } from '../src/physics/dfsph.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const quick = args.has('quick');
 const gpu = args.has('gpu');
 const plan: SweepPlan = quick
-  ? { cases: ['dam-break', 'hydrostatic'], particles: [1024, 2048], stiffness: [20, 225], timeSteps: [1e-4, 'adaptive'], bitonicAt: [], reference: { particles: 4096, maxDt: 1e-4 } }
+  ? {
+      cases: ['dam-break', 'hydrostatic'],
+      particles: [1024, 2048],
+      stiffness: [20, 225],
+      timeSteps: [1e-4, 'adaptive'],
+      bitonicAt: [],
+      reference: { particles: 4096, maxDt: 1e-4 },
+      dfsph: { particles: [1024, 2048], tolerances: [{ eta: 0.01, etav: 0.1 }], maxDt: 0.005 },
+    }
   : {
       cases: ['dam-break', 'hydrostatic'],
       particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192],
@@ -27,6 +38,8 @@ const plan: SweepPlan = quick
       timeSteps: [2e-4, 1e-4, 'adaptive'],
       bitonicAt: gpu ? [32768] : [4096],
       reference: { particles: gpu ? 1_048_576 : 16384, maxDt: 5e-5 },
+      // DFSPH at the papers' tolerances and at ten times them.
+      dfsph: { particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192], tolerances: [{ eta: 0.01, etav: 0.1 }, { eta: 0.1, etav: 1 }], maxDt: 0.005 },
     };
 const mapConfig = {
   ks: [3, 10, 30, 100, 300, 1000, 3000],
@@ -53,30 +66,37 @@ if (typeof replot === 'string') {
   console.log(`report: drew ${Object.keys(plots).map((n) => `docs/${n}`).join(', ')} again from ${replot}`);
   process.exit(0);
 }
+const addDfsph = args.get('add-dfsph');
+const saved =
+  typeof addDfsph === 'string'
+    ? (JSON.parse(readFileSync(addDfsph, 'utf8')) as { runs: RunResult[]; reference: RunResult | null; stabilityMap: { points: MapPoint[]; adaptive: AdaptivePoint[]; h: number } })
+    : null;
 const started = Date.now();
 console.log(`report: ${quick ? 'quick' : 'full'} sweep, ${plan.particles.join('/')} particles × k ${plan.stiffness.join('/')} × dt ${plan.timeSteps.join('/')} × ${plan.cases.join(', ')}`);
 const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html', gpu }, async (call, browserVersion) => {
   const about = await call<{ adapter: string; adapterDescription: unknown; userAgent: string }>(MODULE, 'describe', null);
-  const settings = planSettings(plan);
-  const runs: RunResult[] = [];
+  // With --add-dfsph: only the DFSPH settings; the WCSPH ones come from the saved run.
+  const settings = planSettings(plan).filter((setting) => !saved || setting.overrides?.solver === 'dfsph');
+  const runs: RunResult[] = saved ? saved.runs.filter((r) => r.setting.overrides?.solver !== 'dfsph') : [];
   for (const [i, setting] of settings.entries()) {
-    const label = `run ${i + 1}/${settings.length} ${setting.case} N=${setting.particles} k=${setting.k} dt=${setting.dt} ${setting.sort}`;
+    const solver = setting.overrides?.solver === 'dfsph' ? ` DFSPH η=${setting.overrides.eta}% η_v=${setting.overrides.etav}%` : '';
+    const label = `run ${i + 1}/${settings.length} ${setting.case} N=${setting.particles} k=${setting.k} dt=${setting.dt} ${setting.sort}${solver}`;
     const r = await call<RunResult>(MODULE, 'runOne', { setting, label });
     runs.push(r);
     const elapsed = (Date.now() - started) / 1000;
     console.log(`report: ${label}: ${r.stable ? `error ${r.error?.toPrecision(3)}` : 'UNSTABLE'}, ${r.wallPerSimSecond.toPrecision(3)} s/s, ${r.steps} steps (${elapsed.toFixed(0)} s elapsed)`);
   }
-  let reference: RunResult | null = null;
-  if (plan.reference) {
+  let reference: RunResult | null = saved?.reference ?? null;
+  if (plan.reference && !saved) {
     const setting: RunSetting = { case: 'dam-break', particles: plan.reference.particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', maxDt: plan.reference.maxDt, sort: 'counting' };
     reference = await call<RunResult>(MODULE, 'runOne', { setting, label: `convergence reference N=${setting.particles}` });
     console.log(`report: reference done: ${reference.stable ? `error ${reference.error?.toPrecision(3)}` : 'UNSTABLE'}, ${reference.steps} steps`);
   }
   const rows: { points: MapPoint[]; adaptive: AdaptivePoint; h: number }[] = [];
-  for (const k of mapConfig.ks) rows.push(await call(MODULE, 'runStabilityRow', { k, dts: mapConfig.dts, particles: mapConfig.particles }));
-  const map = { points: rows.flatMap((r) => r.points), adaptive: rows.map((r) => r.adaptive), h: rows[0].h };
+  if (!saved) for (const k of mapConfig.ks) rows.push(await call(MODULE, 'runStabilityRow', { k, dts: mapConfig.dts, particles: mapConfig.particles }));
+  const map = saved?.stabilityMap ?? { points: rows.flatMap((r) => r.points), adaptive: rows.map((r) => r.adaptive), h: rows[0].h };
   const withConvergence: RunResult[] = runs.map((r) =>
-    r.setting.case === 'dam-break' && reference?.stable && r.stable ? { ...r, details: { ...r.details, convergence: curveDifference(r.curve, reference.curve) } } : r,
+    r.setting.case === 'dam-break' && reference?.stable && r.stable && r.curve ? { ...r, details: { ...r.details, convergence: curveDifference(r.curve, reference.curve) } } : r,
   );
   const plots = await call<Record<string, string>>(MODULE, 'renderPlots', { runs: withConvergence, map: map.points, h: map.h, adapter: about.adapter });
   return { about, browserVersion, withConvergence, reference, map, plots };
@@ -116,7 +136,8 @@ const csv = [
 
 const table = (c: 'dam-break' | 'hydrostatic') => {
   const list = withConvergence.filter((r) => r.setting.case === c);
-  const front = new Set(paretoFront(list.filter((r) => r.stable), (r) => r.wallPerSimSecond, (r) => r.error ?? Infinity));
+  // The Pareto front of each solver (a run on it is beaten by no run of the same solver).
+  const front = new Set(SOLVERS.flatMap((solver) => paretoFront(list.filter((r) => r.stable && solverOfRun(r) === solver), (r) => r.wallPerSimSecond, (r) => r.error ?? Infinity)));
   const extra = c === 'dam-break' ? '| convergence [mm] ' : '| ∇p ratio | density max / mean [%] | mean speed [m/s] ';
   return [
     `| setting | particles | error ${extra}| wall s per sim s | GPU ms/step | particle-steps/s | Pareto |`,

@@ -8,10 +8,10 @@ struct DfsphParams {
   partialCount: u32,        // workgroups of that dispatch: the error sums the check reduces
   densityTolerance: f32,    // η: mean max(ρ* − ρ0, 0)/ρ0
   divergenceTolerance: f32, // η_v: mean |Dρ/Dt| dt/ρ0
-  warmStart: f32,           // fraction of the last step's stiffness a solve starts from
+  warmStartDensity: f32,    // fraction of the last step's stiffness the density solve starts from
   surfaceDensity: f32,      // below this density [kg/m³] a particle is at a free surface
   divergenceRelaxation: f32, // ω of the divergence solve's Jacobi step
-  _pad0: f32,
+  warmStartDivergence: f32, // … and the divergence solve
   _pad1: f32,
 }
 

@@ -56,6 +56,8 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   // A particle with no neighbour and no wall within h has nothing to correct (α' = 0).
   factors[i] = vec4f(ghost, select(0.0, 1.0 / denominator, denominator > 0.0));
   // The density solve's stiffness is kept per unit dt (dfsph-integrate.wgsl): the pressure it
-  // stands for needs a correction of its acceleration × this step's dt.
-  accumulated[i] = dfsph.warmStart * warmStart[sortedSource[i]] * vec2f(1.0, state.dt);
+  // stands for needs a correction of its acceleration × this step's dt. Particles now at the free
+  // surface start from none (src/physics/dfsph.ts, WARM_START_FRACTION).
+  let inside = select(0.0, 1.0, 1.0 / packedPositions[i].w >= dfsph.surfaceDensity);
+  accumulated[i] = inside * vec2f(dfsph.warmStartDivergence, dfsph.warmStartDensity * state.dt) * warmStart[sortedSource[i]];
 }

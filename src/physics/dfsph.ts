@@ -33,12 +33,15 @@ export const MIN_DENSITY_ITERATIONS = 2;
 export const MIN_DIVERGENCE_ITERATIONS = 1;
 
 /**
- * The solves start from this fraction of the stiffness each particle accumulated in the previous
- * step (warm start, Bender & Koschier 2017, section 4.3). Less than 1 because the flow changes
- * between steps: the whole previous correction overshoots where the compression is easing off,
- * and the solve has to take it back; half of it still saves most of the iterations.
+ * The solves start from these fractions of the stiffness each particle accumulated in the previous
+ * step (warm start, Bender & Koschier 2017, section 4.3), and only at particles that are inside the
+ * fluid now (ρ_i ≥ SURFACE_DENSITY_RATIO ρ0). The density solve's stiffness is the pressure that
+ * holds the fluid up, much the same from one step to the next: all of it. The divergence solve's
+ * is an impulse the previous step already applied: half. A particle that has reached the free
+ * surface starts from none: the solves correct no expansion there, so a stale push would stay in
+ * its velocity (measured: spray at 4× the free-fall speed of the dam break without the mask).
  */
-export const WARM_START_FRACTION = 1;
+export const WARM_START_FRACTION = { divergence: 0.5, density: 1 } as const;
 
 /**
  * Particles whose density is below this fraction of ρ0 are at a free surface (their kernel

@@ -22,7 +22,8 @@ import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPl
  * The density solve corrects compression only (a liquid is not pulled together by the air); so
  * does the divergence solve at a free surface (ρ_i below SURFACE_DENSITY_RATIO ρ0); inside, it
  * corrects both signs, relaxed by ω = DIVERGENCE_RELAXATION (src/physics/dfsph.ts). Each solve
- * starts from WARM_START_FRACTION of the stiffness the particle accumulated in the previous step.
+ * starts from WARM_START_FRACTION of the stiffness the particle accumulated in the previous step,
+ * where the particle is inside the fluid now.
  * The ghosts are walls: they do not move (except the piston's) and take the particle's own s.
  */
 
@@ -180,8 +181,9 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   const density = computeDensity(state, neighbors, c, p);
   const { factor, ghost } = computeFactor(state, neighbors, p, c);
   const ctx: SolveContext = { state, neighbors, density, factor, ghost, p, c, dt };
-  const divergenceStiffness = state.divergenceStiffness.map((s) => WARM_START_FRACTION * s);
-  const densityStiffness = state.densityStiffness.map((s) => WARM_START_FRACTION * s * dt);
+  const inside = (i: number) => (density[i] >= SURFACE_DENSITY_RATIO * p.restDensity ? 1 : 0);
+  const divergenceStiffness = state.divergenceStiffness.map((s, i) => inside(i) * WARM_START_FRACTION.divergence * s);
+  const densityStiffness = state.densityStiffness.map((s, i) => inside(i) * WARM_START_FRACTION.density * s * dt);
 
   const v = state.velocity;
   const divergence = solve(ctx, 'divergence', v, divergenceStiffness);

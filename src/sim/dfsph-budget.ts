@@ -1,7 +1,7 @@
 import type { SolveStats, StepStateReadback } from './step-state.ts';
 
 /** The fewest corrections encoded per solve and step, whatever the recent steps needed. */
-export const MIN_ENCODED_ITERATIONS = 8;
+export const MIN_ENCODED_ITERATIONS = 4;
 
 /**
  * How many iterations of each DFSPH solve a step encodes. Every encoded iteration is three

@@ -70,10 +70,10 @@ export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['partialCount', 'u32'],
   ['densityTolerance', 'f32'],
   ['divergenceTolerance', 'f32'],
-  ['warmStart', 'f32'],
+  ['warmStartDensity', 'f32'],
   ['surfaceDensity', 'f32'],
   ['divergenceRelaxation', 'f32'],
-  ['_pad0', 'f32'],
+  ['warmStartDivergence', 'f32'],
   ['_pad1', 'f32'],
 ]);
 
@@ -221,10 +221,10 @@ export function packDfsphParams(
     iterationLimit,
     densityTolerance: settings.densityTolerance,
     divergenceTolerance: settings.divergenceTolerance,
-    warmStart: WARM_START_FRACTION,
+    warmStartDensity: WARM_START_FRACTION.density,
     surfaceDensity: SURFACE_DENSITY_RATIO * p.restDensity,
     divergenceRelaxation: DIVERGENCE_RELAXATION,
-    _pad0: 0,
+    warmStartDivergence: WARM_START_FRACTION.divergence,
     _pad1: 0,
   });
 }

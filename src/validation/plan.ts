@@ -26,6 +26,8 @@ export interface SweepPlan {
   readonly bitonicAt: readonly number[];
   /** The convergence reference: the finest run (dam break) at this count, adaptive with dt ≤ maxDt. */
   readonly reference?: { readonly particles: number; readonly maxDt: number };
+  /** DFSPH runs: every case × these counts × these tolerances [%], adaptive (dt ≤ maxDt). */
+  readonly dfsph?: { readonly particles: readonly number[]; readonly tolerances: readonly { eta: number; etav: number }[]; readonly maxDt: number };
 }
 
 export function planSettings(plan: SweepPlan): RunSetting[] {
@@ -34,5 +36,11 @@ export function planSettings(plan: SweepPlan): RunSetting[] {
     for (const k of plan.stiffness)
       for (const dt of plan.timeSteps) for (const particles of plan.particles) out.push({ case: c, particles, k, dt, sort: 'counting' });
   for (const c of plan.cases) for (const particles of plan.bitonicAt) out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', sort: 'bitonic' });
+  const d = plan.dfsph;
+  if (d)
+    for (const c of plan.cases)
+      for (const { eta, etav } of d.tolerances)
+        for (const particles of d.particles)
+          out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', maxDt: d.maxDt, sort: 'counting', overrides: { solver: 'dfsph', eta, etav } });
   return out;
 }

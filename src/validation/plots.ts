@@ -12,6 +12,8 @@ import {
   type ChartDataset,
 } from 'chart.js';
 import type { RunResult } from './sweep.ts';
+import { PARAMS } from '../params/schema.ts';
+import { SOLVERS, type Solver } from '../physics/dfsph.ts';
 
 /**
  * Plots of the report and of bench.html, drawn with Chart.js (no hand-written chart code): error
@@ -21,7 +23,16 @@ Chart.register(ScatterController, LineController, LineElement, PointElement, Lin
 
 const COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf'];
 
+/** The run's pressure solver (WCSPH unless the setting asks for another). */
+export function solverOfRun(r: RunResult): Solver {
+  return r.setting.overrides?.solver ?? 'wcsph';
+}
+
 export function settingLabel(r: RunResult): string {
+  if (solverOfRun(r) === 'dfsph') {
+    const o = r.setting.overrides!;
+    return `DFSPH, η = ${o.eta ?? PARAMS.eta.default} %, η_v = ${o.etav ?? PARAMS.etav.default} %`;
+  }
   const dt = r.setting.dt === 'adaptive' ? 'adaptive dt' : `dt = ${r.setting.dt} s`;
   return `k = ${r.setting.k}, ${dt}${r.setting.sort === 'bitonic' ? ', bitonic' : ''}`;
 }
@@ -60,18 +71,22 @@ export function errorCostChart(canvas: HTMLCanvasElement, runs: readonly RunResu
     pointRadius: 4,
     showLine: true,
   }));
-  const front = paretoFront(usable, (r) => r.wallPerSimSecond, (r) => errorOf(r)!);
-  datasets.push({
-    label: 'Pareto front',
-    data: front.map((r) => ({ x: r.wallPerSimSecond, y: errorOf(r)!, particles: r.particles })),
-    borderColor: '#000',
-    backgroundColor: 'rgba(0,0,0,0)',
-    borderDash: [6, 4],
-    pointRadius: 9,
-    pointStyle: 'circle',
-    borderWidth: 1.5,
-    showLine: true,
-  });
+  // One Pareto front per solver (black: WCSPH, grey: DFSPH).
+  for (const [k, solver] of SOLVERS.entries()) {
+    const front = paretoFront(usable.filter((r) => solverOfRun(r) === solver), (r) => r.wallPerSimSecond, (r) => errorOf(r)!);
+    if (front.length === 0) continue;
+    datasets.push({
+      label: `Pareto front ${solver.toUpperCase()}`,
+      data: front.map((r) => ({ x: r.wallPerSimSecond, y: errorOf(r)!, particles: r.particles })),
+      borderColor: k === 0 ? '#000' : '#888',
+      backgroundColor: 'rgba(0,0,0,0)',
+      borderDash: [6, 4],
+      pointRadius: 9,
+      pointStyle: k === 0 ? 'circle' : 'rectRot',
+      borderWidth: 1.5,
+      showLine: true,
+    });
+  }
   return new Chart(canvas, {
     type: 'line',
     data: { datasets },
