@@ -28,7 +28,5 @@ export const RENDER_PARAMS = structLayout('RenderParams', [
   ['_pad1', 'f32'],
 ]);
 
-export type RenderParamValues = Parameters<typeof RENDER_PARAMS.pack>[0];
-
 /** Every uniform struct of the renderer with the shader file that declares it (checked by tests). */
 export const RENDER_UNIFORM_STRUCTS = [{ layout: RENDER_PARAMS, shader: 'render-common.wgsl' }] as const;

@@ -1,17 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { usePage, type TestPage } from './harness/page.ts';
-import { decodePng } from './harness/png.ts';
+import { usePage } from './harness/page.ts';
+import { screenWaterPixels } from './harness/site.ts';
 
 const FIXTURE = '/tests/browser/fixtures/demo.ts';
-
-/** Pixels of an element's screenshot that are water-blue (blue clearly above red and green). */
-async function bluePixels(page: TestPage, selector: string): Promise<number> {
-  const handle = await page.page.$(selector);
-  const shot = decodePng(await handle!.screenshot());
-  let blue = 0;
-  for (let i = 0; i < shot.data.length; i += 4) if (shot.data[i + 2] > shot.data[i] + 40 && shot.data[i + 2] > shot.data[i + 1] + 10) blue++;
-  return blue;
-}
 
 describe('demo page', () => {
   const page = usePage('/index.html?particles=2048&substeps=4&realtime=0');
@@ -102,8 +93,8 @@ describe('course page with two <sph-fluid> elements and an iframe', () => {
     expect(await p.run<number>(FIXTURE, 'steps', '#soft')).toBeGreaterThan(0);
     await p.run(FIXTURE, 'frames', '#soft', 2);
     expect(await p.run<boolean>(FIXTURE, 'sharesDevice', '#soft', '#stiff')).toBe(true);
-    expect(await bluePixels(p, '#soft')).toBeGreaterThan(500);
-    expect(await bluePixels(p, '#stiff')).toBeGreaterThan(500);
+    expect(await screenWaterPixels(p, '#soft')).toBeGreaterThan(500);
+    expect(await screenWaterPixels(p, '#stiff')).toBeGreaterThan(500);
   });
 
   it('the iframe (embed.html) renders', async () => {
@@ -111,7 +102,7 @@ describe('course page with two <sph-fluid> elements and an iframe', () => {
     const frame = await (await p.page.$('#frame'))!.contentFrame();
     await frame!.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: unknown })?.fluid !== undefined, { timeout: 60_000 });
     await new Promise((r) => setTimeout(r, 1500));
-    expect(await bluePixels(p, '#frame')).toBeGreaterThan(500);
+    expect(await screenWaterPixels(p, '#frame')).toBeGreaterThan(500);
   });
 });
 
@@ -171,7 +162,7 @@ describe('a fixed time step above the CFL bound', () => {
     const h = await p.run<{ finite: boolean; dt: number; param: number }>(FIXTURE, 'health', '#fluid');
     expect(h.param).toBeLessThan(0.0333);
     await p.run(FIXTURE, 'frames', '#fluid', 2);
-    expect(await bluePixels(p, '#fluid')).toBeGreaterThan(200);
+    expect(await screenWaterPixels(p, '#fluid')).toBeGreaterThan(200);
     p.errors.splice(0);
   });
 });

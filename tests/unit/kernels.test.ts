@@ -113,7 +113,7 @@ describe("Müller's symmetrised pressure force", () => {
     }
   });
 
-  it("the lattice's first moment at h = 2s is 4 % short of 1, at h = 1.7s 14 % (the README's numbers)", () => {
+  it("the lattice's first moment at h = 2s is 4 % short of 1, at h = 1.7s 14 % (the numbers in docs/physics.md)", () => {
     expect(force(2, 0).moment).toBeCloseTo(0.956, 3);
     expect(force(1.7, 0).moment).toBeCloseTo(0.856, 3);
     expect(force(4, 0).moment).toBeCloseTo(1, 2);

@@ -5,7 +5,6 @@ import { renderShaderSource } from '../shaders.ts';
 import type { ParticleSource } from '../types.ts';
 
 export type ColorMode = 'uniform' | 'speed' | 'density';
-export const COLOR_MODES: readonly ColorMode[] = ['uniform', 'speed', 'density'];
 
 const POSITION: GPUVertexBufferLayout = {
   arrayStride: 16,
