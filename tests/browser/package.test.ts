@@ -112,5 +112,5 @@ describe(`the npm package, installed in a fresh Vite project`, () => {
     });
     expect(registered).toEqual({ defined: true, startFluid: 'function' });
     expect(await waitForWater(page, { selector: '#fluid' })).toBeGreaterThanOrEqual(500);
-  });
+  }, 300_000);
 });

@@ -45,7 +45,9 @@ export async function openPage(browser: Browser, appUrl: string, path: string): 
   });
   await page.evaluateOnNewDocument(watchWebGpuErrors);
   const goto = async (to: string) => {
-    await page.goto(new URL(to, appUrl).href, { waitUntil: 'load' });
+    // Generous: on a loaded machine a page with an iframe and module scripts can take over the
+    // default 30 s to reach 'load'; a page that never loads still fails.
+    await page.goto(new URL(to, appUrl).href, { waitUntil: 'load', timeout: 120_000 });
   };
   await goto(path);
   return {

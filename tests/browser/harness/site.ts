@@ -39,10 +39,12 @@ export async function serveFolder(folder: string): Promise<AppServer> {
   return { url: `http://127.0.0.1:${address.port}/`, close: () => new Promise((resolve) => server.close(() => resolve())) };
 }
 
-/** Runs a command to completion; rejects with its output when it exits non-zero. */
+/** Runs a command to completion (printing how long it took); rejects with its output when it exits non-zero. */
 export function runCommand(command: string, args: readonly string[], cwd: string, timeoutMs = 120_000): Promise<string> {
+  const started = performance.now();
   return new Promise((resolve, reject) => {
     execFile(command, args, { cwd, timeout: timeoutMs, maxBuffer: 16 << 20, env: { ...process.env, NO_COLOR: '1' } }, (error, stdout, stderr) => {
+      console.log(`${command === process.execPath ? 'node' : command} ${args.join(' ')}: ${((performance.now() - started) / 1000).toFixed(1)} s`);
       if (error) reject(new Error(`${command} ${args.join(' ')} (in ${cwd}) failed: ${error.message}\n${stdout}\n${stderr}`));
       else resolve(stdout + stderr);
     });
@@ -72,11 +74,15 @@ export async function screenWaterPixels(page: TestPage, selector?: string): Prom
  * SwiftShader, so the wait is generous; it ends as soon as the water is there).
  */
 export async function waitForWater(page: TestPage, { selector, minimum = 500, timeoutMs = 90_000 }: { selector?: string; minimum?: number; timeoutMs?: number } = {}): Promise<number> {
-  const deadline = Date.now() + timeoutMs;
+  const started = Date.now();
+  const deadline = started + timeoutMs;
   let count = 0;
   for (;;) {
     count = await screenWaterPixels(page, selector);
-    if (count >= minimum) return count;
+    if (count >= minimum) {
+      console.log(`${page.page.url()}: ${count} water pixels after ${((Date.now() - started) / 1000).toFixed(1)} s`);
+      return count;
+    }
     if (page.errors.length > 0 || Date.now() > deadline) break;
     await new Promise((r) => setTimeout(r, 1000));
   }
