@@ -71,10 +71,10 @@ export async function screenWaterPixels(page: TestPage, selector?: string): Prom
 /**
  * Waits until the page (or `selector`) shows at least `minimum` water-blue pixels: a simulation
  * started and drew. The default 500 is far above what a page without water shows (0: the grey
- * background and the tank's lines are not blue) and far below any drawn fluid (the dam break's column
- * of 1,024 particles in a 320 × 200 element covers ~1,700; the counts are printed). Rejects with the last
- * count after `timeoutMs` (pipelines compile slowly on SwiftShader, so the wait is generous; it
- * ends as soon as the water is there).
+ * background and the tank's lines are not blue) and far below any drawn fluid (the dam break's
+ * column of 1,024 particles in a 320 × 200 element covers ~1,700; the counts are printed). Rejects
+ * with the last count after `timeoutMs` (pipelines compile slowly on SwiftShader, so the wait is
+ * generous; it ends as soon as the water is there).
  */
 export async function waitForWater(page: TestPage, { selector, minimum = 500, timeoutMs = 90_000 }: { selector?: string; minimum?: number; timeoutMs?: number } = {}): Promise<number> {
   const started = Date.now();
