@@ -18,12 +18,17 @@ const NAME = 'webgpu-sph-fluid';
 const MAIN_TS = `import { defineSphFluid, createFluid, type FluidHandle } from '${NAME}';
 
 defineSphFluid();
-// The API is typed: a wrong option is a compile error (tsc fails on an unused expect-error, so
-// this line also proves the declarations were found rather than read as any).
-// @ts-expect-error params takes parameter values or a query string, not a number
-void createFluid(document.createElement('canvas'), { params: 42 });
 const start: (canvas: HTMLCanvasElement) => Promise<FluidHandle> = (canvas) => createFluid(canvas, { params: { scene: 'drop' } });
 (window as unknown as { startFluid: typeof start }).startFluid = start;
+`;
+
+/** Type-checked only, never bundled: misuse of the API must not compile. */
+const TYPE_CHECKS_TS = `import { createFluid } from '${NAME}';
+
+// tsc fails on an unused expect-error, so this also proves the declarations were found (an
+// untyped import would accept anything).
+// @ts-expect-error params takes parameter values or a query string, not a number
+export const wrongOptions = (canvas: HTMLCanvasElement) => createFluid(canvas, { params: 42 });
 `;
 
 const INDEX_HTML = `<!doctype html>
@@ -38,7 +43,7 @@ const INDEX_HTML = `<!doctype html>
 
 const TSCONFIG = {
   compilerOptions: { target: 'ES2022', module: 'ESNext', moduleResolution: 'bundler', lib: ['ES2022', 'DOM', 'DOM.Iterable'], strict: true, noEmit: true, types: [] },
-  include: ['main.ts'],
+  include: ['main.ts', 'type-checks.ts'],
 };
 
 describe(`the npm package, installed in a fresh Vite project`, () => {
@@ -68,6 +73,7 @@ describe(`the npm package, installed in a fresh Vite project`, () => {
     writeFileSync(join(site, 'package.json'), JSON.stringify({ name: 'course-site', private: true, type: 'module' }, null, 2));
     writeFileSync(join(site, 'index.html'), INDEX_HTML);
     writeFileSync(join(site, 'main.ts'), MAIN_TS);
+    writeFileSync(join(site, 'type-checks.ts'), TYPE_CHECKS_TS);
     writeFileSync(join(site, 'tsconfig.json'), JSON.stringify(TSCONFIG, null, 2));
   }, 240_000);
 
