@@ -36,7 +36,13 @@ export async function serveFolder(folder: string): Promise<AppServer> {
   });
   await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
   const address = server.address() as AddressInfo;
-  return { url: `http://127.0.0.1:${address.port}/`, close: () => new Promise((resolve) => server.close(() => resolve())) };
+  // close() alone waits for the browser's keep-alive connections to time out.
+  const close = () =>
+    new Promise<void>((resolve) => {
+      server.close(() => resolve());
+      server.closeAllConnections();
+    });
+  return { url: `http://127.0.0.1:${address.port}/`, close };
 }
 
 /** Runs a command to completion (printing how long it took); rejects with its output when it exits non-zero. */
