@@ -62,13 +62,6 @@ export interface FluidAppEvents {
 export const CFL_WARNING = CFL_FACTOR;
 
 /**
- * Frames submitted but not finished on the GPU before the loop waits: without the limit a slow GPU
- * (or SwiftShader) queues frames faster than it runs them, and input and stats lag further and
- * further behind. With it, a slow device shows fewer frames per second, each current.
- */
-const MAX_FRAMES_IN_FLIGHT = 2;
-
-/**
  * One simulation with its renderer in one canvas: owns the frame loop, applies parameter changes
  * (rebuilding only what each change needs), and reports statistics and errors. The page, the
  * custom element and the programmatic API are thin shells over it.
@@ -279,6 +272,7 @@ export class FluidApp {
     if (keys.includes('stats') && next.stats) await this.simulation.enableStats();
     if (keys.includes('substeps')) this.scheduler.setMaxSteps(next.substeps);
     if (effects.has('reset')) {
+      this.scheduler.restart();
       this.setup = buildScene(next.scene, next);
       await this.simulation.setParameters(this.setup.params);
       this.simulation.setParticles(this.setup.positions);
@@ -342,7 +336,7 @@ export class FluidApp {
 
   private frame(now: number): void {
     if (this.destroyed || !this.visible) return;
-    if (this.framesInFlight >= MAX_FRAMES_IN_FLIGHT) {
+    if (this.framesInFlight >= this.scheduler.maxFramesInFlight) {
       this.frameHandle = requestAnimationFrame((t) => this.frame(t));
       return;
     }

@@ -3,20 +3,71 @@ import { StepScheduler } from '../../src/app/step-scheduler.ts';
 import { StabilityGuard } from '../../src/app/stability-guard.ts';
 
 describe('step scheduler', () => {
-  it('keeps up with real time when the GPU can, and runs exactly maxSteps without realtime', () => {
+  /** Runs `frames` frames whose GPU time is `gpuMs(steps)`, as the app does; returns the steps of the last. */
+  const run = (s: StepScheduler, frames: number, gpuMs: (steps: number) => number, dt = 1e-5): number => {
+    let steps = 0;
+    for (let f = 0; f < frames; f++) s.frameDone(gpuMs((steps = s.steps({ realtime: true, wallFrameMs: 16, dt }))), steps);
+    return steps;
+  };
+
+  it('starts at one step, before any frame has been measured', () => {
     const s = new StepScheduler(200);
-    expect(s.steps({ realtime: true, wallFrameMs: 16, dt: 1e-4 })).toBe(160);
+    expect(s.steps({ realtime: true, wallFrameMs: 16, dt: 1e-4 })).toBe(1);
+    expect(s.maxFramesInFlight).toBe(1);
+    // Without real time exactly maxSteps, whatever was measured.
     expect(s.steps({ realtime: false, wallFrameMs: 16, dt: 1e-4 })).toBe(200);
-    // A frame after a pause does not try to catch up on more than 100 ms.
-    expect(s.steps({ realtime: true, wallFrameMs: 5000, dt: 1e-3 })).toBe(100);
   });
 
-  it('shrinks the budget while frames are slow and grows it back when they are fast', () => {
-    const s = new StepScheduler(100, 33);
-    for (let f = 0; f < 20; f++) s.frameDone(200, s.steps({ realtime: true, wallFrameMs: 16, dt: 1e-5 }));
-    expect(s.currentBudget).toBe(1);
-    for (let f = 0; f < 40; f++) s.frameDone(5, s.steps({ realtime: true, wallFrameMs: 16, dt: 1e-5 }));
+  it('grows with the measured frame time up to what real time needs, at most doubling per frame', () => {
+    const s = new StepScheduler(200, 33);
+    const budgets: number[] = [];
+    for (let f = 0; f < 12; f++) {
+      const steps = s.steps({ realtime: true, wallFrameMs: 16, dt: 1e-4 });
+      s.frameDone(0.1 * steps, steps); // a fast GPU: 0.1 ms per step
+      budgets.push(s.currentBudget);
+    }
+    for (let f = 1; f < budgets.length; f++) expect(budgets[f]).toBeLessThanOrEqual(Math.max(budgets[f - 1] + 1, 2 * budgets[f - 1]));
+    // Real time at a 16 ms frame interval and dt = 0.1 ms needs 160 steps; the GPU could do more.
+    expect(s.steps({ realtime: true, wallFrameMs: 16, dt: 1e-4 })).toBe(160);
+    // A frame after a pause does not try to catch up on more than 100 ms (capped by maxSteps here).
+    expect(s.steps({ realtime: true, wallFrameMs: 5000, dt: 1e-3 })).toBe(100);
+    expect(s.maxFramesInFlight).toBe(2);
+  });
+
+  it('settles where the frame (render cost plus steps) takes the target time, from below and from above', () => {
+    const render = 10, step = 0.5, target = 33; // fixed point: 10 + 0.5 n = 33, n = 46
+    const s = new StepScheduler(1000, target);
+    const steps = run(s, 40, (n) => render + step * n);
+    expect(render + step * steps).toBeGreaterThan(0.8 * target);
+    expect(render + step * steps).toBeLessThanOrEqual(1.2 * target);
+    // The device gets 2× slower (another tab, thermal throttling): the budget follows it down.
+    const slower = run(s, 40, (n) => 2 * (render + step * n));
+    expect(2 * (render + step * slower)).toBeGreaterThan(0.8 * target);
+    expect(2 * (render + step * slower)).toBeLessThanOrEqual(1.2 * target);
+  });
+
+  it('stays at one step, with one frame in flight, when even one step takes longer than the target', () => {
+    const s = new StepScheduler(200, 33);
+    expect(run(s, 20, (n) => 300 + 70 * n)).toBe(1); // SwiftShader: 300 ms of rendering, 70 ms per step
+    expect(s.maxFramesInFlight).toBe(1);
+  });
+
+  it('a frame queued before a cut does not cut again below what its own steps say', () => {
+    const s = new StepScheduler(200, 33);
+    run(s, 30, (n) => 0.1 * n); // grown to 200
+    expect(s.currentBudget).toBe(200);
+    s.frameDone(66, 200); // twice the target: 100 steps
     expect(s.currentBudget).toBe(100);
+    s.frameDone(44, 200); // queued before the cut, ran 200 steps: 200 · 33/44 = 150 > 100, keep 100
+    expect(s.currentBudget).toBe(100);
+  });
+
+  it('starts over at one step after restart() (a new particle count or scene)', () => {
+    const s = new StepScheduler(200, 33);
+    run(s, 30, (n) => 0.1 * n);
+    s.restart();
+    expect(s.currentBudget).toBe(1);
+    expect(s.maxFramesInFlight).toBe(1);
   });
 });
 
