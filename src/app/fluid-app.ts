@@ -15,6 +15,7 @@ import { Emitter } from './emitter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 import { StepScheduler } from './step-scheduler.ts';
 import { LiveValidation, type LiveError } from './live-validation.ts';
+import { cflAboveBound } from './cfl-warning.ts';
 
 /** What the stats overlay shows, once per frame whose GPU results have come back. */
 export interface FrameStats {
@@ -40,6 +41,8 @@ export interface FrameStats {
   readonly fluid: FluidStats | null;
   /** CFL number dt·(c + |v|max)/h of the current dt, c = √k. */
   readonly cfl: number | null;
+  /** Whether that CFL number is flagged (a fixed dt above the bound, an adaptive one beyond it by more than rounding). */
+  readonly cflWarning: boolean;
   /** The scene's error against its reference (dam break, hydrostatic tank), when it has one. */
   readonly validation: LiveError | null;
 }
@@ -58,8 +61,7 @@ export interface FluidAppEvents {
   reset: { particles: number };
 }
 
-/** CFL numbers above this are flagged (explicit SPH is stable for dt ≤ ~0.4 h/c). */
-export const CFL_WARNING = CFL_FACTOR;
+export { CFL_WARNING } from './cfl-warning.ts';
 
 /**
  * One simulation with its renderer in one canvas: owns the frame loop, applies parameter changes
@@ -436,6 +438,7 @@ export class FluidApp {
     const p = this.setup.params;
     const vmax = this.lastFluidStats?.maxSpeed;
     const dt = this.lastFluidStats?.step.dt ?? this.dtEstimate;
+    const cfl = vmax !== undefined ? cflNumber(p, dt, vmax) : null;
     this.events.emit('stats', {
       fps: frameMs > 0 ? 1000 / frameMs : 0,
       frameMs,
@@ -450,7 +453,8 @@ export class FluidApp {
       speed: this.currentSpeed(),
       escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,
-      cfl: vmax !== undefined ? cflNumber(p, dt, vmax) : null,
+      cfl,
+      cflWarning: cfl !== null && cflAboveBound(cfl, p.timeStepping === 'adaptive'),
       validation: this.lastLiveError,
     });
   }

@@ -45,7 +45,7 @@ export class StatsOverlay {
       rows.push(`front Z = x/a ${v.Z.toFixed(2)} at T = ${v.T.toFixed(2)}; Martin & Moyce: ${v.experimentZ !== null ? v.experimentZ.toFixed(2) : 'not measured at this T'}`);
     if (v?.kind === 'hydrostatic')
       rows.push(`p/2 vs ρ0 g (H − y) now: error ${pct(v.pressureL2)}, ∇p ratio ${v.gradientRatio.toFixed(2)}, density max ${pct(v.densityMax)} / mean ${pct(v.densityMean)}, mean speed ${v.meanSpeed.toFixed(3)} m/s`);
-    if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cfl > CFL_WARNING ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
+    if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cflWarning ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
     this.lines.replaceChildren(...rows.map((text) => this.row(text)));
     if (this.expanded) this.breakdown.replaceChildren(...s.passes.map((p) => this.row(`${p.label} ${p.ms.toFixed(3)} ms`)));
   }

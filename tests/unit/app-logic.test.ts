@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { StepScheduler } from '../../src/app/step-scheduler.ts';
 import { StabilityGuard } from '../../src/app/stability-guard.ts';
+import { CFL_WARNING, cflAboveBound } from '../../src/app/cfl-warning.ts';
+import { adaptiveTimeStep, cflNumber } from '../../src/physics/timestep.ts';
+import { damBreakSetup } from '../support/fluid.ts';
 
 describe('step scheduler', () => {
   /** Runs `frames` frames whose GPU time is `gpuMs(steps)`, as the app does; returns the steps of the last. */
@@ -68,6 +71,35 @@ describe('step scheduler', () => {
     s.restart();
     expect(s.currentBudget).toBe(1);
     expect(s.maxFramesInFlight).toBe(1);
+  });
+});
+
+describe('CFL warning', () => {
+  const { params } = damBreakSetup();
+  const adaptive = { ...params, timeStepping: 'adaptive' as const, stiffness: 200, timeStep: 1 / 30 };
+
+  it('an adaptive step at its own bound is not flagged, though its CFL number reads 0.40 or a rounding above', () => {
+    for (const maxSpeed of [0, 0.37, 1.5, 4.2]) {
+      const { dt, limitedBy } = adaptiveTimeStep(adaptive, maxSpeed, 9.81);
+      expect(limitedBy).toBe('sound');
+      // The GPU computes dt in float32: rounded up by a few ulps (2⁻²³ relative each), the CFL
+      // number lands a hair above 0.4, where a plain "cfl > 0.4" fired.
+      const cfl = cflNumber(adaptive, dt * (1 + 4 * 2 ** -23), maxSpeed);
+      expect(cfl).toBeGreaterThan(CFL_WARNING);
+      expect(cflAboveBound(cfl, true)).toBe(false);
+    }
+  });
+
+  it('an adaptive step beyond its bound by more than rounding is flagged (the dt floor)', () => {
+    expect(cflAboveBound(CFL_WARNING * 1.01, true)).toBe(true);
+  });
+
+  it('a fixed dt is flagged as soon as it is above the bound, and not at or below it', () => {
+    const fixed = { ...params, stiffness: 200 };
+    const bound = (CFL_WARNING * fixed.smoothingRadius) / Math.sqrt(fixed.stiffness);
+    expect(cflAboveBound(cflNumber(fixed, bound * 1.001), false)).toBe(true);
+    expect(cflAboveBound(cflNumber(fixed, 0.0333), false)).toBe(true);
+    expect(cflAboveBound(cflNumber(fixed, bound * 0.999), false)).toBe(false);
   });
 });
 
