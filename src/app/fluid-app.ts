@@ -2,6 +2,7 @@ import type { GpuContext } from '../gpu/device.ts';
 import { GpuProfiler, type PassTiming } from '../gpu/profiler.ts';
 import { PARAMS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { checkValue, type ParamError } from '../params/validate.ts';
+import { formatNumber } from '../params/format.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
 import { renderSettings } from './render-settings.ts';
@@ -319,8 +320,8 @@ export class FluidApp {
       this.warn({
         key: 'cfl',
         message:
-          `The fixed time step dt = ${p.timeStep.toPrecision(3)} s is above the stable limit 0.4 h/c = ${bound.toPrecision(3)} s ` +
-          `for k = ${p.stiffness} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
+          `The fixed time step dt = ${formatNumber(p.timeStep)} s is above the stable limit 0.4 h/c = ${formatNumber(bound)} s ` +
+          `for k = ${formatNumber(p.stiffness)} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
           'Lower dt or k, or turn on the adaptive time step.',
       });
     } else this.warn({ key: 'cfl', message: null });
@@ -474,13 +475,13 @@ export class FluidApp {
       fluid.nonFinite > 0 || fluid.step.nonFinite > 0
         ? 'NaN/Inf'
         : fluid.maxSpeed > speedLimit
-          ? `particles at ${fluid.maxSpeed.toPrecision(3)} m/s, over ten times the speed of sound`
+          ? `particles at ${formatNumber(fluid.maxSpeed)} m/s, over ten times the speed of sound`
           : null;
     const restore = this.guard.report(frame, reason !== null);
     if (restore === undefined) return false;
     const dt = this.values.dt;
     const smaller = Math.max(PARAMS.dt.min, dt / 2);
-    const at = fluid.step.time.toFixed(4);
+    const at = formatNumber(fluid.step.time);
     void this.serialise(async () => {
       if (restore !== null && this.simulation.restoreCheckpoint(restore)) {
         this.values = { ...this.values, dt: smaller };
@@ -490,7 +491,7 @@ export class FluidApp {
         this.dtEstimate = this.expectedDt();
         this.warn({
           key: 'unstable',
-          message: `The simulation became unstable (${reason}) near t = ${at} s. The last good state was restored and dt halved to ${smaller.toPrecision(3)} s.`,
+          message: `The simulation became unstable (${reason}) near t = ${at} s. The last good state was restored and dt halved to ${formatNumber(smaller)} s.`,
         });
       } else {
         this.values = { ...this.values, dt: smaller };
@@ -500,7 +501,7 @@ export class FluidApp {
         this.afterReset();
         this.warn({
           key: 'unstable',
-          message: `The simulation became unstable (${reason}) near t = ${at} s before a good state was saved. It was restarted with dt halved to ${smaller.toPrecision(3)} s.`,
+          message: `The simulation became unstable (${reason}) near t = ${at} s before a good state was saved. It was restarted with dt halved to ${formatNumber(smaller)} s.`,
         });
       }
       this.checkTimeStep();

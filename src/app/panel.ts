@@ -1,4 +1,5 @@
-import GUI, { type Controller } from 'lil-gui';
+import GUI, { type Controller, type NumberController } from 'lil-gui';
+import { formatNumber } from '../params/format.ts';
 import { PARAMS, PARAM_KEYS, type ParamGroup, type ParamKey, type ParamSpec, type ParamValues } from '../params/schema.ts';
 
 const GROUP_TITLES: Record<ParamGroup, string> = { scene: 'Scene', fluid: 'Fluid', time: 'Time stepping', render: 'Rendering', page: 'Page' };
@@ -39,6 +40,7 @@ export class ControlPanel {
       else if (spec.kind === 'boolean') controller = folder.add(this.model, key);
       else if (spec.step !== undefined && (spec.max - spec.min) / spec.step <= 2000) controller = folder.add(this.model, key, spec.min, spec.max, spec.step);
       else controller = folder.add(this.model, key);
+      if (spec.kind === 'number') showFormatted(controller as NumberController);
       controller.name(spec.kind === 'number' && spec.unit ? `${spec.label} [${spec.unit}]` : spec.label);
       controller.domElement.title = spec.help;
       controller.domElement.dataset.param = key;
@@ -68,4 +70,18 @@ export class ControlPanel {
   destroy(): void {
     this.gui.destroy();
   }
+}
+
+/**
+ * A number field shows its value as formatNumber does (1/30 as 0.0333, not 0.03333333333333333); lil-gui
+ * only offers a fixed count of decimals. While the field is being edited it shows what is typed.
+ */
+function showFormatted(controller: NumberController): void {
+  const plain = controller.updateDisplay.bind(controller);
+  controller.updateDisplay = () => {
+    plain();
+    if (!controller._inputFocused) controller.$input.value = formatNumber(controller.getValue() as number);
+    return controller;
+  };
+  controller.updateDisplay();
 }

@@ -3,6 +3,7 @@ import type { SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
 import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
+import { formatNumber } from './format.ts';
 
 /**
  * The one parameter schema: name, type, unit, default, range, label and help of every control.
@@ -165,7 +166,7 @@ export function schemaDefaults(): ParamValues {
 /** "0.01 … 1e+06 m²/s²", or the options of an enum, for messages and docs. */
 export function describeRange(key: ParamKey): string {
   const spec: ParamSpec = PARAMS[key];
-  if (spec.kind === 'number') return `${spec.integer ? 'a whole number ' : ''}${spec.min} … ${spec.max}${spec.unit ? ` ${spec.unit}` : ''}`;
+  if (spec.kind === 'number') return `${spec.integer ? 'a whole number ' : ''}${formatNumber(spec.min)} … ${formatNumber(spec.max)}${spec.unit ? ` ${spec.unit}` : ''}`;
   if (spec.kind === 'enum') return `one of ${spec.options.join(', ')}`;
   return 'true or false (1/0, yes/no, on/off)';
 }

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { PARAMS, PARAM_KEYS, schemaDefaults } from '../../src/params/schema.ts';
+import { PARAMS, PARAM_KEYS, describeRange, schemaDefaults } from '../../src/params/schema.ts';
+import { formatNumber } from '../../src/params/format.ts';
 import { checkValue, parseParams, toQueryString } from '../../src/params/validate.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
@@ -72,5 +73,22 @@ describe('scene lattices', () => {
       expect(d.max[2] - Math.max(...zs), id).toBeGreaterThan(0.44 * s);
       expect(d.max[2] - Math.max(...zs), id).toBeLessThan(0.56 * s);
     }
+  });
+});
+
+describe('formatNumber', () => {
+  it('prints whole numbers in full and others to three significant digits, without trailing zeros', () => {
+    const cases: [number, string][] = [
+      [1 / 30, '0.0333'], [2e-4, '0.0002'], [1e-6, '0.000001'], [1e-7, '1e-7'], [1.5e-7, '1.5e-7'],
+      [9.81, '9.81'], [0.05, '0.05'], [0.02, '0.02'], [12.345, '12.3'], [1234.5, '1235'], [-1e6, '-1000000'],
+      [16384, '16384'], [4_294_967_295, '4294967295'], [0.09999, '0.1'], [0, '0'],
+    ];
+    for (const [value, text] of cases) expect(formatNumber(value), String(value)).toBe(text);
+  });
+
+  it('is what the ranges in messages and the README table use', () => {
+    expect(describeRange('dt')).toBe('0.000001 … 0.0333 s');
+    const error = parseParams([['dt', '0.05']]).errors[0];
+    expect(error.message).toBe('dt=0.05 is out of range; time step dt (dt) accepts 0.000001 … 0.0333 s.');
   });
 });
