@@ -10,7 +10,7 @@ import { SCENES } from '../scenes/catalog.ts';
 import { attachPointer } from './pointer.ts';
 import { onDeviceLost } from './shared-gpu.ts';
 import { StatsOverlay } from './stats-overlay.ts';
-import { ELEMENT_CSS } from './styles.ts';
+import { ELEMENT_CSS, NARROW_WIDTH } from './styles.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
 
@@ -207,6 +207,8 @@ export class SphFluidElement extends HTMLElement {
       }),
       this.keyboard(),
     );
+    // On a narrow element (a phone) the open panel would hide most of the fluid.
+    if (this.clientWidth > 0 && this.clientWidth < NARROW_WIDTH) this.panel.collapse();
     for (const w of app.warnings) this.showWarning(w);
     this.syncPanel();
     if (typeof IntersectionObserver === 'function') {

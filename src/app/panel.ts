@@ -62,6 +62,11 @@ export class ControlPanel {
     this.playController.name(running ? 'pause (space)' : 'play (space)');
   }
 
+  /** Folds the panel to its title bar (a click on it opens it again). */
+  collapse(): void {
+    this.gui.close();
+  }
+
   /** Hides the controllers of parameters that do not apply. */
   showOnly(applies: (key: ParamKey) => boolean): void {
     for (const [key, c] of this.controllers) c.show(applies(key));

@@ -1,15 +1,26 @@
 // lil-gui's stylesheet (not in its package exports: vite.config.ts aliases the file).
 import guiCss from 'lil-gui-style?inline';
 
+/**
+ * Below this width [CSS px] an element counts as narrow (a phone held upright): the panel, 280 px
+ * wide, would cover more than half of it, so it starts collapsed, and the overlay moves under the
+ * panel's title bar.
+ */
+export const NARROW_WIDTH = 560;
+
 /** Styles of the <sph-fluid> element's shadow root (lil-gui's own styles included, since they cannot reach into it). */
 export const ELEMENT_CSS = `
 ${guiCss}
 :host { display: block; position: relative; width: 640px; height: 400px; overflow: hidden; background: #1b1f25; contain: content; }
 :host(:focus) { outline: 2px solid #4aa3f0; outline-offset: -2px; }
-.sph-root { position: absolute; inset: 0; font: 12px/1.35 system-ui, sans-serif; color: #e8edf3; }
+.sph-root { position: absolute; inset: 0; font: 12px/1.35 system-ui, sans-serif; color: #e8edf3; container-type: inline-size; }
 canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
 .sph-stats { position: absolute; left: 8px; top: 8px; padding: 6px 8px; background: rgba(10, 14, 20, 0.62); border-radius: 4px;
   font: 11px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; cursor: pointer; user-select: none; max-width: calc(100% - 16px); }
+/* Padding inside the width, so that the overlay ends 8 px inside the right edge; never taller than the element. */
+.sph-stats { box-sizing: border-box; max-height: calc(100% - 16px); overflow-y: auto; overflow-wrap: anywhere; }
+/* Under the collapsed panel's title bar (at most 36 px tall, with lil-gui's touch styles). */
+@container (max-width: ${NARROW_WIDTH - 0.02}px) { .sph-stats { top: 44px; max-height: calc(100% - 52px); } }
 .sph-stats[hidden] { display: none; }
 .sph-breakdown { margin-top: 4px; padding-top: 4px; border-top: 1px solid rgba(255, 255, 255, 0.2); }
 .sph-panel { position: absolute; right: 0; top: 0; max-height: 100%; overflow: auto; }

@@ -33,5 +33,34 @@ describe('the default scene, as a first visit on SwiftShader', () => {
     expect(Math.max(...waits)).toBeLessThan(ANSWER_WITHIN_MS);
     // The adaptive step sits at its own CFL bound: that is no reason to warn.
     for (const row of overlays) expect(row).not.toContain('⚠');
+    // A wide window (800 px): the panel starts open.
+    expect((await p.run<Layout>(FIXTURE, 'layout')).panelClosed).toBe(false);
+  });
+});
+
+type Box = { left: number; top: number; right: number; bottom: number };
+type Layout = { viewport: { width: number; height: number }; panelClosed: boolean; panelTitle: Box; overlay: Box; dtField: string };
+
+describe('a phone-size viewport (390 × 844 CSS px, DPR 3)', () => {
+  const page = usePage();
+
+  it('starts with the panel collapsed and the stats overlay inside the viewport, clear of the panel; the panel prints dt = 1/30 s as 0.0333', async () => {
+    const p = page();
+    await p.page.setViewport({ width: 390, height: 844, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
+    // Few particles and half resolution: the layout is what is tested, and SwiftShader draws 1170 × 2532 pixels.
+    await p.goto('/index.html?particles=1024&scale=0.5&dt=0.03333333333333333');
+    const l = await p.run<Layout>(FIXTURE, 'layout');
+    console.log(`390 × 844: overlay ${JSON.stringify(l.overlay)}, panel title ${JSON.stringify(l.panelTitle)}`);
+    expect(l.viewport).toEqual({ width: 390, height: 844 });
+    expect(l.panelClosed).toBe(true);
+    // The overlay keeps the 8 px inset it has on the left on every side (its padding once pushed it to the edge).
+    const inset = 8 - 0.5; // half a CSS pixel for sub-pixel layout
+    expect(l.overlay.left).toBeGreaterThanOrEqual(inset);
+    expect(l.overlay.right).toBeLessThanOrEqual(l.viewport.width - inset);
+    expect(l.overlay.top).toBeGreaterThanOrEqual(0);
+    expect(l.overlay.bottom).toBeLessThanOrEqual(l.viewport.height - inset);
+    const overlapsTitle = l.overlay.left < l.panelTitle.right && l.panelTitle.left < l.overlay.right && l.overlay.top < l.panelTitle.bottom && l.panelTitle.top < l.overlay.bottom;
+    expect(overlapsTitle).toBe(false);
+    expect(l.dtField).toBe('0.0333');
   });
 });
