@@ -24,6 +24,9 @@ export class GpuProfiler {
   private readonly idle: GPUBuffer[] = [];
   private labels: string[] = [];
   private frameBuffer: GPUBuffer | undefined;
+  /** Readback buffers being mapped (taken by collect(), back to idle when read). */
+  private readonly mapping = new Set<GPUBuffer>();
+  private destroyed = false;
   private recording = false;
 
   constructor(
@@ -79,6 +82,7 @@ export class GpuProfiler {
       this.idle.push(buffer);
       return null;
     }
+    this.mapping.add(buffer);
     try {
       await buffer.mapAsync(GPUMapMode.READ, 0, 16 * labels.length);
       const stamps = new BigUint64Array(buffer.getMappedRange(0, 16 * labels.length).slice(0));
@@ -97,14 +101,21 @@ export class GpuProfiler {
       });
       return [...byLabel].map(([label, { ms, count }]) => ({ label, ms, count }));
     } finally {
-      this.idle.push(buffer);
+      this.mapping.delete(buffer);
+      // A buffer whose map was still pending at destroy() must not come back to life.
+      if (this.destroyed) buffer.destroy();
+      else this.idle.push(buffer);
     }
   }
 
+  /** Frees every buffer, those still being mapped included (their collect() then rejects with an AbortError). */
   destroy(): void {
+    this.destroyed = true;
     this.querySet?.destroy();
     this.resolveBuffer?.destroy();
-    for (const b of this.idle) b.destroy();
+    for (const b of [...this.idle, ...this.mapping]) b.destroy();
+    this.idle.length = 0;
+    this.mapping.clear();
     this.frameBuffer?.destroy();
   }
 }

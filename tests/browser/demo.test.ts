@@ -142,6 +142,7 @@ describe('errors the user can act on', () => {
     const before = await p.run<number>(FIXTURE, 'steps', '#fluid');
     await p.run(FIXTURE, 'frames', '#fluid', 3);
     expect(await p.run<number>(FIXTURE, 'steps', '#fluid')).toBeGreaterThan(before);
+    expect(await bluePixels(p, '#fluid')).toBeGreaterThan(200); // the fluid is drawn again
   });
 
   it('no WebGPU: the page says so and how to get it', async () => {
