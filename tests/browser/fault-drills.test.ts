@@ -166,6 +166,7 @@ describe('fault drills: embedding and security', () => {
         foreign.push(request.url());
         void request.abort();
       } else if (request.resourceType() === 'document')
+        // The document as the server sends it, with the policy added.
         void fetch(request.url()).then(async (response) => request.respond({ status: response.status, contentType: response.headers.get('content-type') ?? 'text/html', headers: { 'Content-Security-Policy': csp }, body: await response.text() }));
       else void request.continue();
     };
@@ -177,14 +178,17 @@ describe('fault drills: embedding and security', () => {
       for (const path of ['/index.html?particles=1024&scale=0.5', '/embed.html?particles=1024&scale=0.5']) {
         await p.goto(path);
         await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: { simulation: { steps: number } } })?.fluid?.simulation.steps! > 0, { timeout: 90_000 });
-        // That the policy is in force: eval is refused here.
-        expect(await p.page.evaluate(() => {
-          try {
-            return String((0, eval)('1'));
-          } catch (e) {
-            return (e as Error).name;
-          }
-        })).toBe('EvalError');
+        // Vite's dev client (absent from a build) tries its HMR websocket, which the policy and the
+        // browser's local-network checks refuse: not the app's doing.
+        const viteClient = (e: string) => /ws:\/\/127\.0\.0\.1:\d+\/\?token=/.test(e);
+        expect(p.errors.splice(0).filter((e) => !viteClient(e)), 'errors and policy violations while the page ran').toEqual([]);
+        // That the policy is in force: a deliberate eval and new Function are refused, and reported
+        // (the reports arrive a little later; they are these two, not the app's).
+        expect(await p.run<string[]>(FIXTURE, 'tryEval')).toEqual(['EvalError', 'EvalError']);
+        const deliberate = (e: string) => e.includes('CSP violation: script-src eval');
+        for (let wait = 0; wait < 50 && p.errors.filter(deliberate).length < 2; wait++) await new Promise((r) => setTimeout(r, 100));
+        const reported = p.errors.splice(0).filter((e) => !viteClient(e));
+        expect(reported).toEqual(['console.error: CSP violation: script-src eval', 'console.error: CSP violation: script-src eval']);
       }
     } finally {
       p.page.off('request', onRequest);
