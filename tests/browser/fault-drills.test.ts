@@ -116,14 +116,15 @@ describe('fault drills: changes and instances', () => {
 describe('fault drills: a long run', () => {
   const page = usePage();
 
-  it(`the default scene runs ${LONG_RUN_S} s with finite values, every particle in the tank, no warning and no growing GPU memory`, { timeout: (LONG_RUN_S + 120) * 1000 }, async () => {
+  it(`the default scene runs ${LONG_RUN_S} s with finite values, every particle in the tank, no warning and no growing GPU memory or heap`, { timeout: (LONG_RUN_S + 120) * 1000 }, async () => {
     const p = page();
     await p.page.evaluateOnNewDocument(countGpuObjects);
     // A small window: SwiftShader's time goes into steps rather than pixels.
-    await p.page.setViewport({ width: 320, height: 240 });
+    await p.page.setViewport({ width: 240, height: 180 });
     await p.goto('/index.html');
     await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: unknown }).fluid !== undefined, { timeout: 60_000 });
     const start = await p.run<Live>(FIXTURE, 'liveGpuObjects');
+    const heapStart = await heapAfterGc(p.page);
     const started = Date.now();
     let health = await p.run<{ finite: boolean; inside: boolean; steps: number; time: number; messages: string[] }>(FIXTURE, 'longRunHealth');
     while (Date.now() - started < LONG_RUN_S * 1000) {
@@ -134,9 +135,12 @@ describe('fault drills: a long run', () => {
       expect(health.messages).toEqual([]);
     }
     const end = await p.run<Live>(FIXTURE, 'liveGpuObjects');
-    console.log(`long run: ${LONG_RUN_S} s, ${health.steps} steps, t = ${health.time.toFixed(4)} s simulated; live GPU objects ${JSON.stringify(start)} → ${JSON.stringify(end)}`);
+    const heapEnd = await heapAfterGc(p.page);
+    console.log(`long run: ${LONG_RUN_S} s, ${health.steps} steps, t = ${health.time.toFixed(4)} s simulated; live GPU objects ${JSON.stringify(start)} → ${JSON.stringify(end)}; heap ${(heapStart / 2 ** 20).toFixed(2)} → ${(heapEnd / 2 ** 20).toFixed(2)} MiB`);
     expect(health.steps).toBeGreaterThan(10);
     expect(end).toEqual(start);
+    // Per frame nothing may stay behind (stats, timings, readbacks); 1 MiB as in the change drill.
+    expect(heapEnd - heapStart).toBeLessThan(2 ** 20);
   });
 });
 
