@@ -1,16 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { usePage, type TestPage } from './harness/page.ts';
-import { decodePng } from './harness/png.ts';
+import { bluePixelCount } from './harness/png.ts';
 
 const FIXTURE = '/tests/browser/fixtures/demo.ts';
 
-/** Pixels of an element's screenshot that are water-blue (blue clearly above red and green). */
+/** Pixels of an element's screenshot that are water-blue. */
 async function bluePixels(page: TestPage, selector: string): Promise<number> {
   const handle = await page.page.$(selector);
-  const shot = decodePng(await handle!.screenshot());
-  let blue = 0;
-  for (let i = 0; i < shot.data.length; i += 4) if (shot.data[i + 2] > shot.data[i] + 40 && shot.data[i + 2] > shot.data[i + 1] + 10) blue++;
-  return blue;
+  return bluePixelCount(await handle!.screenshot());
 }
 
 describe('demo page', () => {

@@ -7,7 +7,7 @@
 import { describe, expect, inject, it } from 'vitest';
 import type { HTTPRequest, Page } from 'puppeteer-core';
 import { usePage } from './harness/page.ts';
-import { decodePng } from './harness/png.ts';
+import { bluePixelCount } from './harness/png.ts';
 
 const FIXTURE = '/tests/browser/fixtures/fault-drills.ts';
 
@@ -57,14 +57,6 @@ async function heapAfterGc(page: Page): Promise<number> {
   } finally {
     await cdp.detach();
   }
-}
-
-/** Pixels that are water-blue (blue clearly above red and green), as in demo.test.ts. */
-function bluePixels(png: Uint8Array): number {
-  const shot = decodePng(png);
-  let blue = 0;
-  for (let i = 0; i < shot.data.length; i += 4) if (shot.data[i + 2] > shot.data[i] + 40 && shot.data[i + 2] > shot.data[i + 1] + 10) blue++;
-  return blue;
 }
 
 describe('fault drills: changes and instances', () => {
@@ -153,7 +145,7 @@ describe('fault drills: embedding and security', () => {
     const frame = await (await p.page.$('#frame'))!.contentFrame();
     await frame!.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: { simulation: { steps: number } } })?.fluid?.simulation.steps! > 0, { timeout: 90_000 });
     expect(await frame!.evaluate(() => origin)).toBe('null');
-    expect(bluePixels(await (await p.page.$('#frame'))!.screenshot())).toBeGreaterThan(200);
+    expect(bluePixelCount(await (await p.page.$('#frame'))!.screenshot())).toBeGreaterThan(200);
   });
 
   it('the demo and the embed page request nothing outside their origin, and run under a policy that forbids eval and new Function', async () => {

@@ -22,3 +22,11 @@ export function pixel(image: Image, x: number, y: number): [number, number, numb
   const i = 4 * (y * image.width + x);
   return [image.data[i], image.data[i + 1], image.data[i + 2], image.data[i + 3]];
 }
+
+/** Pixels of a screenshot that are water-blue (blue clearly above red and green). */
+export function bluePixelCount(png: Uint8Array): number {
+  const shot = decodePng(png);
+  let blue = 0;
+  for (let i = 0; i < shot.data.length; i += 4) if (shot.data[i + 2] > shot.data[i] + 40 && shot.data[i + 2] > shot.data[i + 1] + 10) blue++;
+  return blue;
+}
