@@ -111,9 +111,11 @@ describe('fault drills: a long run', () => {
   it(`the default scene runs ${LONG_RUN_S} s with finite values, every particle in the tank, no warning and no growing GPU memory or heap`, { timeout: (LONG_RUN_S + 120) * 1000 }, async () => {
     const p = page();
     await p.page.evaluateOnNewDocument(countGpuObjects);
-    // A small window: SwiftShader's time goes into steps rather than pixels.
+    // The embed page (the canvas fills the window) in a small window: SwiftShader's time goes into
+    // steps rather than pixels. (In the demo page a window this small is all header, and a canvas
+    // out of view does not draw.)
     await p.page.setViewport({ width: 240, height: 180 });
-    await p.goto('/index.html');
+    await p.goto('/embed.html');
     await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: unknown }).fluid !== undefined, { timeout: 60_000 });
     const start = await p.run<Live>(FIXTURE, 'liveGpuObjects');
     const heapStart = await heapAfterGc(p.page);
