@@ -28,7 +28,7 @@ describe('demo page', () => {
       await p.page.keyboard.press('r'); // back to rest: only the new gravity acts from here
       await p.run(FIXTURE, 'frames', '#fluid', 2);
       const before = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
-      await p.run(FIXTURE, 'frames', '#fluid', 20);
+      await p.run(FIXTURE, 'advance', '#fluid', 80);
       const after = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
       return { dy: after.com[1] - before.com[1], t0: before.time, t1: after.time };
     };
