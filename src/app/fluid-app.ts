@@ -2,6 +2,7 @@ import type { GpuContext } from '../gpu/device.ts';
 import { GpuProfiler, type PassTiming } from '../gpu/profiler.ts';
 import { PARAMS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { checkValue, type ParamError } from '../params/validate.ts';
+import { formatNumber } from '../params/format.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
 import { renderSettings } from './render-settings.ts';
@@ -18,6 +19,7 @@ import { Emitter } from './emitter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 import { StepScheduler } from './step-scheduler.ts';
 import { LiveValidation, type LiveError } from './live-validation.ts';
+import { cflAboveBound } from './cfl-warning.ts';
 
 /** What the stats overlay shows, once per frame whose GPU results have come back. */
 export interface FrameStats {
@@ -46,6 +48,8 @@ export interface FrameStats {
   readonly fluid: FluidStats | null;
   /** CFL number dt·(c + |v|max)/h of the current dt, c = √k. */
   readonly cfl: number | null;
+  /** Whether that CFL number is flagged (a fixed dt above the bound, an adaptive one beyond it by more than rounding). */
+  readonly cflWarning: boolean;
   /** The scene's error against its reference (dam break, hydrostatic tank), when it has one. */
   readonly validation: LiveError | null;
 }
@@ -64,15 +68,7 @@ export interface FluidAppEvents {
   reset: { particles: number };
 }
 
-/** CFL numbers above this are flagged (explicit SPH is stable for dt ≤ ~0.4 h/c). */
-export const CFL_WARNING = CFL_FACTOR;
-
-/**
- * Frames submitted but not finished on the GPU before the loop waits: without the limit a slow GPU
- * (or SwiftShader) queues frames faster than it runs them, and input and stats lag further and
- * further behind. With it, a slow device shows fewer frames per second, each current.
- */
-const MAX_FRAMES_IN_FLIGHT = 2;
+export { CFL_WARNING } from './cfl-warning.ts';
 
 /**
  * One simulation with its renderer in one canvas: owns the frame loop, applies parameter changes
@@ -287,6 +283,7 @@ export class FluidApp {
     if (keys.includes('stats') && next.stats) await this.simulation.enableStats();
     if (keys.includes('substeps')) this.scheduler.setMaxSteps(next.substeps);
     if (effects.has('reset')) {
+      this.scheduler.restart();
       this.setup = buildScene(next.scene, next);
       await this.simulation.setParameters(this.setup.params);
       this.simulation.setParticles(this.setup.positions);
@@ -331,8 +328,8 @@ export class FluidApp {
       this.warn({
         key: 'cfl',
         message:
-          `The fixed time step dt = ${p.timeStep.toPrecision(3)} s is above the stable limit 0.4 h/c = ${bound.toPrecision(3)} s ` +
-          `for k = ${p.stiffness} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
+          `The fixed time step dt = ${formatNumber(p.timeStep)} s is above the stable limit 0.4 h/c = ${formatNumber(bound)} s ` +
+          `for k = ${formatNumber(p.stiffness)} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
           'Lower dt or k, or turn on the adaptive time step.',
       });
     } else this.warn({ key: 'cfl', message: null });
@@ -350,7 +347,7 @@ export class FluidApp {
 
   private frame(now: number): void {
     if (this.destroyed || !this.visible) return;
-    if (this.framesInFlight >= MAX_FRAMES_IN_FLIGHT) {
+    if (this.framesInFlight >= this.scheduler.maxFramesInFlight) {
       this.frameHandle = requestAnimationFrame((t) => this.frame(t));
       return;
     }
@@ -450,6 +447,7 @@ export class FluidApp {
     const p = this.setup.params;
     const vmax = this.lastFluidStats?.maxSpeed;
     const dt = this.lastFluidStats?.step.dt ?? this.dtEstimate;
+    const cfl = vmax !== undefined ? cflNumber(p, dt, vmax) : null;
     this.events.emit('stats', {
       fps: frameMs > 0 ? 1000 / frameMs : 0,
       frameMs,
@@ -466,7 +464,8 @@ export class FluidApp {
       speed: this.currentSpeed(),
       escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,
-      cfl: vmax !== undefined ? cflNumber(p, dt, vmax) : null,
+      cfl,
+      cflWarning: cfl !== null && cflAboveBound(cfl, p.timeStepping === 'adaptive'),
       validation: this.lastLiveError,
     });
   }
@@ -486,13 +485,13 @@ export class FluidApp {
       fluid.nonFinite > 0 || fluid.step.nonFinite > 0
         ? 'NaN/Inf'
         : fluid.maxSpeed > speedLimit
-          ? `particles at ${fluid.maxSpeed.toPrecision(3)} m/s, over ten times the speed of sound`
+          ? `particles at ${formatNumber(fluid.maxSpeed)} m/s, over ten times the speed of sound`
           : null;
     const restore = this.guard.report(frame, reason !== null);
     if (restore === undefined) return false;
     const dt = this.values.dt;
     const smaller = Math.max(PARAMS.dt.min, dt / 2);
-    const at = fluid.step.time.toFixed(4);
+    const at = formatNumber(fluid.step.time);
     void this.serialise(async () => {
       if (restore !== null && this.simulation.restoreCheckpoint(restore)) {
         this.values = { ...this.values, dt: smaller };
@@ -502,7 +501,7 @@ export class FluidApp {
         this.dtEstimate = this.expectedDt();
         this.warn({
           key: 'unstable',
-          message: `The simulation became unstable (${reason}) near t = ${at} s. The last good state was restored and dt halved to ${smaller.toPrecision(3)} s.`,
+          message: `The simulation became unstable (${reason}) near t = ${at} s. The last good state was restored and dt halved to ${formatNumber(smaller)} s.`,
         });
       } else {
         this.values = { ...this.values, dt: smaller };
@@ -512,7 +511,7 @@ export class FluidApp {
         this.afterReset();
         this.warn({
           key: 'unstable',
-          message: `The simulation became unstable (${reason}) near t = ${at} s before a good state was saved. It was restarted with dt halved to ${smaller.toPrecision(3)} s.`,
+          message: `The simulation became unstable (${reason}) near t = ${at} s before a good state was saved. It was restarted with dt halved to ${formatNumber(smaller)} s.`,
         });
       }
       this.checkTimeStep();

@@ -22,7 +22,7 @@ describe('demo page', () => {
       await p.page.keyboard.press('r'); // back to rest: only the new gravity acts from here
       await p.run(FIXTURE, 'frames', '#fluid', 2);
       const before = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
-      await p.run(FIXTURE, 'frames', '#fluid', 20);
+      await p.run(FIXTURE, 'advance', '#fluid', 80);
       const after = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
       return { dy: after.com[1] - before.com[1], t0: before.time, t1: after.time };
     };
@@ -133,6 +133,7 @@ describe('errors the user can act on', () => {
     const before = await p.run<number>(FIXTURE, 'steps', '#fluid');
     await p.run(FIXTURE, 'frames', '#fluid', 3);
     expect(await p.run<number>(FIXTURE, 'steps', '#fluid')).toBeGreaterThan(before);
+    expect(await screenWaterPixels(p, '#fluid')).toBeGreaterThan(200); // the fluid is drawn again
   });
 
   it('no WebGPU: the page says so and how to get it', async () => {

@@ -1,0 +1,66 @@
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness/page.ts';
+
+const FIXTURE = '/tests/browser/fixtures/first-impressions.ts';
+
+/** How long after loading the page is sampled, and the longest a script call may wait for an answer. */
+const WATCH_MS = 20_000;
+const ANSWER_WITHIN_MS = 1000;
+
+describe('the default scene, as a first visit on SwiftShader', () => {
+  const page = usePage();
+
+  it(`answers a script call within ${ANSWER_WITHIN_MS} ms throughout the first ${WATCH_MS / 1000} s, and shows no CFL warning for the adaptive step`, async () => {
+    const p = page();
+    const started = Date.now();
+    await p.goto('/index.html');
+    const waits: number[] = [];
+    const overlays = new Set<string>();
+    while (Date.now() - started < WATCH_MS) {
+      const asked = Date.now();
+      const { overlay } = await p.run<{ overlay: string }>(FIXTURE, 'progress');
+      waits.push(Date.now() - asked);
+      const cfl = /CFL [^\n]*/.exec(overlay.replace(/(particles|fps|step |t = |dt = |max speed|density error)/g, '\n$1'));
+      if (cfl) overlays.add(cfl[0]);
+      await new Promise((r) => setTimeout(r, 100));
+    }
+    const end = await p.run<{ overlay: string; steps: number; particles: number }>(FIXTURE, 'progress');
+    console.log(`first ${WATCH_MS / 1000} s: ${waits.length} script calls, longest wait ${Math.max(...waits)} ms, median ${waits.sort((a, b) => a - b)[waits.length >> 1]} ms; ${end.steps} steps of ${end.particles} particles; CFL rows seen: ${[...overlays].join(' | ')}`);
+    // Not vacuous: the default scene (17,576 particles) ran and reported stats meanwhile.
+    expect(end.particles).toBe(17_576);
+    expect(end.steps).toBeGreaterThan(0);
+    expect(overlays.size).toBeGreaterThan(0);
+    expect(Math.max(...waits)).toBeLessThan(ANSWER_WITHIN_MS);
+    // The adaptive step sits at its own CFL bound: that is no reason to warn.
+    for (const row of overlays) expect(row).not.toContain('⚠');
+    // A wide window (800 px): the panel starts open.
+    expect((await p.run<Layout>(FIXTURE, 'layout')).panelClosed).toBe(false);
+  });
+});
+
+type Box = { left: number; top: number; right: number; bottom: number };
+type Layout = { viewport: { width: number; height: number }; panelClosed: boolean; panelTitle: Box; overlay: Box; dtField: string };
+
+describe('a phone-size viewport (390 × 844 CSS px, DPR 3)', () => {
+  const page = usePage();
+
+  it('starts with the panel collapsed and the stats overlay inside the viewport, clear of the panel; the panel prints dt = 1/30 s as 0.0333', async () => {
+    const p = page();
+    await p.page.setViewport({ width: 390, height: 844, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
+    // Few particles and half resolution: the layout is what is tested, and SwiftShader draws 1170 × 2532 pixels.
+    await p.goto('/index.html?particles=1024&scale=0.5&dt=0.03333333333333333');
+    const l = await p.run<Layout>(FIXTURE, 'layout');
+    console.log(`390 × 844: overlay ${JSON.stringify(l.overlay)}, panel title ${JSON.stringify(l.panelTitle)}`);
+    expect(l.viewport).toEqual({ width: 390, height: 844 });
+    expect(l.panelClosed).toBe(true);
+    // The overlay keeps the 8 px inset it has on the left on every side (its padding once pushed it to the edge).
+    const inset = 8 - 0.5; // half a CSS pixel for sub-pixel layout
+    expect(l.overlay.left).toBeGreaterThanOrEqual(inset);
+    expect(l.overlay.right).toBeLessThanOrEqual(l.viewport.width - inset);
+    expect(l.overlay.top).toBeGreaterThanOrEqual(0);
+    expect(l.overlay.bottom).toBeLessThanOrEqual(l.viewport.height - inset);
+    const overlapsTitle = l.overlay.left < l.panelTitle.right && l.panelTitle.left < l.overlay.right && l.overlay.top < l.panelTitle.bottom && l.panelTitle.top < l.overlay.bottom;
+    expect(overlapsTitle).toBe(false);
+    expect(l.dtField).toBe('0.0333');
+  });
+});
