@@ -2,6 +2,7 @@ import { poly6, spikyGradFactor, viscosityLaplacian } from '../physics/kernels.t
 import { ghostTerms, type WallDistance } from '../physics/walls.ts';
 import { deriveConstants, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
+import { pushAcceleration, type Push } from './push.ts';
 
 /**
  * The CPU reference SPH step in float64: the ground truth the GPU step is tested against, and the
@@ -197,17 +198,17 @@ export function applyWalls(state: ParticleState, p: SphParameters, time = state.
   return contacts;
 }
 
-/** One whole reference step: neighbours, density, forces, integrate, walls. Mutates `state`. */
-export function referenceStep(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): StepRecord {
+/** One whole reference step: neighbours, density, forces (and the user's push, if any), integrate, walls. Mutates `state`. */
+export function referenceStep(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p), push?: Push): StepRecord {
   const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
   const density = computeDensity(state, neighbors, c, p);
   const pressure = computePressure(density, p);
   const forces = computeAccelerations(state, density, pressure, neighbors, p, c);
-  const acceleration = new Float64Array(3 * state.count);
+  const acceleration = push ? pushAcceleration(state, push) : new Float64Array(3 * state.count);
   for (let i = 0; i < state.count; i++)
     for (let a = 0; a < 3; a++) {
       const k = 3 * i + a;
-      acceleration[k] = forces.pressure[k] + forces.viscosity[k] + forces.artificial[k] + p.gravity[a];
+      acceleration[k] += forces.pressure[k] + forces.viscosity[k] + forces.artificial[k] + p.gravity[a];
     }
   integrate(state, acceleration, p.timeStep);
   state.time += p.timeStep;

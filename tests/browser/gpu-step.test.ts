@@ -36,6 +36,20 @@ describe('GPU step against the CPU reference', () => {
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
   });
 
+  // The push (src/reference/push.ts, the force pass's formula) centred in the column with a radius
+  // of half its width, a strength of 200 1/s and u = (1, 0.5, 0) m/s: ~200 m/s² at the centre,
+  // 20|g|, so the comparison is dominated by the push where it acts. Same tolerances as above: the
+  // push is one product per particle in float32 (relative error ~1e-7).
+  it('one step with the pointer push matches the reference', async () => {
+    const push = { point: [0.028, 0.05, 0.014], velocity: [1, 0.5, 0], radius: 0.028, strength: 200 };
+    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0.1, push });
+    console.log('one step, pointer push:', JSON.stringify(e));
+    expect(e.pushScale).toBeGreaterThan(10 * 9.81);
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.accelerationMaxRel).toBeLessThan(1e-3);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
   for (const sort of ['counting', 'bitonic'] as const) {
     it(`200 steps (${sort} sort): centre of mass within 1 % of the box, kinetic energy within 5 %`, async () => {
       const r = await page().run<AggregateComparison>(FIXTURE, 'aggregateComparison', 200, sort);
