@@ -1,10 +1,12 @@
 /**
- * npm run shot -- --scene dam-break --steps 300 --view final --out shot.png
+ * npm run shot -- --scene dam-break --time 0.4 --view final --out shot.png   (or --steps 300)
  *                 [--width 1280 --height 720] [--yaw 0.4 --pitch 0.3 --distance 0.5 --fov 0.8]
  *                 [--<any parameter> value, e.g. --particles 32768 --k 400] [--gpu]
  *
  * Renders a still headless (SwiftShader unless --gpu), deterministically: seeded fill, a fixed
- * number of steps, then one frame. Parameters are the URL parameters, checked the same way.
+ * number of steps (--steps) or steps up to a simulated time (--time, in seconds of the GPU's clock,
+ * ending within one step past it), then one frame. Parameters are the URL parameters, checked the
+ * same way.
  */
 import { writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
@@ -14,7 +16,7 @@ import { sceneDefaults } from '../src/scenes/setup.ts';
 import { parseArgs, runInHeadlessPage } from '../bench/lib/headless.ts';
 import type { ShotRequest, ShotResult } from './browser/shot.ts';
 
-const TOOL_FLAGS = new Set(['steps', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu']);
+const TOOL_FLAGS = new Set(['steps', 'time', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu']);
 
 function fail(message: string): never {
   console.error(`shot: ${message}`);
@@ -41,16 +43,20 @@ const number = (flag: string, fallback: number, min: number, max: number, intege
 };
 const camera: ShotRequest['camera'] = {};
 for (const flag of ['yaw', 'pitch', 'distance', 'fov'] as const) if (args.has(flag)) camera[flag] = number(flag, 0, -100, 100);
+if (args.has('time') && args.has('steps')) fail('give --time or --steps, not both');
+const time = args.has('time') ? number('time', 0, 0, 3600) : undefined;
 const request: ShotRequest = {
   values,
-  steps: number('steps', 300, 0, 1_000_000, true),
+  // With --time the step count is only a bound (a run that cannot reach the time still ends).
+  steps: time !== undefined ? 10_000_000 : number('steps', 300, 0, 1_000_000, true),
+  time,
   width: number('width', 1280, 16, 8192, true),
   height: number('height', 720, 16, 8192, true),
   camera,
 };
 const out = String(args.get('out') ?? 'shot.png');
 
-console.log(`shot: ${values.scene}, ${request.steps} steps, view ${values.view}, ${request.width}×${request.height} → ${out}`);
+console.log(`shot: ${values.scene}, ${time !== undefined ? `to t = ${time} s` : `${request.steps} steps`}, view ${values.view}, ${request.width}×${request.height} → ${out}`);
 console.log(`shot: parameters accept the URL names; e.g. --k takes ${describeRange('k')}`);
 const { result } = await runInHeadlessPage<ShotResult>({
   pagePath: '/scripts/headless/page.html',
@@ -62,4 +68,4 @@ const { result } = await runInHeadlessPage<ShotResult>({
 const png = new PNG({ width: request.width, height: request.height });
 png.data = Buffer.from(result.rgba, 'base64');
 writeFileSync(out, PNG.sync.write(png));
-console.log(`shot: wrote ${out} (${result.particles.toLocaleString('en')} particles, t = ${result.simTime.toFixed(4)} s, ${result.adapter})`);
+console.log(`shot: wrote ${out} (${result.particles.toLocaleString('en')} particles, ${result.steps} steps, t = ${result.simTime.toFixed(4)} s, ${result.adapter})`);

@@ -1,4 +1,4 @@
-/** The in-page half of `npm run shot`: simulate a scene for a fixed number of steps, render one still. */
+/** The in-page half of `npm run shot`: simulate a scene for a fixed number of steps or up to a simulated time, render one still. */
 import { acquireGpu, adapterLabel } from '../../src/gpu/device.ts';
 import { readTexture, toBase64 } from '../../src/gpu/readback.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
@@ -10,7 +10,10 @@ import { Simulation } from '../../src/sim/simulation.ts';
 
 export interface ShotRequest {
   values: ParamValues;
+  /** Steps to run, or with `time` the most steps to run. */
   steps: number;
+  /** Simulated time to run to [s] (the GPU's clock, adaptive dt included), instead of a step count. */
+  time?: number;
   width: number;
   height: number;
   camera: Partial<OrbitPose>;
@@ -20,6 +23,7 @@ export interface ShotResult {
   rgba: string;
   particles: number;
   simTime: number;
+  steps: number;
   adapter: string;
 }
 
@@ -30,12 +34,19 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   const setup = buildScene(v.scene, v);
   const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions, sort: v.sort });
   const batch = 50;
+  let clock = await sim.readStepState();
   for (let done = 0; done < request.steps; ) {
-    const n = Math.min(batch, request.steps - done);
+    let n = Math.min(batch, request.steps - done);
+    if (request.time !== undefined) {
+      if (clock.time >= request.time) break;
+      // No step is longer than `dt` (the fixed step, or the adaptive one's maximum), so this many
+      // cannot pass the target; the last is a single step: the run ends less than one step past it.
+      n = Math.min(n, Math.max(1, Math.floor((request.time - clock.time) / setup.params.timeStep)));
+    }
     sim.step(n);
-    await device.queue.onSubmittedWorkDone();
+    clock = await sim.readStepState();
     done += n;
-    console.log(`shot: step ${done}/${request.steps}`);
+    console.log(request.time !== undefined ? `shot: t = ${clock.time.toFixed(4)}/${request.time} s (${done} steps)` : `shot: step ${done}/${request.steps}`);
   }
   const format: GPUTextureFormat = 'rgba8unorm';
   const renderer = await Renderer.create(device, format, renderSettings(v, setup));
@@ -52,7 +63,7 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   });
   device.queue.submit([encoder.finish()]);
   const rgba = toBase64(await readTexture(device, target, 4));
-  const result = { rgba, particles: sim.particleCount, simTime: request.steps * setup.params.timeStep, adapter: adapterLabel(gpu.adapterDescription) };
+  const result = { rgba, particles: sim.particleCount, simTime: clock.time, steps: sim.steps, adapter: adapterLabel(gpu.adapterDescription) };
   target.destroy();
   renderer.destroy();
   sim.destroy();

@@ -10,6 +10,9 @@ import { SCENES } from '../scenes/catalog.ts';
 import { attachPointer } from './pointer.ts';
 import { onDeviceLost } from './shared-gpu.ts';
 import { StatsOverlay } from './stats-overlay.ts';
+import { CenterCard, Hint } from './card.ts';
+import { WebGpuUnavailableError } from '../gpu/device.ts';
+import { slowDeviceSuggestion } from './slow-device.ts';
 import { ELEMENT_CSS } from './styles.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
@@ -33,8 +36,8 @@ export class SphFluidElement extends HTMLElement {
     return PARAM_KEYS;
   }
 
-  /** Defaults of the embedding page, under the attributes (e.g. embed.html hides the panel). */
-  pageDefaults: Partial<ParamValues> = {};
+  /** Defaults of the embedding page, under the attributes: no control panel unless asked for (the demo page shows it). */
+  pageDefaults: Partial<ParamValues> = { controls: false };
   /** Values from the page's URL, over the attributes; their errors are shown too. */
   urlValues: Partial<ParamValues> = {};
   urlErrors: ParamError[] = [];
@@ -46,6 +49,10 @@ export class SphFluidElement extends HTMLElement {
   private readonly messages: MessageList;
   private readonly stats: StatsOverlay;
   private readonly panelContainer: HTMLElement;
+  private readonly card: CenterCard;
+  private readonly hint: Hint;
+  /** Step times [ms] measured at the current scene and count, for the slow-device hint (null once it was offered). */
+  private stepTimes: number[] | null = [];
   private panel?: ControlPanel;
   private cleanups: (() => void)[] = [];
   private ready!: Promise<void>;
@@ -63,7 +70,9 @@ export class SphFluidElement extends HTMLElement {
     this.stats = new StatsOverlay(document);
     this.panelContainer = document.createElement('div');
     this.panelContainer.className = 'sph-panel';
-    container.append(this.canvas, this.stats.element, this.panelContainer, this.messages.element);
+    this.card = new CenterCard(document);
+    this.hint = new Hint(document);
+    container.append(this.canvas, this.stats.element, this.hint.element, this.card.element, this.panelContainer, this.messages.element);
     this.root.append(style, container);
     this.resetReady();
   }
@@ -86,6 +95,16 @@ export class SphFluidElement extends HTMLElement {
     return this.messages.texts;
   }
 
+  /** The text of the card over the canvas (compiling, or why it could not start), or null. */
+  get cardText(): string | null {
+    return this.card.text;
+  }
+
+  /** The hint shown over the canvas now (e.g. how to zoom), or null. */
+  get hintText(): string | null {
+    return this.hint.text;
+  }
+
   play(): void {
     this.app?.play();
     this.syncPanel();
@@ -104,7 +123,18 @@ export class SphFluidElement extends HTMLElement {
   /** Applies values; each invalid one is rejected with a message naming it and its range. */
   async setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]> {
     if (!this.app) return [{ key: '', message: 'the simulation is not running' }];
+    const before = this.app.params;
     const errors = await this.app.setParams(changes);
+    const after = this.app.params;
+    // A new scene brings its own particle count: say so, rather than change it silently.
+    if (after.scene !== before.scene && after.particles !== before.particles && !('particles' in changes)) {
+      const n = (x: number) => x.toLocaleString('en');
+      this.messages.show(`${SCENES[after.scene].title} starts with its own particle count: ${n(after.particles)} (was ${n(before.particles)}). Set "particles" to change it.`, {
+        severity: 'info',
+        key: 'scene-count',
+        console: false,
+      });
+    }
     for (const e of errors) this.messages.show(e.message, { severity: 'warning' });
     this.syncPanel();
     return errors;
@@ -151,11 +181,15 @@ export class SphFluidElement extends HTMLElement {
     const { values, errors } = resolveValues([this.pageDefaults, motion, attributes.values, this.urlValues]);
     for (const e of [...attributes.errors, ...this.urlErrors, ...errors]) this.messages.show(e.message, { severity: 'warning' });
     if (reducedMotion && values.paused) this.messages.show('Started paused because the system asks for reduced motion; press play to run.', { severity: 'info', console: false });
+    this.card.show({ text: 'compiling shaders…', busy: true });
     try {
       this.app = await launchApp(this.canvas, values);
+      this.card.hide();
     } catch (error) {
       const message = describeStartFailure(error);
-      this.messages.show(message);
+      // Nothing can be drawn: the reason takes the canvas's place (and goes to the console).
+      console.error(message);
+      this.card.show({ title: error instanceof WebGpuUnavailableError ? 'WebGPU is not available' : 'The simulation could not start', text: message });
       this.dispatch('sph-error', { message });
       this.starting = undefined;
       this.resolveReady();
@@ -183,7 +217,12 @@ export class SphFluidElement extends HTMLElement {
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
+        this.offerFewerParticles(s);
         this.dispatch('sph-stats', s);
+      }),
+      app.events.on('reset', () => {
+        this.stats.reset();
+        this.stepTimes = [];
       }),
       app.events.on('warning', (w) => this.showWarning(w)),
       app.events.on('change', (c) => {
@@ -196,7 +235,7 @@ export class SphFluidElement extends HTMLElement {
         this.messages.show(e.message);
         this.dispatch('sph-error', { message: e.message });
       }),
-      attachPointer(this.canvas, app),
+      attachPointer(this.canvas, app, { hint: (text) => this.hint.show(text), focused: () => document.activeElement === this }),
       onDeviceLost((message) => {
         const values = this.app?.params;
         // Stop drawing into a dead device; the values are kept for the restart.
@@ -214,6 +253,25 @@ export class SphFluidElement extends HTMLElement {
       observer.observe(this);
       this.cleanups.push(() => observer.disconnect());
     }
+  }
+
+  /**
+   * On a device too slow for the count (the median step of a few frames over the budget), offers
+   * once per scene and count a smaller count that fits, as a message with a one-click action.
+   */
+  private offerFewerParticles(s: FrameStats): void {
+    if (this.stepTimes === null || s.stepMs === null) return;
+    this.stepTimes.push(s.stepMs);
+    const suggestion = slowDeviceSuggestion(s.particles, this.stepTimes);
+    if (suggestion === undefined) return;
+    this.stepTimes = null;
+    if (suggestion === null) return;
+    this.messages.show(suggestion.message, {
+      severity: 'info',
+      key: 'slow-device',
+      console: false,
+      action: { label: `use ${suggestion.particles.toLocaleString('en')}`, run: () => void this.setParams({ particles: suggestion.particles }) },
+    });
   }
 
   /** The app deduplicates its warnings; a null message clears the one with that key. */

@@ -15,6 +15,7 @@ import { Emitter } from './emitter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 import { StepScheduler } from './step-scheduler.ts';
 import { LiveValidation, type LiveError } from './live-validation.ts';
+import type { SimulationPace } from './push-geometry.ts';
 
 /** What the stats overlay shows, once per frame whose GPU results have come back. */
 export interface FrameStats {
@@ -91,6 +92,8 @@ export class FluidApp {
   private framesInFlight = 0;
   private frameIndex = 0;
   private lastGpuDone = 0;
+  /** The last frame's steps and wall interval [ms] (the pace before a second of it is measured). */
+  private lastFrame = { steps: 0, wallMs: 0 };
   private dtEstimate: number;
   private readonly scheduler: StepScheduler;
   private readonly guard = new StabilityGuard();
@@ -99,6 +102,8 @@ export class FluidApp {
   private readonly activeWarnings = new Map<AppWarning['key'], string>();
   private readonly live = new LiveValidation();
   private lastLiveError: LiveError | null = null;
+  /** Counts resets: a live-error readback from before the last one is of another scene or run. */
+  private resetCount = 0;
   private queue: Promise<unknown> = Promise.resolve();
   private readonly context: GPUCanvasContext;
   private readonly format: GPUTextureFormat;
@@ -225,6 +230,14 @@ export class FluidApp {
     return this.setup.scene.interaction && this.values.interaction;
   }
 
+  /** How fast simulated time runs now: measured over about the last second, else from the last frame. */
+  get pace(): SimulationPace {
+    const perFrame = this.lastFrame.steps * this.dtEstimate;
+    const measured = this.currentSpeed();
+    const estimated = this.lastFrame.wallMs > 0 ? perFrame / (this.lastFrame.wallMs / 1000) : 0;
+    return { perWallSecond: this.running && measured > 0 ? measured : estimated, perFrame, dt: this.dtEstimate };
+  }
+
   /** Whether timestamp queries exist (only once the stats have been shown). */
   get hasProfiler(): boolean {
     return this.profilerInstance !== undefined;
@@ -296,6 +309,7 @@ export class FluidApp {
   }
 
   private afterReset(): void {
+    this.resetCount++;
     this.simTime = 0;
     this.lastFluidStats = null;
     this.lastLiveError = null;
@@ -371,6 +385,7 @@ export class FluidApp {
           ? this.scheduler.steps({ realtime: this.values.realtime, wallFrameMs: frameMs, dt: this.dtEstimate })
           : 0;
     this.pendingSteps = 0;
+    this.lastFrame = { steps, wallMs: frameMs };
     // Only the first step of a frame is timed: the profiler has a fixed number of slots per frame.
     for (let s = 0; s < steps; s++) this.simulation.encodeStep(encoder, timed && s === 0 ? this.profiler : undefined);
     const statsEncoded = this.simulation.encodeStats(encoder);
@@ -399,10 +414,11 @@ export class FluidApp {
       this.lastGpuDone = done;
     }).finally(() => this.framesInFlight--);
     this.report(frame, frameMs, steps, statsEncoded, timed).catch((e: unknown) => this.readbackFailed(e));
+    const resetCount = this.resetCount;
     if (liveError)
       liveError()
         .then((e) => {
-          if (!this.destroyed) this.lastLiveError = e;
+          if (!this.destroyed && resetCount === this.resetCount) this.lastLiveError = e;
         })
         .catch((e: unknown) => this.readbackFailed(e));
   }

@@ -7,6 +7,7 @@ defineSphFluid();
 // Created here, not in the HTML, so that the URL's values are set before it starts.
 const element = new SphFluidElement();
 const parsed = parseParams(new URLSearchParams(location.search));
+element.pageDefaults = { controls: true }; // the demo page shows the panel; embeds and elements only when asked
 element.urlValues = parsed.values;
 element.urlErrors = parsed.errors;
 element.id = 'fluid';

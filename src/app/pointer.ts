@@ -1,64 +1,86 @@
-import { mat4, vec3, vec4 } from 'gl-matrix';
 import type { FluidApp } from './fluid-app.ts';
+import { clampIntoTank, grabDepth, pointerRay, pushInteraction, rayAtViewDepth, type PushSample } from './push-geometry.ts';
+
+export interface PointerOptions {
+  /** Shown briefly when the wheel scrolls the page instead of zooming (e.g. "Ctrl + scroll to zoom"). */
+  readonly hint?: (text: string) => void;
+  /** Whether the embedding element has the keyboard focus (then the wheel zooms as after a click). */
+  readonly focused?: () => boolean;
+}
+
+/** Cursor motion older than this does not count towards the push velocity [ms]. */
+const VELOCITY_WINDOW_MS = 100;
+/** A cursor held still this long holds the fluid still (the push velocity drops to 0) [ms]. */
+const HOLD_MS = 150;
 
 /**
- * Pointer input on the canvas: drag pushes the fluid (a force around the point under the cursor,
- * on the plane through the tank's centre facing the camera); right button, Shift+drag or two
- * fingers orbit; the wheel or a pinch zooms. Returns a function that detaches the listeners.
+ * Pointer input on the canvas: drag pushes the fluid (src/app/push-geometry.ts: around the fluid's
+ * surface under the cursor, inside the tank, at the cursor's on-screen speed); right button,
+ * Shift+drag or two fingers orbit; a pinch zooms, and so does the wheel with Ctrl/⌘ or once the
+ * canvas was clicked or its element focused, as map embeds do: otherwise the wheel scrolls the page
+ * past it. Returns a function that detaches the listeners.
  */
-export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp): () => void {
+export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp, options: PointerOptions = {}): () => void {
   const pointers = new Map<number, { x: number; y: number }>();
   let mode: 'push' | 'orbit' | null = null;
-  let last: { point: vec3; time: number } | null = null;
   let pinch = 0;
+  /** The grab plane's view depth, and the cursor's recent positions on it. */
+  let grab: { depth: number; samples: PushSample[] } | null = null;
+  let holdTimer: ReturnType<typeof setTimeout> | undefined;
+  let wheelActive = false;
 
-  const worldPoint = (clientX: number, clientY: number): vec3 => {
+  const rayAt = (clientX: number, clientY: number) => {
     const rect = canvas.getBoundingClientRect();
-    const ndc = [((clientX - rect.left) / rect.width) * 2 - 1, 1 - ((clientY - rect.top) / rect.height) * 2];
-    const m = app.camera.matrices(canvas.width / canvas.height);
-    const inverse = mat4.invert(mat4.create(), m.viewProjection)!;
-    const near = vec4.transformMat4(vec4.create(), [ndc[0], ndc[1], 0, 1], inverse);
-    const far = vec4.transformMat4(vec4.create(), [ndc[0], ndc[1], 1, 1], inverse);
-    const a = vec3.fromValues(near[0] / near[3], near[1] / near[3], near[2] / near[3]);
-    const b = vec3.fromValues(far[0] / far[3], far[1] / far[3], far[2] / far[3]);
-    const direction = vec3.normalize(vec3.create(), vec3.subtract(vec3.create(), b, a));
-    const { min, max } = app.scene.params.domain;
-    const centre = vec3.fromValues((min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2);
-    const normal = vec3.normalize(vec3.create(), vec3.subtract(vec3.create(), m.eye, centre));
-    const t = vec3.dot(vec3.subtract(vec3.create(), centre, a), normal) / vec3.dot(direction, normal);
-    return vec3.scaleAndAdd(vec3.create(), a, direction, t);
+    const camera = app.camera.matrices(canvas.width / canvas.height);
+    const u = (clientX - rect.left) / rect.width, v = (clientY - rect.top) / rect.height;
+    return { camera, ray: pointerRay(camera, u * 2 - 1, 1 - v * 2), u, v };
   };
 
-  const push = (event: PointerEvent) => {
-    const point = worldPoint(event.clientX, event.clientY);
+  const pushAt = (clientX: number, clientY: number) => {
+    if (!grab) return;
+    const { camera, ray } = rayAt(clientX, clientY);
+    const params = app.scene.params;
+    const point = clampIntoTank(rayAtViewDepth(camera, ray, grab.depth), params);
     const now = performance.now();
-    const p = app.scene.params;
-    // The fluid follows the cursor on screen: its velocity is the cursor's displacement per
-    // simulated (not wall) time of a frame.
-    const simSecondsPerWallSecond = (app.params.substeps * p.timeStep) / (1 / 60);
-    const velocity: [number, number, number] = [0, 0, 0];
-    if (last && now > last.time) {
-      const simDt = ((now - last.time) / 1000) * simSecondsPerWallSecond;
-      for (let a = 0; a < 3; a++) velocity[a] = (point[a] - last.point[a]) / simDt;
-    }
-    last = { point, time: now };
-    const extent = Math.max(...[0, 1, 2].map((a) => p.domain.max[a] - p.domain.min[a]));
-    app.setInteraction({
-      point: [point[0], point[1], point[2]],
-      velocity,
-      radius: 0.12 * extent,
-      strength: 0.7 / (app.params.substeps * p.timeStep),
-    });
+    const samples = grab.samples.filter((s) => now - s.wallMs <= VELOCITY_WINDOW_MS);
+    const current = { point, wallMs: now };
+    app.setInteraction(pushInteraction(current, samples[0] ?? grab.samples.at(-1) ?? null, app.pace, params));
+    grab.samples = [...samples, current];
+    clearTimeout(holdTimer);
+    holdTimer = setTimeout(() => {
+      if (grab && mode === 'push') app.setInteraction(pushInteraction(current, null, app.pace, params));
+    }, HOLD_MS);
+  };
+
+  const startPush = (event: PointerEvent) => {
+    const { camera, ray, u, v } = rayAt(event.clientX, event.clientY);
+    const params = app.scene.params;
+    grab = { depth: grabDepth(camera, ray, params, null), samples: [] };
+    pushAt(event.clientX, event.clientY);
+    // The fluid's surface under the cursor, from the last frame's depth: the grab moves there once
+    // it is known (a frame or two later).
+    const [w, h] = app.renderer.gbufferSize;
+    const started = grab;
+    app.renderer
+      .readDepthAt(u * w, v * h)
+      .then((surface) => {
+        if (grab !== started || surface === null) return;
+        started.depth = grabDepth(camera, ray, params, surface);
+      })
+      .catch(() => undefined); // a lost device or a resized G-buffer: the mid-tank grab stays
   };
 
   const down = (event: PointerEvent) => {
     canvas.setPointerCapture(event.pointerId);
+    wheelActive = true;
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
     const orbit = event.button === 2 || event.shiftKey || pointers.size > 1 || !app.pushEnabled;
     mode = orbit ? 'orbit' : 'push';
-    if (pointers.size > 1) app.setInteraction(null);
-    last = null;
-    if (mode === 'push') push(event);
+    if (pointers.size > 1) {
+      grab = null;
+      app.setInteraction(null);
+    }
+    if (mode === 'push') startPush(event);
   };
   const move = (event: PointerEvent) => {
     const previous = pointers.get(event.pointerId);
@@ -72,35 +94,44 @@ export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp): () => v
       pinch = distance;
     }
     if (mode === 'orbit') app.camera.orbit(-dx * 0.006, dy * 0.006);
-    else if (mode === 'push') push(event);
+    else if (mode === 'push') pushAt(event.clientX, event.clientY);
   };
   const up = (event: PointerEvent) => {
     pointers.delete(event.pointerId);
     if (pointers.size < 2) pinch = 0;
     if (pointers.size === 0) {
       mode = null;
+      grab = null;
+      clearTimeout(holdTimer);
       app.setInteraction(null);
     }
   };
+  const leave = () => {
+    if (pointers.size === 0) wheelActive = false;
+  };
   const wheel = (event: WheelEvent) => {
+    if (!(event.ctrlKey || event.metaKey || wheelActive || options.focused?.())) {
+      options.hint?.(`${navigator.platform.startsWith('Mac') ? '⌘' : 'Ctrl'} + scroll to zoom, or click the simulation first`);
+      return; // the page scrolls
+    }
     event.preventDefault();
     app.camera.zoom(Math.exp(event.deltaY * 0.001));
   };
   const menu = (event: Event) => event.preventDefault();
 
   canvas.style.touchAction = 'none';
-  canvas.addEventListener('pointerdown', down);
-  canvas.addEventListener('pointermove', move);
-  canvas.addEventListener('pointerup', up);
-  canvas.addEventListener('pointercancel', up);
-  canvas.addEventListener('wheel', wheel, { passive: false });
-  canvas.addEventListener('contextmenu', menu);
+  const listeners: [string, EventListener, AddEventListenerOptions?][] = [
+    ['pointerdown', down as EventListener],
+    ['pointermove', move as EventListener],
+    ['pointerup', up as EventListener],
+    ['pointercancel', up as EventListener],
+    ['pointerleave', leave],
+    ['wheel', wheel as EventListener, { passive: false }],
+    ['contextmenu', menu],
+  ];
+  for (const [type, listener, opts] of listeners) canvas.addEventListener(type, listener, opts);
   return () => {
-    canvas.removeEventListener('pointerdown', down);
-    canvas.removeEventListener('pointermove', move);
-    canvas.removeEventListener('pointerup', up);
-    canvas.removeEventListener('pointercancel', up);
-    canvas.removeEventListener('wheel', wheel);
-    canvas.removeEventListener('contextmenu', menu);
+    clearTimeout(holdTimer);
+    for (const [type, listener] of listeners) canvas.removeEventListener(type, listener);
   };
 }

@@ -1,35 +1,99 @@
 import { CFL_WARNING, type FrameStats } from './fluid-app.ts';
+import { RollingMedian } from './median.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 
-/** The statistics overlay: one line per figure, the per-pass breakdown on demand (click). */
+/** Frames the frame time's median is taken over: one slow frame (a rebuild, a compile) does not show as the frame rate. */
+const FRAME_WINDOW = 15;
+/** An overlay in an element smaller than this [CSS px] starts collapsed (an iframe in a course page). */
+const SMALL_WIDTH = 720;
+const SMALL_HEIGHT = 480;
+/** Where the user's choice to collapse or expand is kept across reloads and instances. */
+const STORAGE_KEY = 'sph-fluid:stats-collapsed';
+
+function storedCollapsed(): boolean | null {
+  try {
+    const v = globalThis.localStorage?.getItem(STORAGE_KEY);
+    return v === null || v === undefined ? null : v === '1';
+  } catch {
+    return null; // storage blocked (sandboxed iframe, privacy mode): the choice lasts for the page
+  }
+}
+
+/**
+ * The statistics overlay: a summary line with a toggle that collapses the rest (the choice is
+ * kept), one line per figure, and the per-pass breakdown on demand (click the figures).
+ */
 export class StatsOverlay {
   readonly element: HTMLElement;
+  private readonly toggle: HTMLButtonElement;
+  private readonly summary: HTMLElement;
   private readonly lines: HTMLElement;
   private readonly breakdown: HTMLElement;
   private expanded = false;
-  private smoothedFps = 0;
+  private collapsed: boolean | null = storedCollapsed();
+  private readonly frameMs = new RollingMedian(FRAME_WINDOW);
 
   constructor(doc: Document) {
     this.element = doc.createElement('div');
     this.element.className = 'sph-stats';
-    this.element.title = 'click for the per-pass GPU times';
+    const head = doc.createElement('div');
+    head.className = 'sph-stats-head';
+    this.toggle = doc.createElement('button');
+    this.toggle.type = 'button';
+    this.toggle.className = 'sph-stats-toggle';
+    this.summary = doc.createElement('span');
+    this.summary.className = 'sph-stats-summary';
+    this.summary.textContent = 'stats';
+    head.append(this.toggle, this.summary);
     this.lines = doc.createElement('div');
+    this.lines.className = 'sph-stats-lines';
+    this.lines.title = 'click for the per-pass GPU times';
     this.breakdown = doc.createElement('div');
     this.breakdown.className = 'sph-breakdown';
     this.breakdown.hidden = true;
-    this.element.append(this.lines, this.breakdown);
-    this.element.addEventListener('click', () => {
+    this.element.append(head, this.lines, this.breakdown);
+    head.addEventListener('click', () => this.setCollapsed(!this.isCollapsed, true));
+    this.lines.addEventListener('click', () => {
       this.expanded = !this.expanded;
       this.breakdown.hidden = !this.expanded;
     });
+    this.render();
+  }
+
+  /** Collapsed: the user's last choice, else collapsed in a small element. */
+  get isCollapsed(): boolean {
+    if (this.collapsed !== null) return this.collapsed;
+    const host = this.element.parentElement;
+    return host !== null && host.clientWidth > 0 && (host.clientWidth < SMALL_WIDTH || host.clientHeight < SMALL_HEIGHT);
+  }
+
+  setCollapsed(collapsed: boolean, remember = false): void {
+    this.collapsed = collapsed;
+    if (remember)
+      try {
+        globalThis.localStorage?.setItem(STORAGE_KEY, collapsed ? '1' : '0');
+      } catch {
+        // see storedCollapsed
+      }
+    this.render();
+  }
+
+  /** Forgets the frame times and scene lines of the previous scene or run. */
+  reset(): void {
+    this.frameMs.clear();
+    this.lines.replaceChildren();
+    this.breakdown.replaceChildren();
   }
 
   update(s: FrameStats): void {
-    this.smoothedFps = this.smoothedFps === 0 ? s.fps : 0.9 * this.smoothedFps + 0.1 * s.fps;
+    if (s.frameMs > 0) this.frameMs.push(s.frameMs);
+    const frameMs = this.frameMs.value;
+    const fps = frameMs > 0 ? 1000 / frameMs : 0;
+    const rate = frameMs > 0 ? `${fps >= 100 ? fps.toFixed(0) : fps.toPrecision(3)} fps · frame ${frameMs >= 100 ? frameMs.toFixed(0) : frameMs.toFixed(1)} ms` : 'first frames';
+    this.summary.textContent = `${rate} · ${s.particles.toLocaleString('en')} particles`;
     const rows = [
-      `${s.particles.toLocaleString('en')} particles · ${s.stepsPerFrame} steps/frame`,
-      `${this.smoothedFps.toFixed(0)} fps · frame ${s.frameMs.toFixed(1)} ms`,
+      `${s.stepsPerFrame} steps/frame · frame time: median of the last ${FRAME_WINDOW} frames`,
       `step ${s.stepMs !== null ? `${s.stepMs.toFixed(2)} ms` : '–'} · render ${s.renderMs !== null ? `${s.renderMs.toFixed(2)} ms` : '–'} (GPU)`,
       `t = ${s.simTime.toFixed(3)} s · ${s.speed > 0 ? `${s.speed >= 0.995 ? 'real time' : `×${s.speed.toPrecision(2)} real time`}` : ''}`,
       `dt = ${(s.dt * 1000).toPrecision(3)} ms${s.limitedBy ? ` (adaptive, ${s.limitedBy} limit)` : ' (fixed)'}`,
@@ -48,6 +112,17 @@ export class StatsOverlay {
     if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cfl > CFL_WARNING ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
     this.lines.replaceChildren(...rows.map((text) => this.row(text)));
     if (this.expanded) this.breakdown.replaceChildren(...s.passes.map((p) => this.row(`${p.label} ${p.ms.toFixed(3)} ms`)));
+    this.render();
+  }
+
+  private render(): void {
+    const collapsed = this.isCollapsed;
+    this.element.classList.toggle('sph-collapsed', collapsed);
+    this.lines.hidden = collapsed;
+    this.breakdown.hidden = collapsed || !this.expanded;
+    this.toggle.textContent = collapsed ? '▸' : '▾';
+    this.toggle.setAttribute('aria-expanded', String(!collapsed));
+    this.toggle.setAttribute('aria-label', collapsed ? 'show the statistics' : 'hide the statistics');
   }
 
   private row(text: string): HTMLElement {

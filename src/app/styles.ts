@@ -8,9 +8,14 @@ ${guiCss}
 :host(:focus) { outline: 2px solid #4aa3f0; outline-offset: -2px; }
 .sph-root { position: absolute; inset: 0; font: 12px/1.35 system-ui, sans-serif; color: #e8edf3; }
 canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
-.sph-stats { position: absolute; left: 8px; top: 8px; padding: 6px 8px; background: rgba(10, 14, 20, 0.62); border-radius: 4px;
-  font: 11px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; cursor: pointer; user-select: none; max-width: calc(100% - 16px); }
+.sph-stats { position: absolute; left: 8px; top: 8px; padding: 4px 8px; background: rgba(10, 14, 20, 0.62); border-radius: 4px;
+  font: 11px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; cursor: pointer; user-select: none; max-width: calc(100% - 16px);
+  max-height: calc(100% - 16px); overflow: auto; box-sizing: border-box; }
 .sph-stats[hidden] { display: none; }
+.sph-stats-head { display: flex; gap: 6px; align-items: baseline; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
+.sph-stats-toggle { font: inherit; border: none; background: transparent; color: inherit; padding: 0 2px; cursor: pointer; }
+.sph-stats-lines { margin-top: 2px; }
+.sph-stats-lines[hidden], .sph-breakdown[hidden] { display: none; }
 .sph-breakdown { margin-top: 4px; padding-top: 4px; border-top: 1px solid rgba(255, 255, 255, 0.2); }
 .sph-panel { position: absolute; right: 0; top: 0; max-height: 100%; overflow: auto; }
 .sph-panel[hidden] { display: none; }
@@ -22,5 +27,16 @@ canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block
 .sph-message span { flex: 1; }
 .sph-message button { font: inherit; border: 1px solid rgba(255, 255, 255, 0.5); background: transparent; color: inherit; border-radius: 3px; padding: 1px 8px; cursor: pointer; }
 .sph-message .sph-close { border: none; font-size: 16px; padding: 0 4px; }
-.sph-unavailable { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 24px; text-align: center; font-size: 14px; }
+.sph-card-area { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 16px; pointer-events: none; }
+.sph-card-area[hidden] { display: none; }
+.sph-card { pointer-events: auto; max-width: min(460px, 100%); max-height: 100%; overflow: auto; box-sizing: border-box; padding: 16px 20px; border-radius: 8px;
+  background: rgba(16, 21, 29, 0.94); box-shadow: 0 2px 12px rgba(0, 0, 0, 0.5); text-align: center; font-size: 13px; line-height: 1.5; }
+.sph-card h2 { margin: 0 0 6px; font-size: 15px; }
+.sph-spinner { display: inline-block; width: 14px; height: 14px; margin-right: 8px; vertical-align: -2px; border: 2px solid rgba(255, 255, 255, 0.25);
+  border-top-color: #8cc4ff; border-radius: 50%; animation: sph-spin 0.9s linear infinite; }
+@keyframes sph-spin { to { transform: rotate(360deg); } }
+@media (prefers-reduced-motion: reduce) { .sph-spinner { animation: none; } }
+.sph-hint { position: absolute; left: 50%; top: 50%; transform: translate(-50%, -50%); padding: 8px 14px; border-radius: 6px; background: rgba(0, 0, 0, 0.72);
+  font-size: 14px; pointer-events: none; opacity: 0; transition: opacity 0.2s; }
+.sph-hint.sph-shown { opacity: 1; }
 `;

@@ -153,7 +153,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     help: 'Drag on the fluid to push it (orbit with the right button, Shift+drag or two fingers).', group: 'page', effect: 'physics',
   },
   stats: { kind: 'boolean', default: true, label: 'stats', help: 'Show the statistics overlay.', group: 'page', effect: 'page' },
-  controls: { kind: 'boolean', default: true, label: 'controls', help: 'Show the control panel.', group: 'page', effect: 'page' },
+  controls: { kind: 'boolean', default: true, label: 'controls', help: 'Show the control panel (the demo page shows it unless 0; embed.html and <sph-fluid> only when given).', group: 'page', effect: 'page' },
 };
 
 export const PARAM_KEYS = Object.keys(PARAMS) as ParamKey[];

@@ -183,6 +183,29 @@ export class Renderer {
     );
   }
 
+  /**
+   * The linear view depth the last submitted frame drew at G-buffer pixel (x, y), or null where no
+   * particle was (the pointer's push picks the fluid's surface with it). One texel, read back
+   * asynchronously after the frames already queued.
+   */
+  async readDepthAt(x: number, y: number): Promise<number | null> {
+    const g = this.gbuffer;
+    if (!g) return null;
+    const origin = { x: Math.min(g.width - 1, Math.max(0, Math.floor(x))), y: Math.min(g.height - 1, Math.max(0, Math.floor(y))) };
+    const buffer = this.device.createBuffer({ label: 'depth pick', size: 4, usage: GPUBufferUsage.COPY_DST | GPUBufferUsage.MAP_READ });
+    const encoder = this.device.createCommandEncoder({ label: 'depth pick' });
+    encoder.copyTextureToBuffer({ texture: g.rawDepth, origin }, { buffer }, { width: 1, height: 1 });
+    this.device.queue.submit([encoder.finish()]);
+    try {
+      await buffer.mapAsync(GPUMapMode.READ);
+      const depth = new Float32Array(buffer.getMappedRange())[0];
+      buffer.unmap();
+      return depth > 0 ? depth : null;
+    } finally {
+      buffer.destroy();
+    }
+  }
+
   /** The G-buffer textures, for tests that read them back. */
   get textures(): GBuffer | undefined {
     return this.gbuffer;

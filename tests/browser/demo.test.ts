@@ -151,7 +151,12 @@ describe('errors the user can act on', () => {
     });
     await p.goto('/index.html');
     const r = await p.run<{ messages: string[] }>(FIXTURE, 'ready', '#fluid', 0);
-    expect(r.messages.join('\n')).toMatch(/does not expose WebGPU.*Chrome or Edge 113/);
+    // A card centred in the canvas area (within a pixel), not a dismissable bar under it.
+    const card = await p.run<{ text: string | null; offset: [number, number]; dismissable: boolean }>('/tests/browser/fixtures/first-use.ts', 'card', '#fluid');
+    expect(card.text).toMatch(/WebGPU is not available.*does not expose WebGPU.*Chrome or Edge 113/);
+    expect(Math.max(...card.offset.map(Math.abs))).toBeLessThan(1);
+    expect(card.dismissable).toBe(false);
+    expect(r.messages).toEqual([]);
     expect(p.errors.splice(0).some((e) => e.includes('does not expose WebGPU'))).toBe(true);
   });
 });
