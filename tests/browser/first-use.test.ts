@@ -162,4 +162,14 @@ describe('first use: <sph-fluid> in a page', () => {
     // One line of 11 px type: under 5 % of the frame (the expanded overlay took ~40 %).
     expect(r.overlayFraction).toBeLessThan(0.05);
   });
+
+  it('npm run shot -- --time runs to the simulated time, not a step count', async () => {
+    const r = await page().run<{ simTime: number; steps: number; maxDt: number }>(FIXTURE, 'shotToTime', 0.03);
+    console.log(`shot --time 0.03: t = ${r.simTime} s after ${r.steps} steps`);
+    // It ends at or past the time, by less than one step (no step is longer than the largest dt);
+    // the clock is float32 (7 digits).
+    expect(r.simTime).toBeGreaterThanOrEqual(0.03 - 1e-7);
+    expect(r.simTime - 0.03).toBeLessThan(r.maxDt);
+    expect(r.steps).toBeGreaterThanOrEqual(Math.floor(0.03 / r.maxDt));
+  });
 });
