@@ -1,5 +1,5 @@
 /**
- * npm run walkthrough [-- --out docs]: the screenshots of docs/walkthrough.md, taken headless
+ * npm run walkthrough [-- --out docs] [--only push,overlay,no-webgpu,scene-change]: the screenshots of docs/walkthrough.md, taken headless
  * (SwiftShader) from the app as a new user meets it: a push, the stats overlay, the compiling and
  * no-WebGPU cards, the wheel hint, a change of scene with the slow-device offer. The stills of
  * `npm run shot -- --time` are taken by that command (see docs/walkthrough.md).
@@ -12,6 +12,8 @@ import { parseArgs } from '../bench/lib/headless.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const outDir = String(args.get('out') ?? 'docs');
+const only = typeof args.get('only') === 'string' ? new Set(String(args.get('only')).split(',')) : null;
+const want = (part: string) => only === null || only.has(part);
 const server = await startDevServer();
 const browser = await launchBrowser();
 
@@ -40,7 +42,7 @@ async function shot(page: Page, name: string, selector?: string): Promise<void> 
 
 try {
   // 1. The push: the dam break without gravity (it stays put unless pushed), dragged across.
-  {
+  if (want('push')) {
     const page = await open('/index.html?scene=dam-break&gravity=0&particles=4096&realtime=0&substeps=4&controls=0&stats=0', 720, 420);
     await call(page, DEMO, 'ready', '#fluid', 3);
     await shot(page, 'push-before');
@@ -60,7 +62,7 @@ try {
 
   // 2. The overlay at the README iframe's size: collapsed by default, expanded by its toggle.
   // 3. The compiling card, shot as soon as the element is added.
-  {
+  if (want('overlay')) {
     const page = await open('/tests/browser/pages/blank.html', 680, 400);
     await page.evaluate(() => localStorage.removeItem('sph-fluid:stats-collapsed'));
     await page.evaluate(`import('/src/app/element.ts').then((m) => m.defineSphFluid())`);
@@ -86,13 +88,12 @@ try {
     const centre = await call<{ x: number; y: number }>(page, FIXTURE, 'canvasCentre', '#sized');
     await page.mouse.move(centre.x, centre.y);
     await page.mouse.wheel({ deltaY: 60 });
-    await new Promise((r) => setTimeout(r, 300));
     await shot(page, 'wheel-hint');
     await page.close();
   }
 
   // 3b. No WebGPU.
-  {
+  if (want('no-webgpu')) {
     const page = await open('/index.html', 720, 420, (p) =>
       p.evaluateOnNewDocument(() => Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true })),
     );
@@ -102,7 +103,7 @@ try {
   }
 
   // 5. A change of scene: the count it brings is said, and on this slow device a smaller one offered.
-  {
+  if (want('scene-change')) {
     const page = await open('/index.html?particles=4096', 1000, 560);
     await call(page, DEMO, 'ready', '#fluid', 2);
     await call(page, DEMO, 'setParams', '#fluid', { scene: 'drop' });

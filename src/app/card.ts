@@ -62,7 +62,7 @@ export class Hint {
     this.element.setAttribute('aria-live', 'polite');
   }
 
-  show(text: string, ms = 1500): void {
+  show(text: string, ms = 2500): void {
     this.element.textContent = text;
     this.element.classList.add('sph-shown');
     clearTimeout(this.timer);

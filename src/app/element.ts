@@ -70,6 +70,7 @@ export class SphFluidElement extends HTMLElement {
     this.stats = new StatsOverlay(document);
     this.panelContainer = document.createElement('div');
     this.panelContainer.className = 'sph-panel';
+    this.stats.element.hidden = true; // until the simulation runs
     this.card = new CenterCard(document);
     this.hint = new Hint(document);
     container.append(this.canvas, this.stats.element, this.hint.element, this.card.element, this.panelContainer, this.messages.element);
