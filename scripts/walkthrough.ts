@@ -94,8 +94,9 @@ try {
 
   // 3b. No WebGPU.
   if (want('no-webgpu')) {
+    // As a string: tsx's transform of a function would reach the page with helpers it lacks.
     const page = await open('/index.html', 720, 420, (p) =>
-      p.evaluateOnNewDocument(() => Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true })),
+      p.evaluateOnNewDocument(`Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true })`),
     );
     await call(page, DEMO, 'ready', '#fluid', 0);
     await shot(page, 'no-webgpu');

@@ -224,6 +224,7 @@ export class SphFluidElement extends HTMLElement {
       app.events.on('reset', () => {
         this.stats.reset();
         this.stepTimes = [];
+        this.messages.clear('slow-device'); // measured at the previous count
       }),
       app.events.on('warning', (w) => this.showWarning(w)),
       app.events.on('change', (c) => {
