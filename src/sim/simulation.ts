@@ -4,7 +4,7 @@ import { deriveConstants, type DerivedConstants, type SphParameters } from '../p
 import { checkCapacity } from './capacity.ts';
 import { CELLS_PER_H } from './constants.ts';
 import { gridForDomain, type GridSpec } from '../physics/grid.ts';
-import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourStride, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourStride, packDfsphParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
 import { stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
@@ -20,6 +20,13 @@ import { DensityPass } from './passes/density.ts';
 import { ForcesPass } from './passes/forces.ts';
 import { TimestepPass } from './passes/timestep.ts';
 import { StatsPass, type FluidStats } from './passes/stats.ts';
+import { DfsphFactorPass } from './passes/dfsph-factor.ts';
+import { DfsphSolvePass } from './passes/dfsph-solve.ts';
+import { DfsphIntegratePass } from './passes/dfsph-integrate.ts';
+import { DfsphBuffers } from './dfsph-buffers.ts';
+import { DfsphBudget } from './dfsph-budget.ts';
+import { WORKGROUP_SIZE } from './constants.ts';
+import { dfsphSettings, solverOf } from '../physics/parameters.ts';
 
 export type { StepStateReadback };
 
@@ -82,6 +89,13 @@ export interface GridReadback {
 
 type StageSet = { passes: SimStage[]; destroy(): void };
 
+/** A pass whose shader variant follows the features (terms compiled in or out). */
+type FeaturedStage = SimStage & { setFeatures(f: StepFeatures): Promise<void> };
+
+function isFeatured(stage: SimStage): stage is FeaturedStage {
+  return typeof (stage as Partial<FeaturedStage>).setFeatures === 'function';
+}
+
 /** A wall table of zeros, with a valid range (ghost walls compiled in at zero strength). */
 function zeroWallTable(): ArrayBuffer {
   const table = new Float32Array(WALL_TABLE.size / 4);
@@ -96,9 +110,12 @@ function zeroWallTable(): ArrayBuffer {
  * steps into a command encoder. DOM-free: it needs only a GPUDevice, so the same code runs in a
  * page, under Node (Dawn) and in tests.
  *
- * One step (all compute passes, no CPU work or readback):
- *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density → forces
- *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density → forces
+ * One step (all compute passes, no CPU work or readback): the shared front half
+ *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density
+ *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density
+ * then the solver's passes
+ *   WCSPH: forces (pressure, viscosity, gravity, integration, walls)
+ *   DFSPH: dfsph factor → divergence solve → non-pressure forces (v*) → density solve → dfsph integrate
  * then timestep (the clock, and with adaptive stepping the next dt from GPU max-reductions).
  */
 export class Simulation {
@@ -106,6 +123,10 @@ export class Simulation {
   private readonly paramsBuffer: GPUBuffer;
   private readonly stepState: GPUBuffer;
   private wallsBuffer?: GPUBuffer;
+  /** DFSPH's buffers, while the solver is DFSPH. */
+  private dfsph?: DfsphBuffers;
+  /** DFSPH's encoded iterations per solve, following what the GPU reports. */
+  private budget: DfsphBudget;
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
   private readonly prune: boolean;
@@ -120,6 +141,7 @@ export class Simulation {
   /** The wall table was created or dropped: the passes' bind groups must follow. */
   private rebindWalls = false;
   private snapshotBusy = false;
+  /** The passes of each sort method built so far, for the current solver. */
   private readonly stageSets = new Map<SortMethod, StageSet>();
   private particles: ParticleBuffers;
   private grid: GridBuffers;
@@ -141,6 +163,7 @@ export class Simulation {
     this.cellsPerH = setup.cellsPerH ?? CELLS_PER_H;
     this.neighbourList = setup.neighbourList ?? true;
     this.gpuGrid = gridForDomain(setup.params.domain, setup.params.smoothingRadius / this.cellsPerH);
+    this.budget = new DfsphBudget(dfsphSettings(setup.params).maxIterations);
     const count = setup.positions.length / 3;
     checkCapacity(device.limits, count, this.gpuGrid.cellCount, this.listStride(setup.params));
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
@@ -148,6 +171,7 @@ export class Simulation {
 
     this.particles = new ParticleBuffers(this.buffers, count, this.listStride(setup.params));
     this.grid = new GridBuffers(this.buffers, this.gpuGrid.cellCount);
+    this.followSolver();
     this.uploadParticles(setup.positions, setup.velocities);
     this.writeParams();
   }
@@ -205,7 +229,7 @@ export class Simulation {
   get features(): StepFeatures {
     const derived = stepFeatures(this.params, this.interactionCompiled);
     if (this.prune) return derived;
-    return { viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
+    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
   }
 
   /** Encodes one step. With a recording profiler, each pass is timed under its label. */
@@ -237,10 +261,19 @@ export class Simulation {
     const constants = deriveConstants(params);
     const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
     checkCapacity(this.device.limits, this.particles.count, grid.cellCount, this.listStride(params));
+    const solverChanged = solverOf(params) !== solverOf(this.params);
+    if (dfsphSettings(params).maxIterations !== dfsphSettings(this.params).maxIterations) this.budget.setMaximum(dfsphSettings(params).maxIterations);
     this.params = params;
     this.constants = constants;
     this.gpuGrid = grid;
     let rebind = this.particles.setNeighbourStride(this.listStride(params));
+    if (solverChanged) {
+      // Another solver's passes and buffers: drop this one's, build the other's.
+      this.followSolver();
+      for (const set of this.stageSets.values()) set.destroy();
+      this.stageSets.clear();
+      rebind = true;
+    }
     if (grid.cellCount !== this.grid.cellCount) {
       this.grid.destroy();
       this.grid = new GridBuffers(this.buffers, grid.cellCount);
@@ -249,6 +282,7 @@ export class Simulation {
     if (rebind) this.rebind();
     this.writeParams();
     this.writeTimeStep();
+    await this.stagesFor(this.sort);
     await this.prepareFeatures();
   }
 
@@ -283,6 +317,7 @@ export class Simulation {
       checkCapacity(this.device.limits, count, this.gpuGrid.cellCount, this.listStride(this.params));
       this.particles.destroy();
       this.particles = new ParticleBuffers(this.buffers, count, this.listStride(this.params));
+      this.followSolver(true);
       this.rebind();
       this.writeParams();
     }
@@ -334,7 +369,7 @@ export class Simulation {
           positions: new Float32Array(bytes, 0, 4 * count),
           velocities: new Float32Array(bytes, 16 * count, 4 * count),
           density: new Float32Array(bytes, 32 * count, count),
-          step: decodeStepState(bytes.slice(36 * count)),
+          step: this.observe(decodeStepState(bytes.slice(36 * count))),
         };
       } finally {
         this.snapshotBusy = false;
@@ -375,8 +410,10 @@ export class Simulation {
   }
 
   /** After submit: the statistics encoded in this frame, or null. */
-  collectStats(): Promise<FluidStats | null> {
-    return this.statsPass ? this.statsPass.collect() : Promise.resolve(null);
+  async collectStats(): Promise<FluidStats | null> {
+    const stats = this.statsPass ? await this.statsPass.collect() : null;
+    if (stats) this.observe(stats.step);
+    return stats;
   }
 
   /** Names every buffer the simulation holds and its size (for memory accounting). */
@@ -399,14 +436,21 @@ export class Simulation {
       velocities: new Float32Array(velocities),
       ids: new Uint32Array(ids),
       density: new Float32Array(density),
-      step: decodeStepState(step),
+      step: this.observe(decodeStepState(step)),
     };
+  }
+
+  /** DFSPH's factor α' of each particle in the last step, in `current`'s order (tests and analysis). */
+  async readDfsphFactors(): Promise<Float32Array> {
+    if (!this.dfsph) throw new Error('readDfsphFactors: the solver is not DFSPH');
+    const [factors] = await this.readBuffers([this.dfsph.factors]);
+    return new Float32Array(factors).filter((_, k) => k % 4 === 3);
   }
 
   /** Just the GPU-side step state (dt, time, counters). */
   async readStepState(): Promise<StepStateReadback> {
     const [bytes] = await this.readBuffers([this.stepState]);
-    return decodeStepState(bytes);
+    return this.observe(decodeStepState(bytes));
   }
 
   /** The last step's sorted keys and indices (first N entries) and voxel starts. */
@@ -428,7 +472,7 @@ export class Simulation {
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid };
+    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid, dfsph: this.dfsph };
   }
 
   /** Selects (compiling on first use) the variants of every pass for the current features. */
@@ -438,30 +482,70 @@ export class Simulation {
       this.rebind();
     }
     const f = this.features;
-    const featured = [...this.stageSets.values()].flatMap((set) => set.passes).filter((p) => p instanceof ForcesPass || p instanceof DensityPass);
-    await Promise.all([...featured.map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
+    const passes = [...this.stageSets.values()].flatMap((set) => set.passes);
+    this.applyBudget();
+    await Promise.all([...passes.filter(isFeatured).map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
   }
 
   private async stagesFor(sort: SortMethod): Promise<StageSet> {
     const existing = this.stageSets.get(sort);
     if (existing) return existing;
     const d = this.device;
-    const [reorder, density, forces] = await Promise.all([
-      ReorderPass.create(d),
-      DensityPass.create(d, this.features, this.cellsPerH),
-      ForcesPass.create(d, this.features, this.cellsPerH),
-    ]);
+    const [reorder, density, solver] = await Promise.all([ReorderPass.create(d), DensityPass.create(d, this.features, this.cellsPerH), this.solverStages()]);
     let set: StageSet;
     if (sort === 'counting') {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
-      set = { passes: [insert, scan, scatter, reorder, density, forces], destroy: () => scan.destroy() };
+      set = { passes: [insert, scan, scatter, reorder, density, ...solver], destroy: () => scan.destroy() };
     } else {
       const [bitonic, index] = await Promise.all([BitonicSortPass.create(d, this.buffers), GridIndexPass.create(d)]);
-      set = { passes: [bitonic, index, reorder, density, forces], destroy: () => bitonic.destroy() };
+      set = { passes: [bitonic, index, reorder, density, ...solver], destroy: () => bitonic.destroy() };
     }
     for (const pass of set.passes) pass.bind(this.resources);
     this.stageSets.set(sort, set);
+    this.applyBudget();
     return set;
+  }
+
+  /** The passes after the density pass: the pressure solver's. */
+  private async solverStages(): Promise<SimStage[]> {
+    const d = this.device;
+    const f = this.features;
+    const forces = ForcesPass.create(d, f, this.cellsPerH);
+    if (f.solver === 'wcsph') return [await forces];
+    return Promise.all([
+      DfsphFactorPass.create(d, f, this.cellsPerH),
+      DfsphSolvePass.create(d, 'divergence', f, this.cellsPerH),
+      forces,
+      DfsphSolvePass.create(d, 'density', f, this.cellsPerH),
+      DfsphIntegratePass.create(d, f),
+    ]);
+  }
+
+  /**
+   * DFSPH's buffers exist exactly while the solver is DFSPH (remade, warm start zeroed, when
+   * `resize` says the particle count changed); the caller rebinds.
+   */
+  private followSolver(resize = false): void {
+    const wanted = solverOf(this.params) === 'dfsph';
+    if (this.dfsph && (!wanted || resize)) {
+      this.dfsph.destroy();
+      this.dfsph = undefined;
+    }
+    if (wanted && !this.dfsph) this.dfsph = new DfsphBuffers(this.buffers, this.particles.count);
+  }
+
+  /** The encoded iterations, into the solve passes and the uniforms the checks read. */
+  private applyBudget(): void {
+    const [divergence, density] = this.budget.limits;
+    for (const set of this.stageSets.values())
+      for (const pass of set.passes) if (pass instanceof DfsphSolvePass) pass.iterations = pass.solve === 'density' ? density : divergence;
+    this.writeParams();
+  }
+
+  /** Every readback of the step state lets the DFSPH budget follow the solves (no readback of its own). */
+  private observe(step: StepStateReadback): StepStateReadback {
+    if (this.dfsph && this.budget.observe(step)) this.applyBudget();
+    return step;
   }
 
   private rebind(): void {
@@ -478,6 +562,10 @@ export class Simulation {
 
   private writeParams(): void {
     this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction, this.particles.neighbourStride));
+    if (this.dfsph) {
+      const limits = this.device.limits;
+      this.device.queue.writeBuffer(this.dfsph.params, 0, packDfsphParams(this.params, this.particles.count, WORKGROUP_SIZE, limits.maxComputeWorkgroupsPerDimension, this.budget.limits));
+    }
     // The wall table exists only while ghost walls are compiled in (a reflecting-walls scene has
     // none); unpruned reflecting walls get an all-zero table (ghost walls of zero strength).
     if (this.features.ghostWalls) {
@@ -516,7 +604,11 @@ export class Simulation {
     q.writeBuffer(this.particles.current.velocities, 0, vel4);
     q.writeBuffer(this.particles.current.ids, 0, ids);
     q.writeBuffer(this.particles.density, 0, new Float32Array(n));
+    if (this.dfsph) q.writeBuffer(this.dfsph.warmStart, 0, new Float32Array(2 * n));
     q.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
+    // The step state's solve counters start again from zero: so does what the budget learnt.
+    this.budget.reset();
+    if (this.dfsph) this.applyBudget();
     this.writeTimeStep();
   }
 
