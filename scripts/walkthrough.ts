@@ -105,12 +105,12 @@ try {
 
   // 5. A change of scene: the count it brings is said, and on this slow device a smaller one offered.
   if (want('scene-change')) {
-    const page = await open('/index.html?particles=4096', 1000, 560);
+    const page = await open('/index.html?particles=4096', 900, 480);
     await call(page, DEMO, 'ready', '#fluid', 2);
     await call(page, DEMO, 'setParams', '#fluid', { scene: 'drop' });
     await page.waitForFunction(
       () => (document.getElementById('fluid') as unknown as { messageTexts: string[] }).messageTexts.some((m) => m.includes('per step')),
-      { timeout: 300_000 },
+      { timeout: 900_000 }, // five frames of 32,768 particles on SwiftShader
     );
     await shot(page, 'scene-change');
     await page.close();
