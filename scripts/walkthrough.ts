@@ -103,15 +103,18 @@ try {
     await page.close();
   }
 
-  // 5. A change of scene: the count it brings is said, and on this slow device a smaller one offered.
+  // 5. A change of scene: the count it brings is said, and on a slow device a smaller one offered
+  // (once five frames at the new count have measured the step).
   if (want('scene-change')) {
-    const page = await open('/index.html?particles=4096', 900, 480);
+    const page = await open('/index.html?particles=2048', 900, 480);
     await call(page, DEMO, 'ready', '#fluid', 2);
-    await call(page, DEMO, 'setParams', '#fluid', { scene: 'drop' });
-    await page.waitForFunction(
-      () => (document.getElementById('fluid') as unknown as { messageTexts: string[] }).messageTexts.some((m) => m.includes('per step')),
-      { timeout: 900_000 }, // five frames of 32,768 particles on SwiftShader
-    );
+    await call(page, DEMO, 'setParams', '#fluid', { scene: 'hydrostatic' });
+    const offered = await page
+      .waitForFunction(() => (document.getElementById('fluid') as unknown as { messageTexts: string[] }).messageTexts.some((m) => m.includes('per step')), {
+        timeout: 600_000,
+      })
+      .then(() => true, () => false);
+    if (!offered) console.log('walkthrough: no smaller count offered (the step fits a frame here)');
     await shot(page, 'scene-change');
     await page.close();
   }
