@@ -1,8 +1,8 @@
 /**
- * npm run bench:render [-- --counts 16384,65536 --width 1920 --height 1080 --iterations 0,30 --gpu]
+ * npm run bench:render [-- --counts 16384,65536 --width 1920 --height 1080 --iterations 0,30 --tag before --gpu]
  *
  * Per-pass GPU time of rendering one frame, with and without fragment culling to the fluid's
- * screen rectangle. Writes bench/results/render-<adapter>.json and .md.
+ * screen rectangle. Writes bench/results/render-[<tag>-]<adapter>.json and .md.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
@@ -49,7 +49,8 @@ const markdown = [
   ...rows,
 ].join('\n');
 mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
-const base = `render-${slug(result.adapter)}`;
+const tag = args.get('tag');
+const base = `render-${typeof tag === 'string' ? `${slug(tag)}-` : ''}${slug(result.adapter)}`;
 writeFileSync(new URL(`./results/${base}.json`, import.meta.url), JSON.stringify({ kind: 'render-benchmark', date: new Date().toISOString(), adapter: result.adapter, browser: browserVersion, machine: machineDescription(), config, points: result.points }, null, 2) + '\n');
 writeFileSync(new URL(`./results/${base}.md`, import.meta.url), markdown + '\n');
 console.log(`\n${markdown}\n\nbench: wrote bench/results/${base}.json and .md`);

@@ -1,0 +1,54 @@
+import { describe, expect, it } from 'vitest';
+import { OrbitCamera, type OrbitPose } from '../../src/render/camera.ts';
+import { surfaceRoughness, type SurfaceRoughness } from '../../src/render/roughness.ts';
+import { SCENES } from '../../src/scenes/catalog.ts';
+import { usePage } from './harness/page.ts';
+import { floatsOf } from './harness/render.ts';
+import type { SceneRenderRequest, SceneRenderResult } from './fixtures/render.ts';
+
+const a = 0.05715;
+const W = 480, H = 320;
+/** Looking down at the hydrostatic tank's top face (a × a/2 at y ≈ 2a) from above and in front. */
+const POSE: OrbitPose = { target: [a / 2, 1.9 * a, a / 4], distance: 2.2 * a, yaw: 0.5, pitch: 0.85, fov: 0.8 };
+const TOP_FACE = { above: 1.75 * a, extent: SCENES.hydrostatic.domain, margin: 0.15 };
+const COUNTS = [4096, 65536];
+const SCALES = [1, 0.5];
+
+/** The settled hydrostatic tank's top-face roughness at each resolution scale. */
+async function measure(run: <T>(m: string, e: string, ...args: unknown[]) => Promise<T>, particles: number): Promise<SurfaceRoughness[]> {
+  const request: SceneRenderRequest = {
+    scene: 'hydrostatic',
+    values: { particles },
+    steps: 50,
+    width: W,
+    height: H,
+    pose: POSE,
+    frames: SCALES.map((scale) => ({ scale })),
+  };
+  const result = await run<SceneRenderResult>('/tests/browser/fixtures/render.ts', 'renderScene', request);
+  const camera = new OrbitCamera(POSE).matrices(W / H);
+  return result.frames.map((f) =>
+    surfaceRoughness({ depth: floatsOf(f.smoothDepth), width: f.gbufferWidth, height: f.gbufferHeight, view: camera.view, inverseProjection: camera.inverseProjection }, TOP_FACE),
+  );
+}
+
+describe('surface roughness of the settled hydrostatic tank (its top is flat)', () => {
+  const page = usePage();
+
+  it('is low and the same at 4,096 and 65,536 particles, at scale 1 and 0.5', async () => {
+    const values: { particles: number; scale: number; r: SurfaceRoughness }[] = [];
+    for (const particles of COUNTS) (await measure(page().run, particles)).forEach((r, k) => values.push({ particles, scale: SCALES[k], r }));
+    for (const v of values)
+      console.log(`roughness: ${v.particles} particles, scale ${v.scale}: tilt ${v.r.meanTiltDegrees.toFixed(2)}°, neighbours ${v.r.meanNeighbourDegrees.toFixed(3)}° over ${v.r.pixels} pixels`);
+    const tilts = values.map((v) => v.r.meanTiltDegrees);
+    // The face covers ~5,700 G-buffer pixels at scale 1 and a quarter of that at 0.5.
+    for (const v of values) expect(v.r.pixels).toBeGreaterThan(1000 * v.scale * v.scale);
+    // Beads: the unsmoothed spheres' tilt is ~35°; a surface that reads as water is a few degrees.
+    expect(tilts[0]).toBeLessThan(ROUGHNESS_BOUND_DEGREES);
+    // Smoothing that follows the particles' size on screen gives the same tilt at every count and scale.
+    expect(Math.max(...tilts) / Math.min(...tilts)).toBeLessThan(1.25);
+  });
+});
+
+/** The mean tilt of the top face at 4,096 particles, scale 1, above which the beads are back. */
+const ROUGHNESS_BOUND_DEGREES = 3;
