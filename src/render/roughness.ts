@@ -16,7 +16,7 @@ export interface FlatFace {
   readonly above: number;
   /** The face's extent in x and z [m] (the y range is ignored). */
   readonly extent: Box;
-  /** Fraction of the extent left out at each side (walls, menisci). */
+  /** Width left out at each side [m] (walls, and the rounded rim any smoothing leaves there). */
   readonly margin: number;
 }
 
@@ -50,8 +50,8 @@ export function surfaceRoughness(image: DepthImage, face: FlatFace): SurfaceRoug
   const toWorld = mat4.invert(mat4.create(), image.view);
   if (!toWorld) throw new Error('the view matrix is singular');
   const { min, max } = face.extent;
-  const lo = [0, 1, 2].map((a) => min[a] + face.margin * (max[a] - min[a]));
-  const hi = [0, 1, 2].map((a) => max[a] - face.margin * (max[a] - min[a]));
+  const lo = min.map((m) => m + face.margin);
+  const hi = max.map((m) => m - face.margin);
   const normals = new Array<vec3 | null>(width * height).fill(null);
   const at = (x: number, y: number) => depth[y * width + x];
   for (let y = 1; y < height - 1; y++)

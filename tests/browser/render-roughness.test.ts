@@ -3,14 +3,18 @@ import { OrbitCamera, type OrbitPose } from '../../src/render/camera.ts';
 import { surfaceRoughness, type SurfaceRoughness } from '../../src/render/roughness.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { usePage } from './harness/page.ts';
-import { floatsOf } from './harness/render.ts';
+import { floatsOf, writePng } from './harness/render.ts';
 import type { SceneRenderRequest, SceneRenderResult } from './fixtures/render.ts';
 
 const a = 0.05715;
 const W = 480, H = 320;
 /** Looking down at the hydrostatic tank's top face (a × a/2 at y ≈ 2a) from above and in front. */
 const POSE: OrbitPose = { target: [a / 2, 1.9 * a, a / 4], distance: 2.2 * a, yaw: 0.5, pitch: 0.85, fov: 0.8 };
-const TOP_FACE = { above: 1.75 * a, extent: SCENES.hydrostatic.domain, margin: 0.15 };
+/**
+ * The top face less 2.5 particle spacings at each wall: a smoothing that follows the particles'
+ * size rounds the rim over a width proportional to the spacing, which is not roughness.
+ */
+const topFace = (spacing: number) => ({ above: 1.75 * a, extent: SCENES.hydrostatic.domain, margin: 2.5 * spacing });
 const COUNTS = [4096, 65536];
 const SCALES = [1, 0.5];
 
@@ -27,8 +31,12 @@ async function measure(run: <T>(m: string, e: string, ...args: unknown[]) => Pro
   };
   const result = await run<SceneRenderResult>('/tests/browser/fixtures/render.ts', 'renderScene', request);
   const camera = new OrbitCamera(POSE).matrices(W / H);
+  // For a look at what was measured (tests/browser/__output__ is not committed).
+  result.frames.forEach((f, k) =>
+    writePng(new URL(`./__output__/roughness-${particles}-scale-${SCALES[k]}.png`, import.meta.url).pathname, { width: W, height: H, data: new Uint8Array(Buffer.from(f.rgba, 'base64')) }),
+  );
   return result.frames.map((f) =>
-    surfaceRoughness({ depth: floatsOf(f.smoothDepth), width: f.gbufferWidth, height: f.gbufferHeight, view: camera.view, inverseProjection: camera.inverseProjection }, TOP_FACE),
+    surfaceRoughness({ depth: floatsOf(f.smoothDepth), width: f.gbufferWidth, height: f.gbufferHeight, view: camera.view, inverseProjection: camera.inverseProjection }, topFace(result.spacing)),
   );
 }
 
@@ -41,8 +49,8 @@ describe('surface roughness of the settled hydrostatic tank (its top is flat)', 
     for (const v of values)
       console.log(`roughness: ${v.particles} particles, scale ${v.scale}: tilt ${v.r.meanTiltDegrees.toFixed(2)}°, neighbours ${v.r.meanNeighbourDegrees.toFixed(3)}° over ${v.r.pixels} pixels`);
     const tilts = values.map((v) => v.r.meanTiltDegrees);
-    // The face covers ~5,700 G-buffer pixels at scale 1 and a quarter of that at 0.5.
-    for (const v of values) expect(v.r.pixels).toBeGreaterThan(1000 * v.scale * v.scale);
+    // The measured part covers ~2,900 G-buffer pixels at 4,096 particles, scale 1, and a quarter of that at 0.5.
+    for (const v of values) expect(v.r.pixels).toBeGreaterThan(500 * v.scale * v.scale);
     // Beads: the unsmoothed spheres' tilt is ~35°; a surface that reads as water is a few degrees.
     expect(tilts[0]).toBeLessThan(ROUGHNESS_BOUND_DEGREES);
     // Smoothing that follows the particles' size on screen gives the same tilt at every count and scale.
