@@ -1,5 +1,5 @@
-// The background behind the fluid: a vertical gradient (the same function the water refracts),
-// and the edges of the tank as faint lines.
+// The debug views' background behind the fluid (a vertical gradient), and the edges of the tank as
+// faint lines (in every view).
 
 struct LineOut {
   @builtin(position) clip: vec4f,
@@ -7,8 +7,7 @@ struct LineOut {
 
 @vertex
 fn vsFullscreen(@builtin(vertex_index) vertex: u32) -> @builtin(position) vec4f {
-  let p = vec2f(f32((vertex << 1u) & 2u), f32(vertex & 2u));
-  return vec4f(p * 2.0 - 1.0, 0.0, 1.0);
+  return vec4f(fullscreenCorner(vertex), 0.0, 1.0);
 }
 
 @fragment

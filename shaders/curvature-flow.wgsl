@@ -11,6 +11,10 @@
 // Δt ≤ z Cx Cy/(Cx + Cy); each pixel takes flowStep (< 1) times its own limit, so the flow is
 // stable at every depth and resolution.
 //
+// The flow runs on its own grid of render.flowSize pixels over the rectangle rect.flowOrigin/flowSize:
+// the G-buffer itself, or a coarser grid on which a particle spans a fixed number of pixels
+// (flow-resample.wgsl), so that the same number of steps smooths the same fraction of a particle.
+//
 // Background pixels (z = 0) are copied untouched. A neighbour that is background or further than
 // depthThreshold in depth is not the same surface: derivatives then use the other side only, and
 // second derivatives across it are zero, so silhouettes stay sharp and nothing bleeds outwards.
@@ -20,7 +24,7 @@
 @group(0) @binding(3) var<storage, read> rect: ScreenRect;
 
 fn depthAt(p: vec2i) -> f32 {
-  let size = vec2i(render.gbufferSize);
+  let size = vec2i(render.flowSize);
   if (any(p < vec2i(0)) || any(p >= size)) { return 0.0; }
   return textureLoad(depthIn, p, 0).r;
 }
@@ -31,8 +35,8 @@ fn sameSurface(z: f32, neighbour: f32) -> bool {
 
 @compute @workgroup_size(8, 8)
 fn main(@builtin(global_invocation_id) gid: vec3u) {
-  if (any(gid.xy >= rect.size)) { return; }
-  let p = vec2i(rect.origin + gid.xy);
+  if (any(gid.xy >= rect.flowSize)) { return; }
+  let p = vec2i(rect.flowOrigin + gid.xy);
   let z = depthAt(p);
   if (z <= 0.0) {
     textureStore(depthOut, p, vec4f(z));
@@ -63,8 +67,8 @@ fn main(@builtin(global_invocation_id) gid: vec3u) {
     if (sameSurface(z, a) && sameSurface(z, b) && sameSurface(z, c) && sameSurface(z, d)) { zxy = 0.25 * (a - b - c + d); }
   }
 
-  let cx = 2.0 / (render.gbufferSize.x * render.projection[0][0]);
-  let cy = 2.0 / (render.gbufferSize.y * render.projection[1][1]);
+  let cx = 2.0 / (render.flowSize.x * render.projection[0][0]);
+  let cy = 2.0 / (render.flowSize.y * render.projection[1][1]);
   let cx2 = cx * cx;
   let cy2 = cy * cy;
   let D = cy2 * zx * zx + cx2 * zy * zy + cx2 * cy2 * z * z;

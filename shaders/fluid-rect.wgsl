@@ -13,7 +13,8 @@ const TILE: u32 = 8u;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;
 @group(0) @binding(2) var<storage, read_write> bounds: array<atomic<u32>, 6>;
 @group(0) @binding(3) var<storage, read_write> rect: ScreenRect;
-@group(0) @binding(4) var<storage, read_write> tiles: array<u32, 3>;
+// tiles: the 8×8 dispatch over the rectangle on the G-buffer (0-2) and on the flow's grid (3-5).
+@group(0) @binding(4) var<storage, read_write> tiles: array<u32, 6>;
 
 // Floats as u32 whose unsigned order is the floats' order (flip all bits of negatives, the sign bit
 // of positives), so atomicMin/atomicMax work on them.
@@ -89,4 +90,20 @@ fn screenRect() {
   tiles[0] = (size.x + TILE - 1u) / TILE;
   tiles[1] = (size.y + TILE - 1u) / TILE;
   tiles[2] = 1u;
+  // On a coarser flow grid, the rectangle scaled and grown by one flow pixel: that ring's G-buffer
+  // footprint lies outside the fluid's rectangle, so it is background there as well.
+  var flowOrigin = origin;
+  var flowSize = size;
+  if (any(render.flowSize < render.gbufferSize)) {
+    let f = render.flowSize / render.gbufferSize;
+    let lo = max(floor(vec2f(origin) * f) - 1.0, vec2f(0.0));
+    let hi = min(ceil(vec2f(origin + size) * f) + 1.0, render.flowSize);
+    flowOrigin = vec2u(lo);
+    flowSize = select(vec2u(0u), vec2u(hi - lo), hi > lo);
+  }
+  rect.flowOrigin = flowOrigin;
+  rect.flowSize = flowSize;
+  tiles[3] = (flowSize.x + TILE - 1u) / TILE;
+  tiles[4] = (flowSize.y + TILE - 1u) / TILE;
+  tiles[5] = 1u;
 }

@@ -21,11 +21,15 @@ struct RenderParams {
   outputSize: vec2f,          // output pixels
   restDensity: f32,
   cullToFluid: u32,           // 1: passes cover the fluid's screen rectangle only; 0: the whole screen
-  _pad3: vec2f,
+  flowSize: vec2f,           // pixels of the curvature flow's grid (the G-buffer's, or fewer: see flow-resample.wgsl)
   domainMin: vec3f,
   _pad0: f32,
   domainMax: vec3f,
   _pad1: f32,
+  inverseView: mat4x4f,       // view → world (the eye at column 3)
+  lightViewProjection: mat4x4f, // world → the light's orthographic view (the light-thickness map)
+  worldLight: vec3f,          // world space, unit, towards the light (lightDirection in the world)
+  _pad4: f32,
 }
 
 // The screen rectangle (G-buffer pixels) that holds all fluid pixels, found on the GPU each frame.
@@ -33,9 +37,16 @@ struct ScreenRect {
   origin: vec2u,
   size: vec2u,
   depthRange: vec2f,  // nearest and farthest view depth of the fluid's box [m] (debug depth views)
+  flowOrigin: vec2u,  // the same rectangle on the curvature flow's grid
+  flowSize: vec2u,
 }
 
 @group(0) @binding(0) var<uniform> render: RenderParams;
+
+// A triangle that covers the screen (vertices 0-2), in clip space.
+fn fullscreenCorner(vertex: u32) -> vec2f {
+  return vec2f(f32((vertex << 1u) & 2u), f32(vertex & 2u)) * 2.0 - 1.0;
+}
 
 // View-space position of a G-buffer pixel centre at linear depth z (distance along −z).
 fn viewPosition(pixel: vec2f, z: f32) -> vec3f {
@@ -45,7 +56,65 @@ fn viewPosition(pixel: vec2f, z: f32) -> vec3f {
   return ray * (z / -ray.z);
 }
 
-// The analytic background (vertical gradient), also what the water refracts.
+// The debug views' background (vertical gradient).
 fn backgroundColor(uv: vec2f) -> vec3f {
   return mix(render.backgroundTop, render.backgroundBottom, clamp(uv.y, 0.0, 1.0));
+}
+
+fn viewToWorldDirection(d: vec3f) -> vec3f {
+  return (render.inverseView * vec4f(d, 0.0)).xyz;
+}
+
+// Distance along the ray to the floor plane (the tank's floor, extended), or -1 if it does not hit it.
+fn floorDistance(origin: vec3f, dir: vec3f) -> f32 {
+  let height = origin.y - render.domainMin.y;
+  if (height <= 0.0 || dir.y >= -1e-6) { return -1.0; }
+  return height / -dir.y;
+}
+
+fn hash2(p: vec2f) -> f32 {
+  return fract(sin(dot(p, vec2f(127.1, 311.7))) * 43758.5453);
+}
+
+// A procedural sky: horizon to zenith, the sun's disc and glow in the light's direction.
+fn skyColor(dir: vec3f) -> vec3f {
+  let up = clamp(dir.y, 0.0, 1.0);
+  var sky = mix(vec3f(0.86, 0.9, 0.94), vec3f(0.32, 0.52, 0.82), pow(up, 0.6));
+  // Below the horizon (seen from under the floor, or reflected downwards past it): a hazy ground.
+  sky = mix(sky, vec3f(0.55, 0.55, 0.55), clamp(-dir.y * 4.0, 0.0, 1.0));
+  let sun = max(dot(dir, render.worldLight), 0.0);
+  return sky + vec3f(1.0, 0.9, 0.7) * (0.25 * pow(sun, 12.0) + 2.0 * pow(sun, 800.0));
+}
+
+// Stone tiles on the floor, a third of the tank's length in size, lit by the sun, in haze far off.
+// `footprint`: the size of a pixel in tiles there; the pattern fades to its mean where a pixel
+// covers much of a tile (no moiré towards the horizon).
+fn floorTile() -> f32 {
+  let extent = render.domainMax - render.domainMin;
+  return max(extent.x, extent.z) / 3.0;
+}
+
+fn floorColor(p: vec3f, distance: f32, footprint: f32) -> vec3f {
+  let extent = render.domainMax - render.domainMin;
+  let tile = floorTile();
+  let cell = floor(p.xz / tile);
+  let inTile = fract(p.xz / tile);
+  let checker = f32((i32(cell.x) + i32(cell.y)) & 1);
+  let detail = clamp(1.0 - 2.0 * footprint, 0.0, 1.0);
+  var stone = mix(vec3f(0.72, 0.69, 0.64), vec3f(0.64, 0.61, 0.57), mix(0.5, checker, detail));
+  stone *= 1.0 + detail * 0.12 * (hash2(cell) - 0.5);
+  // Grout: thin dark lines at the tiles' edges.
+  let edge = min(min(inTile.x, 1.0 - inTile.x), min(inTile.y, 1.0 - inTile.y));
+  stone = mix(stone, vec3f(0.42, 0.4, 0.38), detail * (1.0 - smoothstep(0.006, 0.016 + footprint, edge)));
+  let lit = stone * (0.45 + 0.55 * max(render.worldLight.y, 0.0));
+  let haze = 1.0 - exp(-distance / (12.0 * max(extent.x, extent.z)));
+  return mix(lit, skyColor(vec3f(1.0, 0.0, 0.0)) * 0.95, haze);
+}
+
+// What a ray from `origin` sees of the world: the floor where it hits it, else the sky. `footprint`
+// as in floorColor (reflections pass a coarse one: they are distorted anyway).
+fn environmentColor(origin: vec3f, dir: vec3f, footprint: f32) -> vec3f {
+  let t = floorDistance(origin, dir);
+  if (t > 0.0) { return floorColor(origin + t * dir, t, footprint); }
+  return skyColor(dir);
 }

@@ -1,6 +1,7 @@
 // Deferred shading of the fluid: reconstruct the view-space position from the smoothed depth,
-// the normal from its neighbours, and shade (Blinn-Phong, Schlick Fresnel, Beer-Lambert absorption
-// of the thickness, a refracted view of the background). Drawn as one quad over the fluid's screen
+// the normal from its neighbours, and shade: the environment behind the water refracted (its
+// texture sampled where the bent ray leaves the water) and absorbed by Beer-Lambert over the
+// thickness, the environment reflected by Schlick's Fresnel, a Blinn-Phong highlight of the sun. Drawn as one quad over the fluid's screen
 // rectangle only (fragment culling); pixels without fluid are discarded, leaving the background.
 // VIEW selects a debug view; each is its own pipeline (override constant).
 
@@ -12,6 +13,18 @@ override VIEW: u32 = 0u; // 0 final, 1 spheres, 2 raw depth, 3 smoothed depth, 4
 @group(0) @binding(4) var thicknessTexture: texture_2d<f32>;
 @group(0) @binding(5) var<storage, read> rect: ScreenRect;
 @group(0) @binding(6) var linearSampler: sampler;
+@group(0) @binding(7) var environmentTexture: texture_2d<f32>;
+
+// The final view's backdrop: the environment texture as it is, where there is no water.
+@vertex
+fn vsCopy(@builtin(vertex_index) vertex: u32) -> @builtin(position) vec4f {
+  return vec4f(fullscreenCorner(vertex), 0.0, 1.0);
+}
+
+@fragment
+fn fsCopy(@builtin(position) fragment: vec4f) -> @location(0) vec4f {
+  return textureLoad(environmentTexture, vec2i(fragment.xy), 0);
+}
 
 @vertex
 fn vsRect(@builtin(vertex_index) vertex: u32) -> @builtin(position) vec4f {
@@ -80,16 +93,22 @@ fn fsShade(@builtin(position) fragment: vec4f) -> @location(0) vec4f {
   let diffuse = max(dot(n, l), 0.0);
   if (VIEW == 1u) { return vec4f(base * (0.25 + 0.75 * diffuse), 1.0); }
 
-  // Final: refracted background through the absorbing water, reflection of the sky by Fresnel,
-  // a Blinn-Phong highlight.
+  // Final. Refraction (water n = 1.33): the view ray bent at the surface runs `thickness` through the
+  // water; where it leaves, displaced sideways by (t − v)·thickness in view space, the environment
+  // texture is sampled (screen-space refraction: what lies behind is taken from the screen).
   let halfway = normalize(l + v);
   let specular = pow(max(dot(n, halfway), 0.0), 120.0);
   let fresnel = 0.02 + 0.98 * pow(1.0 - max(dot(n, v), 0.0), 5.0);
+  let bent = refract(-v, n, 1.0 / 1.33);
+  let shift = (bent + v) * thickness;
+  let viewExtent = 2.0 * depthForNormal / vec2f(render.projection[0][0], render.projection[1][1]);
+  let refractedUv = clamp(uv + clamp(vec2f(shift.x, -shift.y) / viewExtent, vec2f(-0.1), vec2f(0.1)), vec2f(0.0), vec2f(1.0));
+  let refracted = textureSampleLevel(environmentTexture, linearSampler, refractedUv, 0.0).rgb;
   // Each channel is absorbed in proportion to how little of it the fluid's colour has.
-  let refracted = backgroundColor(uv + n.xy * vec2f(0.03, -0.03));
   let transmission = exp(-render.absorption * thickness * (vec3f(1.0) - base));
   let body = mix(base * (0.3 + 0.7 * diffuse), refracted, transmission);
-  let reflected = render.backgroundTop * 1.05;
+  let worldPosition = (render.inverseView * vec4f(position, 1.0)).xyz;
+  let reflected = environmentColor(worldPosition, viewToWorldDirection(reflect(-v, n)), 0.25);
   let color = mix(body, reflected, fresnel) + vec3f(specular * 0.8);
   return vec4f(color, 1.0);
 }

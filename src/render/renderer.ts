@@ -1,15 +1,17 @@
-import { vec3, vec4 } from 'gl-matrix';
+import { mat4, vec3, vec4 } from 'gl-matrix';
 import { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import type { Box } from '../physics/vec.ts';
 import type { CameraMatrices } from './camera.ts';
 import { GBuffer } from './gbuffer.ts';
 import { CurvatureFlowPass } from './passes/curvature-flow.ts';
+import { EnvironmentPass, ENVIRONMENT_FORMAT } from './passes/environment.ts';
+import { FlowResamplePass } from './passes/flow-resample.ts';
 import { FluidRectPass } from './passes/fluid-rect.ts';
 import { ShadePass, type ViewMode } from './passes/shade.ts';
 import { SpheresPass, type ColorMode } from './passes/spheres.ts';
 import type { ParticleSource } from './types.ts';
-import { RENDER_PARAMS } from './uniforms.ts';
+import { RENDER_PARAMS, type RenderParamValues } from './uniforms.ts';
 
 export interface RenderSettings {
   view: ViewMode;
@@ -26,7 +28,7 @@ export interface RenderSettings {
   absorption: number;
   /** Speed [m/s] or density deviation (fraction) at the top of the colour map. */
   colorRange: number;
-  /** Draw the tank's edges. */
+  /** Draw the tank: its edges, and in the final view its walls as glass. */
   showTank: boolean;
   /**
    * Leave out the passes the settings do not need (default true): no thickness pass without
@@ -35,6 +37,14 @@ export interface RenderSettings {
    * changes nothing else.
    */
   prune: boolean;
+  /**
+   * The particle radius, in pixels of the curvature flow's grid, at which `smoothingIterations`
+   * steps apply as given. Larger particles on screen: the flow runs on a coarser grid where they
+   * span this many pixels (flow-resample.wgsl); smaller ones: proportionally fewer steps (a step
+   * smooths a fixed area of pixels, so steps scale with the radius squared). Either way the
+   * smoothing is the same fraction of a particle at any particle count, zoom or resolution.
+   */
+  flowRadiusPixels: number;
 }
 
 export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
@@ -48,6 +58,7 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   colorRange: 1,
   showTank: true,
   prune: true,
+  flowRadiusPixels: 3,
 };
 
 /** Curvature-flow iterations an unpruned frame runs when the settings ask for none (at step 0). */
@@ -61,16 +72,44 @@ export interface FrameInputs {
   readonly restDensity: number;
 }
 
-/** Passes each view needs (the others are not encoded), and the flow's iterations. */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number } {
-  if (!s.prune) return { thickness: true, flow: true, iterations: Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) };
+/** How the curvature flow runs in a frame: its grid relative to the G-buffer (≤ 1) and its steps. */
+export interface FlowPlan {
+  readonly scale: number;
+  readonly iterations: number;
+}
+
+/**
+ * The flow's grid and steps for a particle of `radiusPixels` G-buffer pixels: a grid on which it
+ * spans `target` pixels when it is larger, else the G-buffer with (radius / target)² of the steps.
+ */
+export function flowPlan(iterations: number, radiusPixels: number, target: number): FlowPlan {
+  if (iterations <= 0) return { scale: 1, iterations: 0 };
+  if (radiusPixels > target) return { scale: target / radiusPixels, iterations };
+  return { scale: 1, iterations: Math.max(1, Math.round(iterations * (radiusPixels / target) ** 2)) };
+}
+
+/**
+ * Passes each view needs (the others are not encoded), and the flow's iterations. The environment
+ * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
+ * the water, absorbed as the view's is, so it needs absorption too.
+ */
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; environment: boolean; shadow: boolean } {
+  const environment = s.view === 'final';
+  if (!s.prune) return { thickness: true, flow: true, iterations: Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS), environment, shadow: environment };
   const flow = s.smoothingIterations > 0 && (s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals');
   return {
     thickness: (s.view === 'final' && s.absorption > 0) || s.view === 'thickness',
     flow,
     iterations: flow ? s.smoothingIterations : 0,
+    environment,
+    shadow: environment && s.absorption > 0,
   };
 }
+
+/** Side of the square light-thickness map (the floor's shadow): it is smooth, so small. */
+const LIGHT_MAP_SIZE = 256;
+/** Towards the sun, in the world: above, to the side and in front. */
+const WORLD_LIGHT = vec3.normalize(vec3.create(), [0.35, 1.0, 0.45]);
 
 /**
  * Screen-space fluid rendering (van der Laan et al. 2009) of the simulation's particle buffers,
@@ -80,17 +119,26 @@ export class Renderer {
   readonly buffers: BufferRegistry;
   private readonly uniforms: GPUBuffer;
   private readonly uniformGroup: GPUBindGroup;
+  /** The same parameters seen from the light (orthographic), for the light-thickness splats. */
+  private readonly lightUniforms: GPUBuffer;
+  private readonly lightUniformGroup: GPUBindGroup;
+  private readonly lightThickness: GPUTexture;
+  private environmentTexture?: GPUTexture;
   private gbuffer?: GBuffer;
   private outputWidth = 0;
   private outputHeight = 0;
   private settings: RenderSettings;
   private smoothed?: GPUTexture;
+  /** The flow's grid and steps of the last frame (before the first: the G-buffer's grid). */
+  private plan: FlowPlan = { scale: 1, iterations: 0 };
 
   private constructor(
     private readonly device: GPUDevice,
     private readonly spheres: SpheresPass,
     private readonly rect: FluidRectPass,
     private readonly flow: CurvatureFlowPass,
+    private readonly resample: FlowResamplePass,
+    private readonly environment: EnvironmentPass,
     private readonly shade: ShadePass,
     uniforms: GPUBuffer,
     uniformLayout: GPUBindGroupLayout,
@@ -100,6 +148,14 @@ export class Renderer {
     this.buffers = registry;
     this.uniforms = uniforms;
     this.uniformGroup = device.createBindGroup({ label: 'render params', layout: uniformLayout, entries: [{ binding: 0, resource: { buffer: uniforms } }] });
+    this.lightUniforms = registry.create({ label: 'render params (light)', size: RENDER_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.lightUniformGroup = device.createBindGroup({ label: 'render params (light)', layout: uniformLayout, entries: [{ binding: 0, resource: { buffer: this.lightUniforms } }] });
+    this.lightThickness = device.createTexture({
+      label: 'light thickness',
+      size: [LIGHT_MAP_SIZE, LIGHT_MAP_SIZE],
+      format: GBuffer.THICKNESS_FORMAT,
+      usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING,
+    });
     this.settings = settings;
   }
 
@@ -110,13 +166,15 @@ export class Renderer {
       label: 'render params',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
     });
-    const [spheres, rect, flow, shade] = await Promise.all([
+    const [spheres, rect, flow, resample, environment, shade] = await Promise.all([
       SpheresPass.create(device, uniformLayout),
       FluidRectPass.create(device, registry, uniforms),
       CurvatureFlowPass.create(device),
+      FlowResamplePass.create(device),
+      EnvironmentPass.create(device),
       ShadePass.create(device, format),
     ]);
-    const renderer = new Renderer(device, spheres, rect, flow, shade, uniforms, uniformLayout, registry, { ...DEFAULT_RENDER_SETTINGS, ...settings });
+    const renderer = new Renderer(device, spheres, rect, flow, resample, environment, shade, uniforms, uniformLayout, registry, { ...DEFAULT_RENDER_SETTINGS, ...settings });
     await renderer.setSettings(renderer.settings);
     return renderer;
   }
@@ -128,7 +186,18 @@ export class Renderer {
   /** Labels of the passes a frame encodes with the current settings, in order. */
   get passLabels(): string[] {
     const n = needs(this.settings);
-    return ['fluid-rect', 'spheres', ...(n.thickness ? ['thickness'] : []), ...(n.flow ? ['curvature-flow'] : []), 'shade'];
+    const coarse = n.flow && this.plan.scale < 1;
+    return [
+      'fluid-rect',
+      'spheres',
+      ...(n.thickness ? ['thickness'] : []),
+      ...(n.shadow ? ['light-thickness'] : []),
+      ...(coarse ? ['flow-downsample'] : []),
+      ...(n.flow ? ['curvature-flow'] : []),
+      ...(coarse ? ['flow-upsample'] : []),
+      ...(n.environment ? ['environment'] : []),
+      'shade',
+    ];
   }
 
   /** New settings; builds the pipelines a new view or colour mode needs (once each). */
@@ -149,10 +218,20 @@ export class Renderer {
     const h = Math.max(1, Math.round(height * this.settings.resolutionScale));
     this.outputWidth = width;
     this.outputHeight = height;
+    if (this.environmentTexture?.width !== width || this.environmentTexture.height !== height) {
+      this.environmentTexture?.destroy();
+      this.environmentTexture = this.device.createTexture({
+        label: 'environment',
+        size: [width, height],
+        format: ENVIRONMENT_FORMAT,
+        usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.TEXTURE_BINDING | GPUTextureUsage.COPY_SRC,
+      });
+    }
     if (this.gbuffer && this.gbuffer.width === w && this.gbuffer.height === h) return;
     this.gbuffer?.destroy();
     this.gbuffer = new GBuffer(this.device, w, h);
     this.flow.bind(this.gbuffer, this.uniforms, this.rect.rect);
+    this.resample.bind(this.gbuffer, this.uniforms, this.rect.rect);
   }
 
   get gbufferSize(): [number, number] {
@@ -164,20 +243,28 @@ export class Renderer {
     const g = this.gbuffer;
     if (!g) throw new Error('Renderer.resize() must be called before the first frame');
     const s = this.settings;
-    this.writeUniforms(frame, g);
     const n = needs(s);
+    // An unpruned frame's flow at zero strength stays on the G-buffer's grid (resampling is not zero strength).
+    this.plan = s.smoothingIterations > 0 ? flowPlan(n.iterations, this.particleRadiusPixels(frame, g), s.flowRadiusPixels) : { scale: 1, iterations: n.iterations };
+    this.writeUniforms(frame, g);
     this.rect.encode(encoder, frame.particles.positions, frame.particles.count, profiler);
     this.spheres.encodeGBuffer(encoder, g, frame.particles, s.colorMode, this.uniformGroup, profiler);
-    if (n.thickness) this.spheres.encodeThickness(encoder, g, frame.particles, this.uniformGroup, profiler);
-    const iterations = n.iterations;
-    this.flow.encode(encoder, iterations, this.rect.tiles, profiler);
+    if (n.thickness) this.spheres.encodeThickness(encoder, 'thickness', g.thickness, frame.particles, this.uniformGroup, profiler);
+    if (n.shadow) this.spheres.encodeThickness(encoder, 'light-thickness', this.lightThickness, frame.particles, this.lightUniformGroup, profiler);
+    const { iterations } = this.plan;
+    const coarse = iterations > 0 && this.plan.scale < 1;
+    if (coarse) this.resample.encodeDown(encoder, this.rect.tiles, profiler);
+    this.flow.encode(encoder, iterations, coarse, this.rect.tiles, profiler);
     this.smoothed = CurvatureFlowPass.result(g, iterations);
+    if (coarse) this.smoothed = this.resample.encodeUp(encoder, g, this.smoothed, this.rect.tiles, profiler);
+    const environment = this.environmentTexture!;
+    if (n.environment) this.environment.encode(encoder, environment, this.uniforms, this.lightThickness, n.shadow, { tank: s.showTank }, profiler);
     this.shade.encode(
       encoder,
       output,
       s.view,
       this.uniforms,
-      { rawDepth: g.rawDepth, smoothDepth: this.smoothed, color: g.color, thickness: g.thickness, rect: this.rect.rect },
+      { rawDepth: g.rawDepth, smoothDepth: this.smoothed, color: g.color, thickness: g.thickness, rect: this.rect.rect, environment },
       { tank: s.showTank },
       profiler,
     );
@@ -193,22 +280,44 @@ export class Renderer {
     return this.smoothed;
   }
 
+  /** What the last final frame drew behind the water (tests read it back). */
+  get environmentImage(): GPUTexture | undefined {
+    return this.environmentTexture;
+  }
+
   destroy(): void {
     this.gbuffer?.destroy();
     this.gbuffer = undefined;
+    this.environmentTexture?.destroy();
+    this.environmentTexture = undefined;
+    this.lightThickness.destroy();
     this.buffers.destroyAll();
+  }
+
+  /** The flow's grid and steps of the last frame. */
+  get lastFlowPlan(): FlowPlan {
+    return this.plan;
+  }
+
+  /** A particle's radius in G-buffer pixels at the depth of the tank's centre. */
+  private particleRadiusPixels(frame: FrameInputs, g: GBuffer): number {
+    const { min, max } = frame.domain;
+    const centre = vec4.transformMat4(vec4.create(), [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2, 1], frame.camera.view);
+    const depth = Math.max(-centre[2], frame.camera.near);
+    // projection[5] = cot(fov/2): a length l at depth z spans l · cot(fov/2) / z of half the height.
+    return (this.settings.particleRadius * frame.camera.projection[5] * g.height) / (2 * depth);
   }
 
   private writeUniforms(frame: FrameInputs, g: GBuffer): void {
     const s = this.settings;
     const c = frame.camera;
-    // A light from above, to the side and in front, fixed in the world, as a view-space direction (w = 0).
-    const world = vec4.transformMat4(vec4.create(), [0.35, 1.0, 0.45, 0], c.view);
+    // The light, fixed in the world, as a view-space direction (w = 0).
+    const world = vec4.transformMat4(vec4.create(), [WORLD_LIGHT[0], WORLD_LIGHT[1], WORLD_LIGHT[2], 0], c.view);
     const light = vec3.normalize(vec3.create(), [world[0], world[1], world[2]]);
-    this.device.queue.writeBuffer(
-      this.uniforms,
-      0,
-      RENDER_PARAMS.pack({
+    const inverseView = mat4.invert(mat4.create(), c.view);
+    if (!inverseView) throw new Error('the view matrix is singular');
+    const lightCamera = lightView(frame.domain);
+    const values: RenderParamValues = {
         view: c.view,
         projection: c.projection,
         inverseProjection: c.inverseProjection,
@@ -229,12 +338,28 @@ export class Renderer {
         outputSize: [this.outputWidth, this.outputHeight],
         restDensity: frame.restDensity,
         cullToFluid: s.cullToFluid ? 1 : 0,
-        _pad3: [0, 0],
+        flowSize: [Math.max(1, Math.round(g.width * this.plan.scale)), Math.max(1, Math.round(g.height * this.plan.scale))],
         domainMin: frame.domain.min,
         _pad0: 0,
         domainMax: frame.domain.max,
         _pad1: 0,
-      }),
-    );
+        inverseView,
+        lightViewProjection: lightCamera.viewProjection,
+        worldLight: WORLD_LIGHT,
+        _pad4: 0,
+      };
+    this.device.queue.writeBuffer(this.uniforms, 0, RENDER_PARAMS.pack(values));
+    if (needs(s).shadow)
+      this.device.queue.writeBuffer(this.lightUniforms, 0, RENDER_PARAMS.pack({ ...values, view: lightCamera.view, projection: lightCamera.projection, viewProjection: lightCamera.viewProjection }));
   }
+}
+
+/** An orthographic camera looking along the light at the tank, covering all of it (the shadow's map). */
+function lightView(domain: Box): { view: mat4; projection: mat4; viewProjection: mat4 } {
+  const centre = vec3.fromValues((domain.min[0] + domain.max[0]) / 2, (domain.min[1] + domain.max[1]) / 2, (domain.min[2] + domain.max[2]) / 2);
+  const radius = 0.5 * Math.hypot(domain.max[0] - domain.min[0], domain.max[1] - domain.min[1], domain.max[2] - domain.min[2]);
+  const eye = vec3.scaleAndAdd(vec3.create(), centre, WORLD_LIGHT, 2 * radius);
+  const view = mat4.lookAt(mat4.create(), eye, centre, [0, 0, 1]);
+  const projection = mat4.orthoZO(mat4.create(), -radius, radius, -radius, radius, radius, 3 * radius);
+  return { view, projection, viewProjection: mat4.multiply(mat4.create(), projection, view) };
 }

@@ -5,8 +5,10 @@ import fluidRect from '../../shaders/fluid-rect.wgsl?raw';
 import curvatureFlow from '../../shaders/curvature-flow.wgsl?raw';
 import shade from '../../shaders/shade.wgsl?raw';
 import background from '../../shaders/background.wgsl?raw';
+import flowResample from '../../shaders/flow-resample.wgsl?raw';
+import environment from '../../shaders/environment.wgsl?raw';
 
-const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background } as const;
+const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 

@@ -21,11 +21,15 @@ export const RENDER_PARAMS = structLayout('RenderParams', [
   ['outputSize', 'vec2f'],
   ['restDensity', 'f32'],
   ['cullToFluid', 'u32'],
-  ['_pad3', 'vec2f'],
+  ['flowSize', 'vec2f'],
   ['domainMin', 'vec3f'],
   ['_pad0', 'f32'],
   ['domainMax', 'vec3f'],
   ['_pad1', 'f32'],
+  ['inverseView', 'mat4x4f'],
+  ['lightViewProjection', 'mat4x4f'],
+  ['worldLight', 'vec3f'],
+  ['_pad4', 'f32'],
 ]);
 
 export type RenderParamValues = Parameters<typeof RENDER_PARAMS.pack>[0];

@@ -27,7 +27,7 @@ async function measure(run: <T>(m: string, e: string, ...args: unknown[]) => Pro
     width: W,
     height: H,
     pose: POSE,
-    frames: SCALES.map((scale) => ({ scale })),
+    frames: SCALES.map((scale) => ({ values: { scale } })),
   };
   const result = await run<SceneRenderResult>('/tests/browser/fixtures/render.ts', 'renderScene', request);
   const camera = new OrbitCamera(POSE).matrices(W / H);

@@ -2,11 +2,14 @@ import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { FLOW_TILES_OFFSET } from './fluid-rect.ts';
 
 /**
  * Curvature-flow smoothing of the raw depth: `iterations` explicit steps over the fluid's screen
- * rectangle (indirect dispatch), ping-ponging flowA and flowB; the raw depth is kept for its debug
- * view. No dispatch at all when iterations is 0.
+ * rectangle on the flow's grid (indirect dispatch), ping-ponging flowA and flowB; the raw depth is
+ * kept for its debug view. On the G-buffer's own grid the first step reads the raw depth; on a
+ * coarser grid it reads flowB, where FlowResamplePass put the downsampled depth. No dispatch at all
+ * when iterations is 0.
  */
 export class CurvatureFlowPass {
   private groups: { rawToA: GPUBindGroup; aToB: GPUBindGroup; bToA: GPUBindGroup } | undefined;
@@ -53,18 +56,19 @@ export class CurvatureFlowPass {
     this.groups = { rawToA: group(g.rawDepth, g.flowA), aToB: group(g.flowA, g.flowB), bToA: group(g.flowB, g.flowA) };
   }
 
-  /** The texture that holds the result of `iterations` steps. */
+  /** The texture that holds the result of `iterations` steps (both grids: odd counts end in flowA). */
   static result(g: GBuffer, iterations: number): GPUTexture {
     return iterations === 0 ? g.rawDepth : iterations % 2 === 1 ? g.flowA : g.flowB;
   }
 
-  encode(encoder: GPUCommandEncoder, iterations: number, tiles: GPUBuffer, profiler?: GpuProfiler): void {
+  /** `coarse`: the steps run on the coarser flow grid, starting from flowB. */
+  encode(encoder: GPUCommandEncoder, iterations: number, coarse: boolean, tiles: GPUBuffer, profiler?: GpuProfiler): void {
     if (iterations <= 0 || !this.groups) return;
     const pass = encoder.beginComputePass({ label: 'curvature-flow', timestampWrites: profiler?.passTimestamps('curvature-flow') });
     pass.setPipeline(this.pipeline);
     for (let i = 0; i < iterations; i++) {
-      pass.setBindGroup(0, i === 0 ? this.groups.rawToA : i % 2 === 1 ? this.groups.aToB : this.groups.bToA);
-      pass.dispatchWorkgroupsIndirect(tiles, 0);
+      pass.setBindGroup(0, i % 2 === 1 ? this.groups.aToB : i > 0 || coarse ? this.groups.bToA : this.groups.rawToA);
+      pass.dispatchWorkgroupsIndirect(tiles, FLOW_TILES_OFFSET);
     }
     pass.end();
   }

@@ -5,6 +5,13 @@ import { renderShaderSource } from '../shaders.ts';
 
 const CHUNK = 64;
 const WORKGROUP_SIZE = 64;
+/** struct ScreenRect of render-common.wgsl: origin, size, depthRange, flowOrigin, flowSize (8 bytes each). */
+const SCREEN_RECT_BYTES = 40;
+/** One indirect dispatch's arguments (x, y, z). */
+const DISPATCH_BYTES = 12;
+/** Offsets into `tiles` of the 8×8 dispatches over the rectangle on the G-buffer and on the flow's grid. */
+export const GBUFFER_TILES_OFFSET = 0;
+export const FLOW_TILES_OFFSET = DISPATCH_BYTES;
 
 /**
  * The fluid's screen rectangle, computed on the GPU each frame (shaders/fluid-rect.wgsl): the
@@ -29,8 +36,8 @@ export class FluidRectPass {
   ) {
     const S = GPUBufferUsage.STORAGE;
     this.bounds = registry.create({ label: 'fluid bounds', size: 24, usage: S });
-    this.rect = registry.create({ label: 'fluid rect', size: 24, usage: S | GPUBufferUsage.COPY_SRC });
-    this.tiles = registry.create({ label: 'fluid tiles', size: 12, usage: S | GPUBufferUsage.INDIRECT | GPUBufferUsage.COPY_SRC });
+    this.rect = registry.create({ label: 'fluid rect', size: SCREEN_RECT_BYTES, usage: S | GPUBufferUsage.COPY_SRC });
+    this.tiles = registry.create({ label: 'fluid tiles', size: 2 * DISPATCH_BYTES, usage: S | GPUBufferUsage.INDIRECT | GPUBufferUsage.COPY_SRC });
   }
 
   static async create(device: GPUDevice, registry: BufferRegistry, uniforms: GPUBuffer): Promise<FluidRectPass> {

@@ -1,6 +1,7 @@
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { ALPHA_BLEND } from './environment.ts';
 
 export type ViewMode = 'final' | 'spheres' | 'depth' | 'smoothed-depth' | 'normals' | 'thickness';
 export const VIEW_MODES: readonly ViewMode[] = ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'];
@@ -14,11 +15,15 @@ export interface ShadeInputs {
   readonly color: GPUTexture;
   readonly thickness: GPUTexture;
   readonly rect: GPUBuffer;
+  /** What lies behind the water (final view; any texture of the output's size in the others). */
+  readonly environment: GPUTexture;
 }
 
 /**
- * The pass into the output: background gradient, tank edges, then the fluid quad over the fluid's
- * screen rectangle with the view's shading. One fluid pipeline per view, built on first use.
+ * The pass into the output. Final view: the environment texture, the fluid quad over the fluid's
+ * screen rectangle (refracting that texture), the tank's near walls as glass, its edges. Debug
+ * views: background gradient, tank edges, the fluid quad. One fluid pipeline per view, built on
+ * first use.
  */
 export class ShadePass {
   private readonly fluidPipelines = new Map<ViewMode, GPURenderPipeline>();
@@ -32,6 +37,8 @@ export class ShadePass {
     private readonly pipelineLayout: GPUPipelineLayout,
     private readonly gradient: GPURenderPipeline,
     private readonly tank: GPURenderPipeline,
+    private readonly copy: GPURenderPipeline,
+    private readonly nearGlass: GPURenderPipeline,
     private readonly sampler: GPUSampler,
   ) {}
 
@@ -52,11 +59,14 @@ export class ShadePass {
         texture(4, 'float'),
         { binding: 5, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
         { binding: 6, visibility: GPUShaderStage.FRAGMENT, sampler: { type: 'filtering' } },
+        texture(7, 'float'),
       ],
     });
     const pipelineLayout = device.createPipelineLayout({ label: 'shade', bindGroupLayouts: [layout] });
     const code = renderShaderSource('background');
-    const [gradient, tank] = await Promise.all([
+    const environment = renderShaderSource('environment');
+    const shadeCode = renderShaderSource('shade');
+    const [gradient, tank, copy, nearGlass] = await Promise.all([
       createRenderPipeline(device, 'background', code, (module) => ({
         layout: pipelineLayout,
         vertex: { module, entryPoint: 'vsFullscreen' },
@@ -68,9 +78,20 @@ export class ShadePass {
         fragment: { module, entryPoint: 'fsTank', targets: [{ format }] },
         primitive: { topology: 'line-list' },
       })),
+      createRenderPipeline(device, 'environment copy', shadeCode, (module) => ({
+        layout: pipelineLayout,
+        vertex: { module, entryPoint: 'vsCopy' },
+        fragment: { module, entryPoint: 'fsCopy', targets: [{ format }] },
+      })),
+      createRenderPipeline(device, 'glass (near walls)', environment, (module) => ({
+        layout: pipelineLayout,
+        vertex: { module, entryPoint: 'vsBox' },
+        fragment: { module, entryPoint: 'fsGlass', targets: [{ format, blend: ALPHA_BLEND }] },
+        primitive: { topology: 'triangle-list', cullMode: 'back' },
+      })),
     ]);
     const sampler = device.createSampler({ label: 'linear', magFilter: 'linear', minFilter: 'linear' });
-    return new ShadePass(device, format, layout, pipelineLayout, gradient, tank, sampler);
+    return new ShadePass(device, format, layout, pipelineLayout, gradient, tank, copy, nearGlass, sampler);
   }
 
   async prepare(view: ViewMode): Promise<void> {
@@ -107,6 +128,7 @@ export class ShadePass {
           { binding: 4, resource: inputs.thickness.createView() },
           { binding: 5, resource: { buffer: inputs.rect } },
           { binding: 6, resource: this.sampler },
+          { binding: 7, resource: inputs.environment.createView() },
         ],
       });
       this.groupKey = { ...inputs };
@@ -117,14 +139,21 @@ export class ShadePass {
       timestampWrites: profiler?.passTimestamps('shade'),
     });
     pass.setBindGroup(0, this.group);
-    pass.setPipeline(this.gradient);
+    const final = view === 'final';
+    pass.setPipeline(final ? this.copy : this.gradient);
     pass.draw(3);
-    if (options.tank) {
+    if (options.tank && !final) {
       pass.setPipeline(this.tank);
       pass.draw(24);
     }
     pass.setPipeline(pipeline);
     pass.draw(4);
+    if (options.tank && final) {
+      pass.setPipeline(this.nearGlass);
+      pass.draw(36);
+      pass.setPipeline(this.tank);
+      pass.draw(24);
+    }
     pass.end();
   }
 }

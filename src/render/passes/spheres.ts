@@ -87,11 +87,15 @@ export class SpheresPass {
     pass.end();
   }
 
-  encodeThickness(encoder: GPUCommandEncoder, g: GBuffer, particles: ParticleSource, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
+  /**
+   * The summed chord lengths into `target`, seen through the camera of `uniforms`: the view's
+   * thickness ('thickness'), or the light's orthographic view for the floor's shadow ('light-thickness').
+   */
+  encodeThickness(encoder: GPUCommandEncoder, label: string, target: GPUTexture, particles: ParticleSource, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
     const pass = encoder.beginRenderPass({
-      label: 'thickness',
-      colorAttachments: [{ view: g.thickness.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }],
-      timestampWrites: profiler?.passTimestamps('thickness'),
+      label,
+      colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }],
+      timestampWrites: profiler?.passTimestamps(label),
     });
     pass.setPipeline(this.thicknessPipeline);
     pass.setBindGroup(0, uniforms);

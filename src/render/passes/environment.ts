@@ -1,0 +1,92 @@
+import { createRenderPipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { renderShaderSource } from '../shaders.ts';
+
+/** Format of the environment texture the water refracts. */
+export const ENVIRONMENT_FORMAT: GPUTextureFormat = 'rgba8unorm';
+
+/** Alpha blending over what is already drawn (the tank's glass). */
+export const ALPHA_BLEND: GPUBlendState = {
+  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
+  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
+};
+
+/**
+ * The world behind the water (shaders/environment.wgsl), into its own texture at output
+ * resolution: sky, tiled floor with the water's shadow (when the light-thickness map is drawn),
+ * the tank's far walls as glass. Encoded in the final view only; the shading pass refracts it.
+ */
+export class EnvironmentPass {
+  private group?: GPUBindGroup;
+  private groupTexture?: GPUTexture;
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly layout: GPUBindGroupLayout,
+    private readonly withShadow: GPURenderPipeline,
+    private readonly withoutShadow: GPURenderPipeline,
+    private readonly farGlass: GPURenderPipeline,
+    private readonly sampler: GPUSampler,
+  ) {}
+
+  static async create(device: GPUDevice): Promise<EnvironmentPass> {
+    const F = GPUShaderStage.FRAGMENT;
+    const layout = device.createBindGroupLayout({
+      label: 'environment',
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.VERTEX | F, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: F, texture: { sampleType: 'float' } },
+        { binding: 2, visibility: F, sampler: { type: 'filtering' } },
+      ],
+    });
+    const pipelineLayout = device.createPipelineLayout({ label: 'environment', bindGroupLayouts: [layout] });
+    const code = renderShaderSource('environment');
+    const world = (shadow: boolean) =>
+      createRenderPipeline(device, `environment (shadow ${shadow ? 'on' : 'off'})`, code, (module) => ({
+        layout: pipelineLayout,
+        vertex: { module, entryPoint: 'vsEnvironment' },
+        fragment: { module, entryPoint: 'fsEnvironment', targets: [{ format: ENVIRONMENT_FORMAT }], constants: { SHADOW: shadow ? 1 : 0 } },
+      }));
+    const [withShadow, withoutShadow, farGlass] = await Promise.all([
+      world(true),
+      world(false),
+      createRenderPipeline(device, 'glass (far walls)', code, (module) => ({
+        layout: pipelineLayout,
+        vertex: { module, entryPoint: 'vsBox' },
+        fragment: { module, entryPoint: 'fsGlass', targets: [{ format: ENVIRONMENT_FORMAT, blend: ALPHA_BLEND }] },
+        primitive: { topology: 'triangle-list', cullMode: 'front' },
+      })),
+    ]);
+    const sampler = device.createSampler({ label: 'light thickness', magFilter: 'linear', minFilter: 'linear', addressModeU: 'clamp-to-edge', addressModeV: 'clamp-to-edge' });
+    return new EnvironmentPass(device, layout, withShadow, withoutShadow, farGlass, sampler);
+  }
+
+  /** `lightThickness`: the water's thickness along the light, read when `shadow` is on. */
+  encode(encoder: GPUCommandEncoder, target: GPUTexture, uniforms: GPUBuffer, lightThickness: GPUTexture, shadow: boolean, options: { tank: boolean }, profiler?: GpuProfiler): void {
+    if (!this.group || this.groupTexture !== lightThickness) {
+      this.group = this.device.createBindGroup({
+        label: 'environment',
+        layout: this.layout,
+        entries: [
+          { binding: 0, resource: { buffer: uniforms } },
+          { binding: 1, resource: lightThickness.createView() },
+          { binding: 2, resource: this.sampler },
+        ],
+      });
+      this.groupTexture = lightThickness;
+    }
+    const pass = encoder.beginRenderPass({
+      label: 'environment',
+      colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 1] }],
+      timestampWrites: profiler?.passTimestamps('environment'),
+    });
+    pass.setBindGroup(0, this.group);
+    pass.setPipeline(shadow ? this.withShadow : this.withoutShadow);
+    pass.draw(3);
+    if (options.tank) {
+      pass.setPipeline(this.farGlass);
+      pass.draw(36);
+    }
+    pass.end();
+  }
+}

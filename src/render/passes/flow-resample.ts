@@ -1,0 +1,79 @@
+import { createComputePipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import type { GBuffer } from '../gbuffer.ts';
+import { renderShaderSource } from '../shaders.ts';
+import { FLOW_TILES_OFFSET, GBUFFER_TILES_OFFSET } from './fluid-rect.ts';
+
+/**
+ * The curvature flow's coarser grid (shaders/flow-resample.wgsl): the raw depth down to the flow's
+ * grid before its steps (into flowB's corner), and the result back up to the G-buffer, edge-aware,
+ * after them. Encoded only when the flow runs on a coarser grid than the G-buffer.
+ */
+export class FlowResamplePass {
+  private groups: { down: GPUBindGroup; upFromA: GPUBindGroup; upFromB: GPUBindGroup } | undefined;
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly layout: GPUBindGroupLayout,
+    private readonly down: GPUComputePipeline,
+    private readonly up: GPUComputePipeline,
+  ) {}
+
+  static async create(device: GPUDevice): Promise<FlowResamplePass> {
+    const C = GPUShaderStage.COMPUTE;
+    const layout = device.createBindGroupLayout({
+      label: 'flow-resample',
+      entries: [
+        { binding: 0, visibility: C, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: C, texture: { sampleType: 'unfilterable-float' } },
+        { binding: 2, visibility: C, storageTexture: { access: 'write-only', format: 'r32float' } },
+        { binding: 3, visibility: C, buffer: { type: 'read-only-storage' } },
+        { binding: 4, visibility: C, texture: { sampleType: 'unfilterable-float' } },
+      ],
+    });
+    const pipelineLayout = device.createPipelineLayout({ label: 'flow-resample', bindGroupLayouts: [layout] });
+    const code = renderShaderSource('flow-resample');
+    const [down, up] = await Promise.all(
+      ['downsample', 'upsample'].map((entryPoint) => createComputePipeline(device, { label: 'flow-resample', code, entryPoint, layout: pipelineLayout })),
+    );
+    return new FlowResamplePass(device, layout, down, up);
+  }
+
+  /** Rebuilds the bind groups for a new G-buffer. */
+  bind(g: GBuffer, uniforms: GPUBuffer, rect: GPUBuffer): void {
+    const group = (from: GPUTexture, to: GPUTexture) =>
+      this.device.createBindGroup({
+        label: `flow-resample ${from.label} → ${to.label}`,
+        layout: this.layout,
+        entries: [
+          { binding: 0, resource: { buffer: uniforms } },
+          { binding: 1, resource: from.createView() },
+          { binding: 2, resource: to.createView() },
+          { binding: 3, resource: { buffer: rect } },
+          { binding: 4, resource: g.rawDepth.createView() },
+        ],
+      });
+    this.groups = { down: group(g.rawDepth, g.flowB), upFromA: group(g.flowA, g.flowB), upFromB: group(g.flowB, g.flowA) };
+  }
+
+  /** The raw depth onto the flow's grid, in flowB (where CurvatureFlowPass starts on a coarse grid). */
+  encodeDown(encoder: GPUCommandEncoder, tiles: GPUBuffer, profiler?: GpuProfiler): void {
+    this.dispatch(encoder, 'flow-downsample', this.down, this.groups?.down, tiles, FLOW_TILES_OFFSET, profiler);
+  }
+
+  /** The flow's result (`from`) back onto the G-buffer, into the other flow texture, which it returns. */
+  encodeUp(encoder: GPUCommandEncoder, g: GBuffer, from: GPUTexture, tiles: GPUBuffer, profiler?: GpuProfiler): GPUTexture {
+    const fromA = from === g.flowA;
+    this.dispatch(encoder, 'flow-upsample', this.up, fromA ? this.groups?.upFromA : this.groups?.upFromB, tiles, GBUFFER_TILES_OFFSET, profiler);
+    return fromA ? g.flowB : g.flowA;
+  }
+
+  private dispatch(encoder: GPUCommandEncoder, label: string, pipeline: GPUComputePipeline, group: GPUBindGroup | undefined, tiles: GPUBuffer, offset: number, profiler?: GpuProfiler): void {
+    if (!group) throw new Error('FlowResamplePass.bind() must be called before encoding');
+    const pass = encoder.beginComputePass({ label, timestampWrites: profiler?.passTimestamps(label) });
+    pass.setPipeline(pipeline);
+    pass.setBindGroup(0, group);
+    pass.dispatchWorkgroupsIndirect(tiles, offset);
+    pass.end();
+  }
+}
