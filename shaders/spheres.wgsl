@@ -14,11 +14,7 @@ struct VertexOut {
   @location(2) @interpolate(flat) color: vec3f,
 }
 
-// A perceptually ordered map from blue (0) through cyan and yellow to red (1).
-fn colorMap(t: f32) -> vec3f {
-  let x = clamp(t, 0.0, 1.0);
-  return clamp(vec3f(1.5 * x - 0.2, sin(3.14159 * x) * 0.9 + 0.1 * x, 1.0 - 1.4 * x + 0.3), vec3f(0.0), vec3f(1.0));
-}
+// colorMap(t): prepended from src/render/color-map.ts (the legend draws the same map).
 
 fn quadOfRadius(vertex: u32, position: vec3f, color: vec3f, radius: f32) -> VertexOut {
   let corner = vec2f(f32(vertex & 1u), f32(vertex >> 1u)) * 2.0 - 1.0;

@@ -10,6 +10,7 @@ import { SCENES } from '../scenes/catalog.ts';
 import { attachPointer } from './pointer.ts';
 import { onDeviceLost } from './shared-gpu.ts';
 import { StatsOverlay } from './stats-overlay.ts';
+import { ColorLegend } from './color-legend.ts';
 import { ELEMENT_CSS } from './styles.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
@@ -45,6 +46,7 @@ export class SphFluidElement extends HTMLElement {
   private readonly canvas: HTMLCanvasElement;
   private readonly messages: MessageList;
   private readonly stats: StatsOverlay;
+  private readonly legend: ColorLegend;
   private readonly panelContainer: HTMLElement;
   private panel?: ControlPanel;
   private cleanups: (() => void)[] = [];
@@ -61,9 +63,10 @@ export class SphFluidElement extends HTMLElement {
     this.canvas = document.createElement('canvas');
     this.messages = new MessageList(document);
     this.stats = new StatsOverlay(document);
+    this.legend = new ColorLegend(document);
     this.panelContainer = document.createElement('div');
     this.panelContainer.className = 'sph-panel';
-    container.append(this.canvas, this.stats.element, this.panelContainer, this.messages.element);
+    container.append(this.canvas, this.stats.element, this.legend.element, this.panelContainer, this.messages.element);
     this.root.append(style, container);
     this.resetReady();
   }
@@ -178,8 +181,10 @@ export class SphFluidElement extends HTMLElement {
       playPause: () => (app.isRunning ? this.pause() : this.play()),
       step: () => this.step(),
       reset: () => void this.reset(),
+      resetCamera: () => app.resetCamera(),
       copyLink: () => void this.copyLink(),
     });
+    this.legend.update(app.renderer.current);
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
@@ -189,6 +194,7 @@ export class SphFluidElement extends HTMLElement {
       app.events.on('change', (c) => {
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
+        this.legend.update(app.renderer.current);
         this.syncPanel();
         this.dispatch('sph-change', c);
       }),

@@ -207,6 +207,11 @@ export class FluidApp {
     });
   }
 
+  /** Puts the camera back where the scene frames it. */
+  resetCamera(): void {
+    this.camera.pose = scenePose(this.setup);
+  }
+
   /** Pauses or resumes the frame loop (an instance scrolled out of view stops drawing). */
   setVisible(visible: boolean): void {
     if (visible === this.visible || this.destroyed) return;

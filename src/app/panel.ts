@@ -8,6 +8,7 @@ export interface PanelActions {
   playPause(): void;
   step(): void;
   reset(): void;
+  resetCamera(): void;
   copyLink(): void;
 }
 
@@ -24,10 +25,11 @@ export class ControlPanel {
 
   constructor(container: HTMLElement, values: ParamValues, private readonly actions: PanelActions) {
     this.gui = new GUI({ container, title: 'SPH fluid', injectStyles: false, width: 280 });
-    this.model = { ...values, playPause: () => actions.playPause(), step: () => actions.step(), reset: () => actions.reset(), copyLink: () => actions.copyLink() };
+    this.model = { ...values, playPause: () => actions.playPause(), step: () => actions.step(), reset: () => actions.reset(), resetCamera: () => actions.resetCamera(), copyLink: () => actions.copyLink() };
     this.playController = this.gui.add(this.model, 'playPause').name(values.paused ? 'play (space)' : 'pause (space)');
     this.gui.add(this.model, 'step').name('step (→)');
     this.gui.add(this.model, 'reset').name('reset (R)');
+    this.gui.add(this.model, 'resetCamera').name('reset camera');
     this.gui.add(this.model, 'copyLink').name('copy link to this setup');
     const folders = new Map<ParamGroup, GUI>();
     for (const key of PARAM_KEYS) {

@@ -12,6 +12,10 @@ canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block
   font: 11px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; cursor: pointer; user-select: none; max-width: calc(100% - 16px); }
 .sph-stats[hidden] { display: none; }
 .sph-breakdown { margin-top: 4px; padding-top: 4px; border-top: 1px solid rgba(255, 255, 255, 0.2); }
+.sph-legend { position: absolute; left: 8px; bottom: 8px; width: 160px; padding: 4px 6px; background: rgba(10, 14, 20, 0.62); border-radius: 4px; font-size: 11px; pointer-events: none; }
+.sph-legend[hidden] { display: none; }
+.sph-legend-bar { height: 8px; margin: 3px 0 2px; border-radius: 2px; }
+.sph-legend-scale { display: flex; justify-content: space-between; }
 .sph-panel { position: absolute; right: 0; top: 0; max-height: 100%; overflow: auto; }
 .sph-panel[hidden] { display: none; }
 .sph-messages { position: absolute; left: 8px; right: 8px; bottom: 8px; display: flex; flex-direction: column; gap: 4px; pointer-events: none; }

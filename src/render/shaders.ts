@@ -6,12 +6,16 @@ import curvatureFlow from '../../shaders/curvature-flow.wgsl?raw';
 import shade from '../../shaders/shade.wgsl?raw';
 import background from '../../shaders/background.wgsl?raw';
 import flowResample from '../../shaders/flow-resample.wgsl?raw';
+import { COLOR_MAP_WGSL } from './color-map.ts';
 import environment from '../../shaders/environment.wgsl?raw';
 
 const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 
+/** Functions generated from TypeScript that a pass's WGSL calls. */
+const GENERATED: Partial<Record<RenderShaderName, string>> = { spheres: COLOR_MAP_WGSL };
+
 export function renderShaderSource(name: RenderShaderName): string {
-  return `${renderCommon}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
+  return `${renderCommon}\n${GENERATED[name] ?? ''}// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
 }
