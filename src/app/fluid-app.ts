@@ -550,6 +550,6 @@ function scenePose(setup: SceneSetup) {
 
 /** Page-level values that survive a change of scene (the scene's physics defaults do not). */
 function keepPageValues(v: ParamValues): Partial<ParamValues> {
-  return { stats: v.stats, controls: v.controls, paused: v.paused, view: v.view, color: v.color, iterations: v.iterations, scale: v.scale, interaction: v.interaction };
+  return { stats: v.stats, controls: v.controls, paused: v.paused, view: v.view, color: v.color, iterations: v.iterations, smoothing: v.smoothing, scale: v.scale, interaction: v.interaction };
 }
 

@@ -11,6 +11,7 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
     view: v.view,
     colorMode: v.color,
     smoothingIterations: v.iterations,
+    smoothing: v.smoothing,
     particleRadius: v.radius * setup.params.particleSpacing,
     resolutionScale: v.scale,
     cullToFluid: v.cull,

@@ -12,8 +12,10 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
       return scene.interaction;
     case 'color':
       return v.view === 'final' || v.view === 'spheres';
-    case 'iterations':
+    case 'smoothing':
       return v.view === 'final' || v.view === 'smoothed-depth' || v.view === 'normals';
+    case 'iterations':
+      return v.smoothing === 'curvature-flow' && (v.view === 'final' || v.view === 'smoothed-depth' || v.view === 'normals');
     case 'absorption':
       return v.view === 'final';
     case 'p0':

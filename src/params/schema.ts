@@ -2,6 +2,7 @@ import type { SceneId } from '../scenes/types.ts';
 import type { SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
+import type { SmoothingMethod } from '../render/renderer.ts';
 import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 
 /**
@@ -30,6 +31,7 @@ export interface ParamValues {
   sort: SortMethod;
   paused: boolean;
   iterations: number;
+  smoothing: SmoothingMethod;
   color: ColorMode;
   view: ViewMode;
   radius: number;
@@ -137,7 +139,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   paused: { kind: 'boolean', default: false, label: 'paused', help: 'Start paused.', group: 'time', effect: 'page' },
   iterations: {
     kind: 'number', integer: true, unit: '', default: 30, min: 0, max: 100, step: 1,
-    label: 'curvature-flow iterations', help: 'Smoothing steps of the depth (van der Laan et al. 2009); 0 shows the spheres.', group: 'render', effect: 'render',
+    label: 'curvature-flow iterations', help: 'Smoothing steps of the depth (van der Laan et al. 2009) at a particle radius of 3 pixels on the grid the flow runs on; 0 shows the spheres.', group: 'render', effect: 'render',
+  },
+  smoothing: {
+    kind: 'enum', options: ['curvature-flow', 'narrow-range'], default: 'curvature-flow', label: 'smoothing',
+    help: 'Curvature flow of the depth (van der Laan et al. 2009), or the narrow-range filter (Truong & Yuksel 2018), both sized to the particles on screen.', group: 'render', effect: 'render',
   },
   color: { kind: 'enum', options: ['uniform', 'speed', 'density'], default: 'uniform', label: 'colour', help: 'Uniform water, or coloured by speed or density deviation.', group: 'render', effect: 'render' },
   view: {

@@ -8,14 +8,19 @@ import { CurvatureFlowPass } from './passes/curvature-flow.ts';
 import { EnvironmentPass, ENVIRONMENT_FORMAT } from './passes/environment.ts';
 import { FlowResamplePass } from './passes/flow-resample.ts';
 import { FluidRectPass } from './passes/fluid-rect.ts';
+import { NarrowRangePass } from './passes/narrow-range.ts';
 import { ShadePass, type ViewMode } from './passes/shade.ts';
 import { SpheresPass, type ColorMode } from './passes/spheres.ts';
 import type { ParticleSource } from './types.ts';
 import { RENDER_PARAMS, type RenderParamValues } from './uniforms.ts';
 
+/** How the raw depth is smoothed: curvature flow (van der Laan et al. 2009) or the narrow-range filter (Truong & Yuksel 2018). */
+export type SmoothingMethod = 'curvature-flow' | 'narrow-range';
+
 export interface RenderSettings {
   view: ViewMode;
   colorMode: ColorMode;
+  smoothing: SmoothingMethod;
   /** Curvature-flow iterations, 0-100. */
   smoothingIterations: number;
   /** Impostor radius [m]. */
@@ -50,6 +55,7 @@ export interface RenderSettings {
 export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   view: 'final',
   colorMode: 'uniform',
+  smoothing: 'curvature-flow',
   smoothingIterations: 30,
   particleRadius: 0.002,
   resolutionScale: 1,
@@ -93,14 +99,20 @@ export function flowPlan(iterations: number, radiusPixels: number, target: numbe
  * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
  * the water, absorbed as the view's is, so it needs absorption too.
  */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; environment: boolean; shadow: boolean } {
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean } {
   const environment = s.view === 'final';
-  if (!s.prune) return { thickness: true, flow: true, iterations: Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS), environment, shadow: environment };
-  const flow = s.smoothingIterations > 0 && (s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals');
+  const smoothedView = s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals';
+  const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
+  if (!s.prune) {
+    const flow = !narrowRange;
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment };
+  }
+  const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
     thickness: (s.view === 'final' && s.absorption > 0) || s.view === 'thickness',
     flow,
     iterations: flow ? s.smoothingIterations : 0,
+    narrowRange,
     environment,
     shadow: environment && s.absorption > 0,
   };
@@ -138,6 +150,7 @@ export class Renderer {
     private readonly rect: FluidRectPass,
     private readonly flow: CurvatureFlowPass,
     private readonly resample: FlowResamplePass,
+    private readonly narrowRange: NarrowRangePass,
     private readonly environment: EnvironmentPass,
     private readonly shade: ShadePass,
     uniforms: GPUBuffer,
@@ -166,15 +179,16 @@ export class Renderer {
       label: 'render params',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
     });
-    const [spheres, rect, flow, resample, environment, shade] = await Promise.all([
+    const [spheres, rect, flow, resample, narrowRange, environment, shade] = await Promise.all([
       SpheresPass.create(device, uniformLayout),
       FluidRectPass.create(device, registry, uniforms),
       CurvatureFlowPass.create(device),
       FlowResamplePass.create(device),
+      NarrowRangePass.create(device),
       EnvironmentPass.create(device),
       ShadePass.create(device, format),
     ]);
-    const renderer = new Renderer(device, spheres, rect, flow, resample, environment, shade, uniforms, uniformLayout, registry, { ...DEFAULT_RENDER_SETTINGS, ...settings });
+    const renderer = new Renderer(device, spheres, rect, flow, resample, narrowRange, environment, shade, uniforms, uniformLayout, registry, { ...DEFAULT_RENDER_SETTINGS, ...settings });
     await renderer.setSettings(renderer.settings);
     return renderer;
   }
@@ -195,6 +209,7 @@ export class Renderer {
       ...(coarse ? ['flow-downsample'] : []),
       ...(n.flow ? ['curvature-flow'] : []),
       ...(coarse ? ['flow-upsample'] : []),
+      ...(n.narrowRange ? ['narrow-range'] : []),
       ...(n.environment ? ['environment'] : []),
       'shade',
     ];
@@ -232,6 +247,7 @@ export class Renderer {
     this.gbuffer = new GBuffer(this.device, w, h);
     this.flow.bind(this.gbuffer, this.uniforms, this.rect.rect);
     this.resample.bind(this.gbuffer, this.uniforms, this.rect.rect);
+    this.narrowRange.bind(this.gbuffer, this.uniforms, this.rect.rect);
   }
 
   get gbufferSize(): [number, number] {
@@ -257,6 +273,7 @@ export class Renderer {
     this.flow.encode(encoder, iterations, coarse, this.rect.tiles, profiler);
     this.smoothed = CurvatureFlowPass.result(g, iterations);
     if (coarse) this.smoothed = this.resample.encodeUp(encoder, g, this.smoothed, this.rect.tiles, profiler);
+    if (n.narrowRange) this.smoothed = this.narrowRange.encode(encoder, g, this.rect.tiles, profiler);
     const environment = this.environmentTexture!;
     if (n.environment) this.environment.encode(encoder, environment, this.uniforms, this.lightThickness, n.shadow, { tank: s.showTank }, profiler);
     this.shade.encode(

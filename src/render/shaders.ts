@@ -8,8 +8,9 @@ import background from '../../shaders/background.wgsl?raw';
 import flowResample from '../../shaders/flow-resample.wgsl?raw';
 import { COLOR_MAP_WGSL } from './color-map.ts';
 import environment from '../../shaders/environment.wgsl?raw';
+import narrowRange from '../../shaders/narrow-range.wgsl?raw';
 
-const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment } as const;
+const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 

@@ -18,6 +18,11 @@ export interface SceneFeatures {
   readonly rendering: boolean;
   readonly perParticleColor: boolean;
   readonly curvatureFlow: boolean;
+  readonly narrowRange: boolean;
+  /** The world the final view refracts (sky, floor, glass walls). */
+  readonly environment: boolean;
+  /** The water's shadow on the floor (its thickness seen from the light). */
+  readonly shadow: boolean;
   readonly thickness: boolean;
   readonly timestamps: boolean;
 }
@@ -35,8 +40,11 @@ export function sceneFeatures(scene: SceneDescriptor, v: ParamValues, options: {
     adaptive: v.adaptive,
     rendering,
     perParticleColor: rendering && v.color !== 'uniform' && (v.view === 'final' || v.view === 'spheres'),
-    curvatureFlow: rendering && v.iterations > 0 && FLOW_VIEWS.has(v.view),
+    curvatureFlow: rendering && v.smoothing === 'curvature-flow' && v.iterations > 0 && FLOW_VIEWS.has(v.view),
+    narrowRange: rendering && v.smoothing === 'narrow-range' && FLOW_VIEWS.has(v.view),
     thickness: rendering && ((v.view === 'final' && v.absorption > 0) || v.view === 'thickness'),
+    environment: rendering && v.view === 'final',
+    shadow: rendering && v.view === 'final' && v.absorption > 0,
     timestamps: v.stats,
   };
 }

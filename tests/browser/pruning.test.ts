@@ -25,8 +25,15 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   expect(r.buffers.includes('wall table')).toBe(f.ghostWalls);
   const render = r.passes.filter((p) => p.kind === 'render');
   expect(render.length > 0).toBe(f.rendering);
-  expect(r.passes.some((p) => p.label === 'curvature-flow')).toBe(f.curvatureFlow);
-  expect(r.passes.some((p) => p.label === 'thickness')).toBe(f.thickness);
+  const has = (label: string) => r.passes.some((p) => p.label === label);
+  expect(has('curvature-flow')).toBe(f.curvatureFlow);
+  // The flow's coarser grid only with the flow (whether it is used depends on the particles' size on screen).
+  if (!f.curvatureFlow) expect(has('flow-downsample') || has('flow-upsample')).toBe(false);
+  expect(has('flow-downsample')).toBe(has('flow-upsample'));
+  expect(has('narrow-range')).toBe(f.narrowRange);
+  expect(has('thickness')).toBe(f.thickness);
+  expect(has('environment')).toBe(f.environment);
+  expect(has('light-thickness')).toBe(f.shadow);
   const spheres = r.passes.find((p) => p.label === 'spheres');
   if (f.rendering) expect(spheres!.vertexBuffers.length).toBe(f.perParticleColor ? 2 : 1);
   // No profiler was given: no pass asks for timestamps.
@@ -41,6 +48,8 @@ describe('each scene builds only what it declares', () => {
     ['drop', { iterations: 0, absorption: 0 }, true],
     ['hydrostatic', { viscosity: 0, av: 0, walls: 'reflect', adaptive: false }, true],
     ['wave-tank', { view: 'depth' }, true],
+    ['hydrostatic', { smoothing: 'narrow-range' }, true],
+    ['dam-break', { view: 'normals', absorption: 0 }, true],
     ['dam-break', { color: 'density' }, false],
   ];
   for (const [scene, overrides, render] of cases) {
@@ -78,12 +87,14 @@ describe('leaving a feature out changes nothing but the cost', () => {
     expect(r.maxVelocityDiff).toBeLessThan(1e-5 * Math.max(r.scale, 1));
   });
 
-  it('the frame: no curvature flow at 0 iterations and no thickness pass without absorption = those passes at zero strength', async () => {
+  it('the frame: no curvature flow at 0 iterations, no thickness or shadow pass without absorption = those passes at zero strength', async () => {
     const r = await page().run<{ pruned: string; full: string; prunedPasses: string[]; fullPasses: string[] }>(FIXTURE, 'renderPrunedVersusFull', { iterations: 0, absorption: 0 });
     expect(r.prunedPasses).not.toContain('curvature-flow');
     expect(r.prunedPasses).not.toContain('thickness');
+    expect(r.prunedPasses).not.toContain('light-thickness');
     expect(r.fullPasses).toContain('curvature-flow');
     expect(r.fullPasses).toContain('thickness');
+    expect(r.fullPasses).toContain('light-thickness');
     const a = Buffer.from(r.pruned, 'base64'), b = Buffer.from(r.full, 'base64');
     let differing = 0;
     for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) differing++;
