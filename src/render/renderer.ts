@@ -29,14 +29,14 @@ export interface RenderSettings {
   resolutionScale: number;
   /** Restrict the screen passes to the fluid's screen rectangle. */
   cullToFluid: boolean;
-  /** Thickness absorption [1/m]; 0 skips the thickness pass. */
+  /** Thickness absorption [1/m]; 0 skips the shadow's light-thickness pass. */
   absorption: number;
   /** Speed [m/s] or density deviation (fraction) at the top of the colour map. */
   colorRange: number;
   /** Draw the tank: its edges, and in the final view its walls as glass. */
   showTank: boolean;
   /**
-   * Leave out the passes the settings do not need (default true): no thickness pass without
+   * Leave out the passes the settings do not need (default true): no shadow pass without
    * absorption, no curvature flow at 0 iterations or in views that do not show it. False encodes
    * them at zero strength (absorption 0, flow step 0) — to measure the saving, and to test that it
    * changes nothing else.
@@ -109,7 +109,8 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
-    thickness: (s.view === 'final' && s.absorption > 0) || s.view === 'thickness',
+    // The final view refracts by the thickness even where nothing is absorbed.
+    thickness: s.view === 'final' || s.view === 'thickness',
     flow,
     iterations: flow ? s.smoothingIterations : 0,
     narrowRange,

@@ -42,7 +42,7 @@ export function sceneFeatures(scene: SceneDescriptor, v: ParamValues, options: {
     perParticleColor: rendering && v.color !== 'uniform' && (v.view === 'final' || v.view === 'spheres'),
     curvatureFlow: rendering && v.smoothing === 'curvature-flow' && v.iterations > 0 && FLOW_VIEWS.has(v.view),
     narrowRange: rendering && v.smoothing === 'narrow-range' && FLOW_VIEWS.has(v.view),
-    thickness: rendering && ((v.view === 'final' && v.absorption > 0) || v.view === 'thickness'),
+    thickness: rendering && (v.view === 'final' || v.view === 'thickness'),
     environment: rendering && v.view === 'final',
     shadow: rendering && v.view === 'final' && v.absorption > 0,
     timestamps: v.stats,

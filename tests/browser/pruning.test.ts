@@ -87,13 +87,11 @@ describe('leaving a feature out changes nothing but the cost', () => {
     expect(r.maxVelocityDiff).toBeLessThan(1e-5 * Math.max(r.scale, 1));
   });
 
-  it('the frame: no curvature flow at 0 iterations, no thickness or shadow pass without absorption = those passes at zero strength', async () => {
+  it('the frame: no curvature flow at 0 iterations and no shadow pass without absorption = those passes at zero strength', async () => {
     const r = await page().run<{ pruned: string; full: string; prunedPasses: string[]; fullPasses: string[] }>(FIXTURE, 'renderPrunedVersusFull', { iterations: 0, absorption: 0 });
     expect(r.prunedPasses).not.toContain('curvature-flow');
-    expect(r.prunedPasses).not.toContain('thickness');
     expect(r.prunedPasses).not.toContain('light-thickness');
     expect(r.fullPasses).toContain('curvature-flow');
-    expect(r.fullPasses).toContain('thickness');
     expect(r.fullPasses).toContain('light-thickness');
     const a = Buffer.from(r.pruned, 'base64'), b = Buffer.from(r.full, 'base64');
     let differing = 0;

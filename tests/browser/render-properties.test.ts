@@ -53,7 +53,7 @@ describe('screen-space rendering properties', () => {
     expect(values[values.length - 1]).toBeLessThan(0.5 * values[0]);
   });
 
-  it('background pixels stay background and silhouette depth does not bleed into them', async () => {
+  it('background pixels stay background, silhouette depth does not bleed into them, and they show the environment unchanged', async () => {
     const [result] = await render(
       { width: W, height: H, steps: 100, withDepth: true, settings: { view: 'final', showTank: false, smoothingIterations: 60 } },
       [{}],
@@ -61,23 +61,39 @@ describe('screen-space rendering properties', () => {
     const raw = floatsOf(result.rawDepth!);
     const smooth = floatsOf(result.smoothDepth!);
     const image = imageOf(result);
-    const top = [0.86, 0.9, 0.95], bottom = [0.32, 0.36, 0.42]; // Renderer's background gradient
+    const environment = Buffer.from(result.environment!, 'base64');
     let background = 0, bled = 0, wrongColour = 0;
-    for (let y = 0; y < H; y++)
-      for (let x = 0; x < W; x++) {
-        const i = y * W + x;
-        if (raw[i] > 0) continue;
-        background++;
-        if (smooth[i] !== 0) bled++;
-        const t = (y + 0.5) / H;
-        for (let c = 0; c < 3; c++) {
-          const expected = 255 * (top[c] + (bottom[c] - top[c]) * t);
-          if (Math.abs(image.data[4 * i + c] - expected) > 1.5) wrongColour++;
-        }
-      }
+    for (let i = 0; i < W * H; i++) {
+      if (raw[i] > 0) continue;
+      background++;
+      if (smooth[i] !== 0) bled++;
+      // Copied texel for texel (same format): exactly equal.
+      for (let c = 0; c < 3; c++) if (image.data[4 * i + c] !== environment[4 * i + c]) wrongColour++;
+    }
     expect(background).toBeGreaterThan(0.5 * W * H);
     expect(bled).toBe(0);
     expect(wrongColour).toBe(0);
+  });
+
+  it('the water refracts the environment: the floor seen through it is displaced, and tinted by its thickness', async () => {
+    const pose: OrbitPose = { target: [a, a / 2, a], distance: 0.12, yaw: 0.4, pitch: 0.9, fov: 0.8 };
+    const request = { width: W, height: H, steps: 100, scene: 'pool' as const, pose, withDepth: true, settings: { view: 'final' as const, showTank: false } };
+    const [clear, absorbing] = await render(request, [{ absorption: 0 }, { absorption: 400 }]);
+    const raw = floatsOf(clear.rawDepth!);
+    const environment = Buffer.from(clear.environment!, 'base64');
+    const a0 = imageOf(clear), a1 = imageOf(absorbing);
+    let water = 0, differsFromBehind = 0, redder = 0;
+    for (let i = 0; i < W * H; i++) {
+      if (raw[i] <= 0) continue;
+      water++;
+      // Without absorption the water shows the environment bent (and a little reflection), not what lies straight behind.
+      if (Math.abs(a0.data[4 * i] - environment[4 * i]) + Math.abs(a0.data[4 * i + 1] - environment[4 * i + 1]) > 6) differsFromBehind++;
+      // Absorption takes red (which the water's colour lacks) most.
+      if (a1.data[4 * i] < a0.data[4 * i]) redder++;
+    }
+    expect(water).toBeGreaterThan(0.2 * W * H);
+    expect(differsFromBehind).toBeGreaterThan(0.3 * water);
+    expect(redder).toBeGreaterThan(0.9 * water);
   });
 
   it('normals of a still pool point up within 10°', async () => {

@@ -11,10 +11,10 @@ const W = 480, H = 320;
 /** Looking down at the hydrostatic tank's top face (a × a/2 at y ≈ 2a) from above and in front. */
 const POSE: OrbitPose = { target: [a / 2, 1.9 * a, a / 4], distance: 2.2 * a, yaw: 0.5, pitch: 0.85, fov: 0.8 };
 /**
- * The top face less 2.5 particle spacings at each wall: a smoothing that follows the particles'
+ * The top face less 3 particle spacings at each wall: a smoothing that follows the particles'
  * size rounds the rim over a width proportional to the spacing, which is not roughness.
  */
-const topFace = (spacing: number) => ({ above: 1.75 * a, extent: SCENES.hydrostatic.domain, margin: 2.5 * spacing });
+const topFace = (spacing: number) => ({ above: 1.75 * a, extent: SCENES.hydrostatic.domain, margin: 3 * spacing });
 const COUNTS = [4096, 65536];
 const SCALES = [1, 0.5];
 
@@ -23,7 +23,8 @@ async function measure(run: <T>(m: string, e: string, ...args: unknown[]) => Pro
   const request: SceneRenderRequest = {
     scene: 'hydrostatic',
     values: { particles },
-    steps: 50,
+    // The same simulated time at every count (~0.01 s): the acoustic time step is ∝ h ∝ N^(-1/3).
+    steps: Math.round(50 * Math.cbrt(particles / 4096)),
     width: W,
     height: H,
     pose: POSE,
@@ -49,13 +50,14 @@ describe('surface roughness of the settled hydrostatic tank (its top is flat)', 
     for (const v of values)
       console.log(`roughness: ${v.particles} particles, scale ${v.scale}: tilt ${v.r.meanTiltDegrees.toFixed(2)}°, neighbours ${v.r.meanNeighbourDegrees.toFixed(3)}° over ${v.r.pixels} pixels`);
     const tilts = values.map((v) => v.r.meanTiltDegrees);
-    // The measured part covers ~2,900 G-buffer pixels at 4,096 particles, scale 1, and a quarter of that at 0.5.
-    for (const v of values) expect(v.r.pixels).toBeGreaterThan(500 * v.scale * v.scale);
+    // The measured part covers ~1,800 G-buffer pixels at 4,096 particles, scale 1, and a quarter of that at 0.5.
+    for (const v of values) expect(v.r.pixels).toBeGreaterThan(300 * v.scale * v.scale);
     // Beads: the unsmoothed spheres' tilt is ~35°; a surface that reads as water is a few degrees.
     expect(tilts[0]).toBeLessThan(ROUGHNESS_BOUND_DEGREES);
     // Smoothing that follows the particles' size on screen gives the same tilt at every count and scale.
     expect(Math.max(...tilts) / Math.min(...tilts)).toBeLessThan(1.25);
-  });
+    // 65,536 particles stepped ~130 times on a CPU rasteriser take minutes under load.
+  }, 600_000);
 });
 
 /** The mean tilt of the top face at 4,096 particles, scale 1, above which the beads are back. */

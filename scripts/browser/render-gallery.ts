@@ -1,0 +1,89 @@
+/**
+ * The in-page half of `npm run gallery`: a scene simulated to a given simulated time, then rendered
+ * once per variant (e.g. the two smoothing methods) from the scene's own camera.
+ */
+import { acquireGpu, adapterLabel } from '../../src/gpu/device.ts';
+import { readTexture, toBase64 } from '../../src/gpu/readback.ts';
+import type { ParamValues } from '../../src/params/schema.ts';
+import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
+import { Renderer } from '../../src/render/renderer.ts';
+import { renderSettings } from '../../src/app/render-settings.ts';
+import { buildScene, sceneDefaults, type SceneSetup } from '../../src/scenes/setup.ts';
+import type { SceneId } from '../../src/scenes/types.ts';
+import { Simulation } from '../../src/sim/simulation.ts';
+
+let open: { gpu: Awaited<ReturnType<typeof acquireGpu>>; sim: Simulation; setup: SceneSetup; values: ParamValues } | undefined;
+
+export async function prepareGallery(request: { scene: SceneId; particles: number }): Promise<{ adapter: string; particles: number }> {
+  open?.sim.destroy();
+  const gpu = open?.gpu ?? (await acquireGpu(navigator.gpu));
+  const values: ParamValues = { ...sceneDefaults(request.scene), particles: request.particles };
+  const setup = buildScene(request.scene, values);
+  const sim = await Simulation.create(gpu.device, { params: setup.params, positions: setup.positions, interaction: false });
+  open = { gpu, sim, setup, values };
+  return { adapter: adapterLabel(gpu.adapterDescription), particles: sim.particleCount };
+}
+
+/** Steps in batches until the simulated time reaches `time` or `maxSteps` more steps ran; returns the time and steps. */
+export async function advanceGallery(request: { time: number; maxSteps: number }): Promise<{ time: number; steps: number }> {
+  const { sim } = open!;
+  let state = await sim.readStepState();
+  for (let done = 0; state.time < request.time && done < request.maxSteps; done += 25) {
+    sim.step(25);
+    state = await sim.readStepState();
+  }
+  return { time: state.time, steps: state.steps };
+}
+
+const xyz = (xyzw: Float32Array) => {
+  const out = new Float32Array((xyzw.length / 4) * 3);
+  for (let i = 0; i < xyzw.length / 4; i++) out.set(xyzw.subarray(4 * i, 4 * i + 3), 3 * i);
+  return out;
+};
+const fromBase64 = (b64: string) => {
+  const bytes = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+  return new Float32Array(bytes.buffer);
+};
+
+/** The particles' state (xyz positions and velocities, base64 float32), to render again later without simulating. */
+export async function saveGalleryState(): Promise<{ positions: string; velocities: string }> {
+  const state = await open!.sim.readState();
+  return { positions: toBase64(new Uint8Array(xyz(state.positions).buffer)), velocities: toBase64(new Uint8Array(xyz(state.velocities).buffer)) };
+}
+
+/** A saved state back into the open scene, and one step (which computes its densities). */
+export async function loadGalleryState(saved: { positions: string; velocities: string }): Promise<void> {
+  open!.sim.setParticles(fromBase64(saved.positions), fromBase64(saved.velocities));
+  open!.sim.step(1);
+  await open!.gpu.device.queue.onSubmittedWorkDone();
+}
+
+/** One RGBA image (base64) per variant of the parameter values. */
+export async function renderGallery(request: { width: number; height: number; variants: Partial<ParamValues>[] }): Promise<string[]> {
+  const { gpu, sim, setup, values } = open!;
+  const { device } = gpu;
+  const format: GPUTextureFormat = 'rgba8unorm';
+  const target = device.createTexture({ size: [request.width, request.height], format, usage: GPUTextureUsage.RENDER_ATTACHMENT | GPUTextureUsage.COPY_SRC });
+  const renderer = await Renderer.create(device, format, renderSettings(values, setup));
+  renderer.resize(request.width, request.height);
+  const { domain, camera } = setup.scene;
+  const matrices = new OrbitCamera(framingPose(domain.min, domain.max, camera.yaw, camera.pitch)).matrices(request.width / request.height);
+  const images: string[] = [];
+  for (const variant of request.variants) {
+    await renderer.setSettings(renderSettings({ ...values, ...variant }, setup));
+    renderer.resize(request.width, request.height);
+    const encoder = device.createCommandEncoder();
+    renderer.encode(encoder, target.createView(), { particles: sim.state, camera: matrices, domain: setup.params.domain, restDensity: setup.params.restDensity });
+    device.queue.submit([encoder.finish()]);
+    images.push(toBase64(await readTexture(device, target, 4)));
+  }
+  renderer.destroy();
+  target.destroy();
+  return images;
+}
+
+export function closeGallery(): void {
+  open?.sim.destroy();
+  open?.gpu.device.destroy();
+  open = undefined;
+}
