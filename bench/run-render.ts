@@ -1,5 +1,6 @@
 /**
- * npm run bench:render [-- --counts 16384,65536 --width 1920 --height 1080 --iterations 0,30 --tag before --gpu]
+ * npm run bench:render [-- --counts 16384,65536 --width 1920 --height 1080 --iterations 0,30
+ *                         --smoothing curvature-flow,narrow-range --settle 800 --tag before --gpu]
  *
  * Per-pass GPU time of rendering one frame, with and without fragment culling to the fluid's
  * screen rectangle. Writes bench/results/render-[<tag>-]<adapter>.json and .md.
@@ -7,6 +8,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
 import type { RenderBenchConfig, RenderBenchPoint } from './browser/render-bench.ts';
+import type { SmoothingMethod } from '../src/render/renderer.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const list = (key: string, fallback: string) => String(args.get(key) ?? fallback).split(',').map(Number);
@@ -15,6 +17,7 @@ const config: RenderBenchConfig = {
   width: Number(args.get('width') ?? 1920),
   height: Number(args.get('height') ?? 1080),
   iterations: list('iterations', '0,30'),
+  smoothing: String(args.get('smoothing') ?? 'curvature-flow,narrow-range').split(',') as SmoothingMethod[],
   frames: Number(args.get('frames') ?? 3),
   settleSteps: Number(args.get('settle') ?? 800),
 };
@@ -39,13 +42,13 @@ const { result, browserVersion } = await withHeadlessPage({ pagePath: '/scripts/
 });
 const passes = [...new Set(result.points.flatMap((p) => Object.keys(p.perPassMs)))];
 const rows = result.points.map(
-  (p) => `| ${p.particles.toLocaleString('en')} | ${p.iterations} | ${p.cull ? 'on' : 'off'} | ${p.frameMs.toFixed(2)} | ${passes.map((l) => p.perPassMs[l]?.toFixed(2) ?? '').join(' | ')} |`,
+  (p) => `| ${p.particles.toLocaleString('en')} | ${p.smoothing} | ${p.iterations} | ${p.cull ? 'on' : 'off'} | ${p.frameMs.toFixed(2)} | ${passes.map((l) => p.perPassMs[l]?.toFixed(2) ?? '').join(' | ')} |`,
 );
 const markdown = [
-  `Render benchmark on **${result.adapter}**, ${browserVersion}, ${new Date().toISOString().slice(0, 10)}: dam break after ${config.settleSteps} steps, ${config.width}×${config.height}, median of ${config.frames} frames.`,
+  `Render benchmark on **${result.adapter}**, ${browserVersion}, ${new Date().toISOString().slice(0, 10)}: dam break after ${config.settleSteps} steps (default render settings otherwise: the final view), ${config.width}×${config.height}, median of ${config.frames} frames.`,
   '',
-  `| particles | curvature iterations | cull to fluid | ms/frame | ${passes.join(' | ')} |`,
-  `|---:|---:|---|---:|${passes.map(() => '---:').join('|')}|`,
+  `| particles | smoothing | curvature iterations | cull to fluid | ms/frame | ${passes.join(' | ')} |`,
+  `|---:|---|---:|---|---:|${passes.map(() => '---:').join('|')}|`,
   ...rows,
 ].join('\n');
 mkdirSync(new URL('./results/', import.meta.url), { recursive: true });

@@ -7,7 +7,7 @@ import { acquireGpu, adapterLabel } from '../../src/gpu/device.ts';
 import { GpuProfiler } from '../../src/gpu/profiler.ts';
 import { sceneDefaults, buildScene } from '../../src/scenes/setup.ts';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
-import { Renderer } from '../../src/render/renderer.ts';
+import { Renderer, type SmoothingMethod } from '../../src/render/renderer.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 
 export interface RenderBenchConfig {
@@ -15,12 +15,15 @@ export interface RenderBenchConfig {
   width: number;
   height: number;
   iterations: number[];
+  /** Smoothing methods to measure (the iteration counts apply to the curvature flow). */
+  smoothing: SmoothingMethod[];
   frames: number;
   settleSteps: number;
 }
 
 export interface RenderBenchPoint {
   particles: number;
+  smoothing: SmoothingMethod;
   iterations: number;
   cull: boolean;
   frameMs: number;
@@ -63,7 +66,7 @@ export async function settleRenderScene(steps: number): Promise<number> {
 }
 
 /** Per-pass GPU times of rendering the current state, for each iteration count, culled and not. */
-export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width' | 'height' | 'iterations' | 'frames'>): Promise<RenderBenchPoint[]> {
+export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width' | 'height' | 'iterations' | 'smoothing' | 'frames'>): Promise<RenderBenchPoint[]> {
   const { gpu, profiler } = bench!;
   const { sim, setup, radius } = bench!.scene!;
   const { device } = gpu;
@@ -74,9 +77,10 @@ export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width'
   const { domain } = setup.scene;
   const camera = new OrbitCamera(framingPose(domain.min, domain.max, setup.scene.camera.yaw, setup.scene.camera.pitch)).matrices(config.width / config.height);
   const points: RenderBenchPoint[] = [];
-  for (const iterations of config.iterations)
+  const runs = config.smoothing.flatMap((smoothing) => (smoothing === 'curvature-flow' ? config.iterations : [0]).map((iterations) => ({ smoothing, iterations })));
+  for (const { smoothing, iterations } of runs)
     for (const cull of [true, false]) {
-      await renderer.setSettings({ smoothingIterations: iterations, cullToFluid: cull });
+      await renderer.setSettings({ smoothing, smoothingIterations: iterations, cullToFluid: cull });
       const totals: number[] = [];
       const perPass = new Map<string, number[]>();
       for (let f = 0; f < config.frames; f++) {
@@ -89,9 +93,9 @@ export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width'
         totals.push(timings.reduce((s, t) => s + t.ms, 0));
         for (const t of timings) perPass.set(t.label, [...(perPass.get(t.label) ?? []), t.ms]);
       }
-      const point = { particles: sim.particleCount, iterations, cull, frameMs: median(totals), perPassMs: Object.fromEntries([...perPass].map(([k, v]) => [k, median(v)])) };
+      const point = { particles: sim.particleCount, smoothing, iterations, cull, frameMs: median(totals), perPassMs: Object.fromEntries([...perPass].map(([k, v]) => [k, median(v)])) };
       points.push(point);
-      console.log(`bench: render N=${point.particles} iterations=${iterations} cull=${cull}: ${point.frameMs.toFixed(2)} ms/frame ${JSON.stringify(point.perPassMs)}`);
+      console.log(`bench: render N=${point.particles} ${smoothing} iterations=${iterations} cull=${cull}: ${point.frameMs.toFixed(2)} ms/frame ${JSON.stringify(point.perPassMs)}`);
     }
   renderer.destroy();
   target.destroy();
