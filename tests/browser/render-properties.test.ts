@@ -82,18 +82,18 @@ describe('screen-space rendering properties', () => {
     const raw = floatsOf(clear.rawDepth!);
     const environment = Buffer.from(clear.environment!, 'base64');
     const a0 = imageOf(clear), a1 = imageOf(absorbing);
-    let water = 0, differsFromBehind = 0, redder = 0;
+    let water = 0, differsFromBehind = 0, lessRed = 0;
     for (let i = 0; i < W * H; i++) {
       if (raw[i] <= 0) continue;
       water++;
       // Without absorption the water shows the environment bent (and a little reflection), not what lies straight behind.
       if (Math.abs(a0.data[4 * i] - environment[4 * i]) + Math.abs(a0.data[4 * i + 1] - environment[4 * i + 1]) > 6) differsFromBehind++;
       // Absorption takes red (which the water's colour lacks) most.
-      if (a1.data[4 * i] < a0.data[4 * i]) redder++;
+      if (a1.data[4 * i] < a0.data[4 * i]) lessRed++;
     }
     expect(water).toBeGreaterThan(0.2 * W * H);
     expect(differsFromBehind).toBeGreaterThan(0.3 * water);
-    expect(redder).toBeGreaterThan(0.9 * water);
+    expect(lessRed).toBeGreaterThan(0.9 * water);
   });
 
   it('normals of a still pool point up within 10°', async () => {
