@@ -17,6 +17,7 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'iterations':
       return v.smoothing === 'curvature-flow' && (v.view === 'final' || v.view === 'smoothed-depth' || v.view === 'normals');
     case 'absorption':
+    case 'spray':
       return v.view === 'final';
     case 'p0':
       // With the clamp at 0, a rest pressure only shifts where the clamp bites; it is for the plain EOS.

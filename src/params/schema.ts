@@ -37,6 +37,7 @@ export interface ParamValues {
   radius: number;
   scale: number;
   absorption: number;
+  spray: boolean;
   cull: boolean;
   interaction: boolean;
   stats: boolean;
@@ -153,6 +154,10 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   radius: { kind: 'number', unit: '× spacing', default: 0.9, min: 0.2, max: 3, step: 0.05, label: 'sphere radius', help: 'Rendered sphere radius.', group: 'render', effect: 'render' },
   scale: { kind: 'number', unit: '', default: 1, min: 0.25, max: 1, step: 0.05, label: 'resolution scale', help: 'Render resolution relative to the canvas.', group: 'render', effect: 'render' },
   absorption: { kind: 'number', unit: '1/m', default: 120, min: 0, max: 2000, step: 1, label: 'absorption', help: 'How strongly thick water tints the view and shadows the floor, Beer-Lambert (0: no shadow pass).', group: 'render', effect: 'render' },
+  spray: {
+    kind: 'boolean', default: true, label: 'spray',
+    help: 'Isolated particles (density under 0.7 ρ0) and fast ones (over the free-fall speed √(2gH)) drawn white as spray.', group: 'render', effect: 'render',
+  },
   cull: { kind: 'boolean', default: true, label: 'cull to fluid', help: 'Screen passes cover only the fluid\'s screen rectangle.', group: 'render', effect: 'render' },
   interaction: {
     kind: 'boolean', default: true, label: 'push with the pointer',

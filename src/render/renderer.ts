@@ -35,6 +35,8 @@ export interface RenderSettings {
   colorRange: number;
   /** Draw the tank: its edges, and in the final view its walls as glass. */
   showTank: boolean;
+  /** Isolated and fast particles drawn white as spray (final view). */
+  spray: boolean;
   /**
    * Leave out the passes the settings do not need (default true): no shadow pass without
    * absorption, no curvature flow at 0 iterations or in views that do not show it. False encodes
@@ -63,6 +65,7 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   absorption: 120,
   colorRange: 1,
   showTank: true,
+  spray: true,
   prune: true,
   flowRadiusPixels: 3,
 };
@@ -99,13 +102,14 @@ export function flowPlan(iterations: number, radiusPixels: number, target: numbe
  * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
  * the water, absorbed as the view's is, so it needs absorption too.
  */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean } {
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean } {
   const environment = s.view === 'final';
+  const spray = environment && s.spray;
   const smoothedView = s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals';
   const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
   if (!s.prune) {
     const flow = !narrowRange;
-    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment };
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray };
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
@@ -116,6 +120,7 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
     narrowRange,
     environment,
     shadow: environment && s.absorption > 0,
+    spray,
   };
 }
 
@@ -213,6 +218,7 @@ export class Renderer {
       ...(n.narrowRange ? ['narrow-range'] : []),
       ...(n.environment ? ['environment'] : []),
       'shade',
+      ...(n.spray ? ['spray'] : []),
     ];
   }
 
@@ -283,7 +289,7 @@ export class Renderer {
       s.view,
       this.uniforms,
       { rawDepth: g.rawDepth, smoothDepth: this.smoothed, color: g.color, thickness: g.thickness, rect: this.rect.rect, environment },
-      { tank: s.showTank },
+      { tank: s.showTank, spray: n.spray ? frame.particles : undefined },
       profiler,
     );
   }

@@ -9,8 +9,9 @@ import flowResample from '../../shaders/flow-resample.wgsl?raw';
 import { COLOR_MAP_WGSL } from './color-map.ts';
 import environment from '../../shaders/environment.wgsl?raw';
 import narrowRange from '../../shaders/narrow-range.wgsl?raw';
+import spray from '../../shaders/spray.wgsl?raw';
 
-const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange } as const;
+const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange, spray } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 

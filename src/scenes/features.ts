@@ -23,6 +23,8 @@ export interface SceneFeatures {
   readonly environment: boolean;
   /** The water's shadow on the floor (its thickness seen from the light). */
   readonly shadow: boolean;
+  /** Isolated and fast particles drawn as spray. */
+  readonly spray: boolean;
   readonly thickness: boolean;
   readonly timestamps: boolean;
 }
@@ -45,6 +47,7 @@ export function sceneFeatures(scene: SceneDescriptor, v: ParamValues, options: {
     thickness: rendering && (v.view === 'final' || v.view === 'thickness'),
     environment: rendering && v.view === 'final',
     shadow: rendering && v.view === 'final' && v.absorption > 0,
+    spray: rendering && v.view === 'final' && v.spray,
     timestamps: v.stats,
   };
 }

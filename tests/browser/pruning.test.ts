@@ -34,6 +34,7 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   expect(has('thickness')).toBe(f.thickness);
   expect(has('environment')).toBe(f.environment);
   expect(has('light-thickness')).toBe(f.shadow);
+  expect(has('spray')).toBe(f.spray);
   const spheres = r.passes.find((p) => p.label === 'spheres');
   if (f.rendering) expect(spheres!.vertexBuffers.length).toBe(f.perParticleColor ? 2 : 1);
   // No profiler was given: no pass asks for timestamps.
@@ -50,6 +51,7 @@ describe('each scene builds only what it declares', () => {
     ['wave-tank', { view: 'depth' }, true],
     ['hydrostatic', { smoothing: 'narrow-range' }, true],
     ['dam-break', { view: 'normals', absorption: 0 }, true],
+    ['drop', { spray: false }, true],
     ['dam-break', { color: 'density' }, false],
   ];
   for (const [scene, overrides, render] of cases) {

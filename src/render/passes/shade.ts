@@ -2,6 +2,7 @@ import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
+import type { ParticleSource } from '../types.ts';
 
 export type ViewMode = 'final' | 'spheres' | 'depth' | 'smoothed-depth' | 'normals' | 'thickness';
 export const VIEW_MODES: readonly ViewMode[] = ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'];
@@ -39,6 +40,7 @@ export class ShadePass {
     private readonly tank: GPURenderPipeline,
     private readonly copy: GPURenderPipeline,
     private readonly nearGlass: GPURenderPipeline,
+    private readonly spray: GPURenderPipeline,
     private readonly sampler: GPUSampler,
   ) {}
 
@@ -66,7 +68,7 @@ export class ShadePass {
     const code = renderShaderSource('background');
     const environment = renderShaderSource('environment');
     const shadeCode = renderShaderSource('shade');
-    const [gradient, tank, copy, nearGlass] = await Promise.all([
+    const [gradient, tank, copy, nearGlass, spray] = await Promise.all([
       createRenderPipeline(device, 'background', code, (module) => ({
         layout: pipelineLayout,
         vertex: { module, entryPoint: 'vsFullscreen' },
@@ -89,9 +91,23 @@ export class ShadePass {
         fragment: { module, entryPoint: 'fsGlass', targets: [{ format, blend: ALPHA_BLEND }] },
         primitive: { topology: 'triangle-list', cullMode: 'back' },
       })),
+      createRenderPipeline(device, 'spray', renderShaderSource('spray'), (module) => ({
+        layout: pipelineLayout,
+        vertex: {
+          module,
+          entryPoint: 'vsSpray',
+          buffers: [
+            { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 0, offset: 0, format: 'float32x4' }] },
+            { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] },
+            { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 0, format: 'float32' }] },
+          ],
+        },
+        fragment: { module, entryPoint: 'fsSpray', targets: [{ format, blend: ALPHA_BLEND }] },
+        primitive: { topology: 'triangle-strip' },
+      })),
     ]);
     const sampler = device.createSampler({ label: 'linear', magFilter: 'linear', minFilter: 'linear' });
-    return new ShadePass(device, format, layout, pipelineLayout, gradient, tank, copy, nearGlass, sampler);
+    return new ShadePass(device, format, layout, pipelineLayout, gradient, tank, copy, nearGlass, spray, sampler);
   }
 
   async prepare(view: ViewMode): Promise<void> {
@@ -111,7 +127,7 @@ export class ShadePass {
     view: ViewMode,
     uniforms: GPUBuffer,
     inputs: ShadeInputs,
-    options: { tank: boolean },
+    options: { tank: boolean; spray?: ParticleSource },
     profiler?: GpuProfiler,
   ): void {
     const pipeline = this.fluidPipelines.get(view);
@@ -154,6 +170,23 @@ export class ShadePass {
       pass.setPipeline(this.tank);
       pass.draw(24);
     }
+    pass.end();
+    if (options.spray) this.encodeSpray(encoder, output, options.spray, profiler);
+  }
+
+  /** Spray and foam (shaders/spray.wgsl) over the finished image, its own pass. */
+  private encodeSpray(encoder: GPUCommandEncoder, output: GPUTextureView, particles: ParticleSource, profiler?: GpuProfiler): void {
+    const pass = encoder.beginRenderPass({
+      label: 'spray',
+      colorAttachments: [{ view: output, loadOp: 'load', storeOp: 'store' }],
+      timestampWrites: profiler?.passTimestamps('spray'),
+    });
+    pass.setBindGroup(0, this.group!);
+    pass.setPipeline(this.spray);
+    pass.setVertexBuffer(0, particles.positions);
+    pass.setVertexBuffer(1, particles.velocities);
+    pass.setVertexBuffer(2, particles.density);
+    pass.draw(4, particles.count);
     pass.end();
   }
 }
