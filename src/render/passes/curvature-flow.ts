@@ -2,6 +2,7 @@ import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { FLOW_TILES_OFFSET } from './fluid-rect.ts';
 
 /**
@@ -21,16 +22,7 @@ export class CurvatureFlowPass {
   ) {}
 
   static async create(device: GPUDevice): Promise<CurvatureFlowPass> {
-    const C = GPUShaderStage.COMPUTE;
-    const layout = device.createBindGroupLayout({
-      label: 'curvature-flow',
-      entries: [
-        { binding: 0, visibility: C, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: C, texture: { sampleType: 'unfilterable-float' } },
-        { binding: 2, visibility: C, storageTexture: { access: 'write-only', format: 'r32float' } },
-        { binding: 3, visibility: C, buffer: { type: 'read-only-storage' } },
-      ],
-    });
+    const layout = depthFilterLayout(device, 'curvature-flow');
     const pipeline = await createComputePipeline(device, {
       label: 'curvature-flow',
       code: renderShaderSource('curvature-flow'),
@@ -42,17 +34,7 @@ export class CurvatureFlowPass {
 
   /** Rebuilds the bind groups for a new G-buffer. */
   bind(g: GBuffer, uniforms: GPUBuffer, rect: GPUBuffer): void {
-    const group = (from: GPUTexture, to: GPUTexture) =>
-      this.device.createBindGroup({
-        label: `curvature-flow ${from.label} → ${to.label}`,
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: uniforms } },
-          { binding: 1, resource: from.createView() },
-          { binding: 2, resource: to.createView() },
-          { binding: 3, resource: { buffer: rect } },
-        ],
-      });
+    const group = (from: GPUTexture, to: GPUTexture) => depthFilterGroup(this.device, this.layout, 'curvature-flow', { uniforms, rect, from, to });
     this.groups = { rawToA: group(g.rawDepth, g.flowA), aToB: group(g.flowA, g.flowB), bToA: group(g.flowB, g.flowA) };
   }
 

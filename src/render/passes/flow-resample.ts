@@ -2,6 +2,7 @@ import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { FLOW_TILES_OFFSET, GBUFFER_TILES_OFFSET } from './fluid-rect.ts';
 
 /**
@@ -20,17 +21,7 @@ export class FlowResamplePass {
   ) {}
 
   static async create(device: GPUDevice): Promise<FlowResamplePass> {
-    const C = GPUShaderStage.COMPUTE;
-    const layout = device.createBindGroupLayout({
-      label: 'flow-resample',
-      entries: [
-        { binding: 0, visibility: C, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: C, texture: { sampleType: 'unfilterable-float' } },
-        { binding: 2, visibility: C, storageTexture: { access: 'write-only', format: 'r32float' } },
-        { binding: 3, visibility: C, buffer: { type: 'read-only-storage' } },
-        { binding: 4, visibility: C, texture: { sampleType: 'unfilterable-float' } },
-      ],
-    });
+    const layout = depthFilterLayout(device, 'flow-resample', true);
     const pipelineLayout = device.createPipelineLayout({ label: 'flow-resample', bindGroupLayouts: [layout] });
     const code = renderShaderSource('flow-resample');
     const [down, up] = await Promise.all(
@@ -41,18 +32,7 @@ export class FlowResamplePass {
 
   /** Rebuilds the bind groups for a new G-buffer. */
   bind(g: GBuffer, uniforms: GPUBuffer, rect: GPUBuffer): void {
-    const group = (from: GPUTexture, to: GPUTexture) =>
-      this.device.createBindGroup({
-        label: `flow-resample ${from.label} → ${to.label}`,
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: uniforms } },
-          { binding: 1, resource: from.createView() },
-          { binding: 2, resource: to.createView() },
-          { binding: 3, resource: { buffer: rect } },
-          { binding: 4, resource: g.rawDepth.createView() },
-        ],
-      });
+    const group = (from: GPUTexture, to: GPUTexture) => depthFilterGroup(this.device, this.layout, 'flow-resample', { uniforms, rect, from, to, rawDepth: g.rawDepth });
     this.groups = { down: group(g.rawDepth, g.flowB), upFromA: group(g.flowA, g.flowB), upFromB: group(g.flowB, g.flowA) };
   }
 

@@ -2,6 +2,7 @@ import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { GBUFFER_TILES_OFFSET } from './fluid-rect.ts';
 
 /**
@@ -19,16 +20,7 @@ export class NarrowRangePass {
   ) {}
 
   static async create(device: GPUDevice): Promise<NarrowRangePass> {
-    const C = GPUShaderStage.COMPUTE;
-    const layout = device.createBindGroupLayout({
-      label: 'narrow-range',
-      entries: [
-        { binding: 0, visibility: C, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: C, texture: { sampleType: 'unfilterable-float' } },
-        { binding: 2, visibility: C, storageTexture: { access: 'write-only', format: 'r32float' } },
-        { binding: 3, visibility: C, buffer: { type: 'read-only-storage' } },
-      ],
-    });
+    const layout = depthFilterLayout(device, 'narrow-range');
     const pipelineLayout = device.createPipelineLayout({ label: 'narrow-range', bindGroupLayouts: [layout] });
     const code = renderShaderSource('narrow-range');
     const [horizontal, vertical] = await Promise.all(
@@ -39,17 +31,7 @@ export class NarrowRangePass {
 
   /** Rebuilds the bind groups for a new G-buffer. */
   bind(g: GBuffer, uniforms: GPUBuffer, rect: GPUBuffer): void {
-    const group = (from: GPUTexture, to: GPUTexture) =>
-      this.device.createBindGroup({
-        label: `narrow-range ${from.label} → ${to.label}`,
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: uniforms } },
-          { binding: 1, resource: from.createView() },
-          { binding: 2, resource: to.createView() },
-          { binding: 3, resource: { buffer: rect } },
-        ],
-      });
+    const group = (from: GPUTexture, to: GPUTexture) => depthFilterGroup(this.device, this.layout, 'narrow-range', { uniforms, rect, from, to });
     this.groups = { horizontal: group(g.rawDepth, g.flowA), vertical: group(g.flowA, g.flowB) };
   }
 
