@@ -16,6 +16,12 @@ const POSE: OrbitPose = { target: [a / 2, 1.9 * a, a / 4], distance: 2.2 * a, ya
  */
 const topFace = (spacing: number) => ({ above: 1.75 * a, extent: SCENES.hydrostatic.domain, margin: 3 * spacing });
 const COUNTS = [4096, 65536];
+/**
+ * The mean tilt at 4,096 particles, scale 1, above which the beads are back: with them (30 flow
+ * steps on the G-buffer whatever the particles' size) it measured 5.2°, smoothed 1.1°
+ * (bench/results/roughness-*.md).
+ */
+const ROUGHNESS_BOUND_DEGREES = 3;
 const SCALES = [1, 0.5];
 
 /** The settled hydrostatic tank's top-face roughness at each resolution scale. */
@@ -52,13 +58,9 @@ describe('surface roughness of the settled hydrostatic tank (its top is flat)', 
     const tilts = values.map((v) => v.r.meanTiltDegrees);
     // The measured part covers ~1,800 G-buffer pixels at 4,096 particles, scale 1, and a quarter of that at 0.5.
     for (const v of values) expect(v.r.pixels).toBeGreaterThan(300 * v.scale * v.scale);
-    // Beads: the unsmoothed spheres' tilt is ~35°; a surface that reads as water is a few degrees.
     expect(tilts[0]).toBeLessThan(ROUGHNESS_BOUND_DEGREES);
     // Smoothing that follows the particles' size on screen gives the same tilt at every count and scale.
     expect(Math.max(...tilts) / Math.min(...tilts)).toBeLessThan(1.25);
     // 65,536 particles stepped ~130 times on a CPU rasteriser take minutes under load.
   }, 600_000);
 });
-
-/** The mean tilt of the top face at 4,096 particles, scale 1, above which the beads are back. */
-const ROUGHNESS_BOUND_DEGREES = 3;
