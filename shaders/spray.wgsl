@@ -1,7 +1,7 @@
 // Spray: isolated or fast particles drawn white over the shaded water (in the spirit of Ihmsen et
 // al. 2012's diffuse particles, without their separate simulation). A particle is spray by
-//   isolated = smoothstep of ρ/ρ0 from 0.7 down to 0.4 (a lone droplet sums only its own W(0),
-//              about 0.2 ρ0; a free surface in the bulk about 0.5–0.8 ρ0),
+//   isolated = smoothstep of ρ/ρ0 from 0.45 down to 0.3 (a lone droplet sums only its own W(0),
+//              about 0.2 ρ0; the surface of a body of water, even a small ball, stays above ~0.45 ρ0),
 //   fast     = smoothstep of |v| from 1.0 to 1.4 × colorRange (the scene's free-fall speed √(2gH)),
 // its amount the larger of the two. Others give a degenerate quad. A soft white disc of the sphere's
 // radius, hidden where the smoothed water surface lies in front of it.
@@ -17,7 +17,7 @@ struct SprayOut {
 
 @vertex
 fn vsSpray(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) velocity: vec4f, @location(2) density: f32) -> SprayOut {
-  let isolated = 1.0 - smoothstep(0.4, 0.7, density / render.restDensity);
+  let isolated = 1.0 - smoothstep(0.3, 0.45, density / render.restDensity);
   let fast = smoothstep(1.0, 1.4, length(velocity.xyz) / render.colorRange);
   var out: SprayOut;
   out.amount = max(isolated, fast);

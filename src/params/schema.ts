@@ -156,7 +156,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   absorption: { kind: 'number', unit: '1/m', default: 120, min: 0, max: 2000, step: 1, label: 'absorption', help: 'How strongly thick water tints the view and shadows the floor, Beer-Lambert (0: no shadow pass).', group: 'render', effect: 'render' },
   spray: {
     kind: 'boolean', default: true, label: 'spray',
-    help: 'Isolated particles (density under 0.7 ρ0) and fast ones (over the free-fall speed √(2gH)) drawn white as spray.', group: 'render', effect: 'render',
+    help: 'Isolated particles (density under 0.45 ρ0) and fast ones (over the free-fall speed √(2gH)) drawn white as spray.', group: 'render', effect: 'render',
   },
   cull: { kind: 'boolean', default: true, label: 'cull to fluid', help: 'Screen passes cover only the fluid\'s screen rectangle.', group: 'render', effect: 'render' },
   interaction: {
