@@ -13,6 +13,7 @@ import { StatsOverlay } from './stats-overlay.ts';
 import { CenterCard, Hint } from './card.ts';
 import { WebGpuUnavailableError } from '../gpu/device.ts';
 import { slowDeviceSuggestion } from './slow-device.ts';
+import { ColorLegend } from './color-legend.ts';
 import { ELEMENT_CSS, NARROW_WIDTH } from './styles.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
@@ -48,6 +49,7 @@ export class SphFluidElement extends HTMLElement {
   private readonly canvas: HTMLCanvasElement;
   private readonly messages: MessageList;
   private readonly stats: StatsOverlay;
+  private readonly legend: ColorLegend;
   private readonly panelContainer: HTMLElement;
   private readonly card: CenterCard;
   private readonly hint: Hint;
@@ -68,12 +70,13 @@ export class SphFluidElement extends HTMLElement {
     this.canvas = document.createElement('canvas');
     this.messages = new MessageList(document);
     this.stats = new StatsOverlay(document);
+    this.legend = new ColorLegend(document);
     this.panelContainer = document.createElement('div');
     this.panelContainer.className = 'sph-panel';
     this.stats.element.hidden = true; // until the simulation runs
     this.card = new CenterCard(document);
     this.hint = new Hint(document);
-    container.append(this.canvas, this.stats.element, this.hint.element, this.card.element, this.panelContainer, this.messages.element);
+    container.append(this.canvas, this.stats.element, this.legend.element, this.hint.element, this.card.element, this.panelContainer, this.messages.element);
     this.root.append(style, container);
     this.resetReady();
   }
@@ -213,8 +216,10 @@ export class SphFluidElement extends HTMLElement {
       playPause: () => (app.isRunning ? this.pause() : this.play()),
       step: () => this.step(),
       reset: () => void this.reset(),
+      resetCamera: () => app.resetCamera(),
       copyLink: () => void this.copyLink(),
     });
+    this.legend.update(app.renderer.current);
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
@@ -230,6 +235,7 @@ export class SphFluidElement extends HTMLElement {
       app.events.on('change', (c) => {
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
+        this.legend.update(app.renderer.current);
         this.syncPanel();
         this.dispatch('sph-change', c);
       }),

@@ -214,6 +214,11 @@ export class FluidApp {
     });
   }
 
+  /** Puts the camera back where the scene frames it. */
+  resetCamera(): void {
+    this.camera.pose = scenePose(this.setup);
+  }
+
   /** Pauses or resumes the frame loop (an instance scrolled out of view stops drawing). */
   setVisible(visible: boolean): void {
     if (visible === this.visible || this.destroyed) return;
@@ -570,6 +575,6 @@ function scenePose(setup: SceneSetup) {
 
 /** Page-level values that survive a change of scene (the scene's physics defaults do not). */
 function keepPageValues(v: ParamValues): Partial<ParamValues> {
-  return { stats: v.stats, controls: v.controls, paused: v.paused, view: v.view, color: v.color, iterations: v.iterations, scale: v.scale, interaction: v.interaction };
+  return { stats: v.stats, controls: v.controls, paused: v.paused, view: v.view, color: v.color, iterations: v.iterations, smoothing: v.smoothing, scale: v.scale, interaction: v.interaction };
 }
 

@@ -2,6 +2,7 @@ import type { SceneId } from '../scenes/types.ts';
 import type { SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
+import type { SmoothingMethod } from '../render/renderer.ts';
 import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 import { DFSPH_DEFAULTS, SOLVERS, type Solver } from '../physics/dfsph.ts';
 import { formatNumber } from './format.ts';
@@ -36,11 +37,13 @@ export interface ParamValues {
   sort: SortMethod;
   paused: boolean;
   iterations: number;
+  smoothing: SmoothingMethod;
   color: ColorMode;
   view: ViewMode;
   radius: number;
   scale: number;
   absorption: number;
+  spray: boolean;
   cull: boolean;
   interaction: boolean;
   stats: boolean;
@@ -160,7 +163,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   paused: { kind: 'boolean', default: false, label: 'paused', help: 'Start paused.', group: 'time', effect: 'page' },
   iterations: {
     kind: 'number', integer: true, unit: '', default: 30, min: 0, max: 100, step: 1,
-    label: 'curvature-flow iterations', help: 'Smoothing steps of the depth (van der Laan et al. 2009); 0 shows the spheres.', group: 'render', effect: 'render',
+    label: 'curvature-flow iterations', help: 'Smoothing steps of the depth (van der Laan et al. 2009) at a particle radius of 3 pixels on the grid the flow runs on; 0 shows the spheres.', group: 'render', effect: 'render',
+  },
+  smoothing: {
+    kind: 'enum', options: ['curvature-flow', 'narrow-range'], default: 'curvature-flow', label: 'smoothing',
+    help: 'Curvature flow of the depth (van der Laan et al. 2009), or the narrow-range filter (Truong & Yuksel 2018), both sized to the particles on screen.', group: 'render', effect: 'render',
   },
   color: { kind: 'enum', options: ['uniform', 'speed', 'density'], default: 'uniform', label: 'colour', help: 'Uniform water, or coloured by speed or density deviation.', group: 'render', effect: 'render' },
   view: {
@@ -169,7 +176,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   radius: { kind: 'number', unit: '× spacing', default: 0.9, min: 0.2, max: 3, step: 0.05, label: 'sphere radius', help: 'Rendered sphere radius.', group: 'render', effect: 'render' },
   scale: { kind: 'number', unit: '', default: 1, min: 0.25, max: 1, step: 0.05, label: 'resolution scale', help: 'Render resolution relative to the canvas.', group: 'render', effect: 'render' },
-  absorption: { kind: 'number', unit: '1/m', default: 120, min: 0, max: 2000, step: 1, label: 'absorption', help: 'How strongly thick water tints the view (0: no thickness pass).', group: 'render', effect: 'render' },
+  absorption: { kind: 'number', unit: '1/m', default: 120, min: 0, max: 2000, step: 1, label: 'absorption', help: 'How strongly thick water tints the view and shadows the floor, Beer-Lambert (0: no shadow pass).', group: 'render', effect: 'render' },
+  spray: {
+    kind: 'boolean', default: true, label: 'spray',
+    help: 'Isolated particles (density under 0.45 ρ0) and fast ones (over the free-fall speed √(2gH)) drawn white as spray.', group: 'render', effect: 'render',
+  },
   cull: { kind: 'boolean', default: true, label: 'cull to fluid', help: 'Screen passes cover only the fluid\'s screen rectangle.', group: 'render', effect: 'render' },
   interaction: {
     kind: 'boolean', default: true, label: 'push with the pointer',

@@ -2,11 +2,15 @@ import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
+import { FLOW_TILES_OFFSET } from './fluid-rect.ts';
 
 /**
  * Curvature-flow smoothing of the raw depth: `iterations` explicit steps over the fluid's screen
- * rectangle (indirect dispatch), ping-ponging flowA and flowB; the raw depth is kept for its debug
- * view. No dispatch at all when iterations is 0.
+ * rectangle on the flow's grid (indirect dispatch), ping-ponging flowA and flowB; the raw depth is
+ * kept for its debug view. On the G-buffer's own grid the first step reads the raw depth; on a
+ * coarser grid it reads flowB, where FlowResamplePass put the downsampled depth. No dispatch at all
+ * when iterations is 0.
  */
 export class CurvatureFlowPass {
   private groups: { rawToA: GPUBindGroup; aToB: GPUBindGroup; bToA: GPUBindGroup } | undefined;
@@ -18,16 +22,7 @@ export class CurvatureFlowPass {
   ) {}
 
   static async create(device: GPUDevice): Promise<CurvatureFlowPass> {
-    const C = GPUShaderStage.COMPUTE;
-    const layout = device.createBindGroupLayout({
-      label: 'curvature-flow',
-      entries: [
-        { binding: 0, visibility: C, buffer: { type: 'uniform' } },
-        { binding: 1, visibility: C, texture: { sampleType: 'unfilterable-float' } },
-        { binding: 2, visibility: C, storageTexture: { access: 'write-only', format: 'r32float' } },
-        { binding: 3, visibility: C, buffer: { type: 'read-only-storage' } },
-      ],
-    });
+    const layout = depthFilterLayout(device, 'curvature-flow');
     const pipeline = await createComputePipeline(device, {
       label: 'curvature-flow',
       code: renderShaderSource('curvature-flow'),
@@ -39,32 +34,23 @@ export class CurvatureFlowPass {
 
   /** Rebuilds the bind groups for a new G-buffer. */
   bind(g: GBuffer, uniforms: GPUBuffer, rect: GPUBuffer): void {
-    const group = (from: GPUTexture, to: GPUTexture) =>
-      this.device.createBindGroup({
-        label: `curvature-flow ${from.label} → ${to.label}`,
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: uniforms } },
-          { binding: 1, resource: from.createView() },
-          { binding: 2, resource: to.createView() },
-          { binding: 3, resource: { buffer: rect } },
-        ],
-      });
+    const group = (from: GPUTexture, to: GPUTexture) => depthFilterGroup(this.device, this.layout, 'curvature-flow', { uniforms, rect, from, to });
     this.groups = { rawToA: group(g.rawDepth, g.flowA), aToB: group(g.flowA, g.flowB), bToA: group(g.flowB, g.flowA) };
   }
 
-  /** The texture that holds the result of `iterations` steps. */
+  /** The texture that holds the result of `iterations` steps (both grids: odd counts end in flowA). */
   static result(g: GBuffer, iterations: number): GPUTexture {
     return iterations === 0 ? g.rawDepth : iterations % 2 === 1 ? g.flowA : g.flowB;
   }
 
-  encode(encoder: GPUCommandEncoder, iterations: number, tiles: GPUBuffer, profiler?: GpuProfiler): void {
+  /** `coarse`: the steps run on the coarser flow grid, starting from flowB. */
+  encode(encoder: GPUCommandEncoder, iterations: number, coarse: boolean, tiles: GPUBuffer, profiler?: GpuProfiler): void {
     if (iterations <= 0 || !this.groups) return;
     const pass = encoder.beginComputePass({ label: 'curvature-flow', timestampWrites: profiler?.passTimestamps('curvature-flow') });
     pass.setPipeline(this.pipeline);
     for (let i = 0; i < iterations; i++) {
-      pass.setBindGroup(0, i === 0 ? this.groups.rawToA : i % 2 === 1 ? this.groups.aToB : this.groups.bToA);
-      pass.dispatchWorkgroupsIndirect(tiles, 0);
+      pass.setBindGroup(0, i % 2 === 1 ? this.groups.aToB : i > 0 || coarse ? this.groups.bToA : this.groups.rawToA);
+      pass.dispatchWorkgroupsIndirect(tiles, FLOW_TILES_OFFSET);
     }
     pass.end();
   }
