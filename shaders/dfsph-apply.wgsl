@@ -1,7 +1,6 @@
 // DFSPH, one iteration's second half: the velocity correction of the stiffnesses s (Bender &
-// Koschier 2017, eq. 9 and 12, with s_i = dt κ_i/ρ_i; ∇W Müller's spiky pressure gradient, G^S the
-// ghost walls' sum of it, dfsph-factor.wgsl says why),
-//   Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G^S_i,
+// Koschier 2017, eq. 9 and 12, with s_i = dt κ_i/ρ_i; ∇W of poly6, the density kernel),
+//   Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i,
 // the walls' ghosts taking the particle's own stiffness. Each particle writes only its own
 // velocity, and reads its neighbours' stiffness: no thread reads what another writes. The
 // correction is added to the particle's accumulated stiffness for the next step's warm start.
@@ -15,7 +14,7 @@ override WARM_START: bool = false;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)
 @group(0) @binding(2) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(3) var<storage, read> neighbourList: array<u32>;
-@group(0) @binding(4) var<storage, read> factors: array<vec4f>;          // sorted, two per particle: (G^P, α'), (G^S, 0)
+@group(0) @binding(4) var<storage, read> factors: array<vec4f>;          // sorted (G, α')
 @group(0) @binding(5) var<storage, read> stiffness: array<f32>;
 @group(0) @binding(6) var<storage, read_write> velocities: array<vec4f>; // the solve's, sorted
 @group(0) @binding(7) var<storage, read_write> accumulated: array<vec2f>; // (divergence, density)
@@ -26,7 +25,7 @@ struct Particle {
 }
 
 struct PairSums {
-  gradient: vec3f,  // Σ_j (s_i + s_j) ∇W_ij / spikyGradScaled
+  gradient: vec3f,  // Σ_j (s_i + s_j) ∇W_ij / poly6GradScaled
 }
 
 fn stiffnessOf(j: u32) -> f32 {
@@ -41,9 +40,8 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let invR = inverseSqrt(r2);
-  let w = 1.0 - r2 * invR * params.invH;
-  (*sums).gradient += ((me.s + stiffnessOf(j)) * w * w * invR) * d;
+  let w = 1.0 - r2 * params.invH * params.invH;
+  (*sums).gradient += ((me.s + stiffnessOf(j)) * w * w) * d;
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -53,7 +51,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let me = Particle(packedPositions[i].xyz, stiffnessOf(i));
   var sums = PairSums(vec3f(0.0));
   forEachNeighbour(&sums, me, i);
-  let dv = -params.mass * (params.spikyGradScaled * sums.gradient + me.s * factors[2u * i + 1u].xyz);
+  let dv = -params.mass * (params.poly6GradScaled * sums.gradient + me.s * factors[i].xyz);
   let v = velocities[i];
   velocities[i] = vec4f(v.xyz + dv, v.w);
   if (!WARM_START) {

@@ -20,7 +20,7 @@ override PISTON: bool = false;
 @group(0) @binding(2) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(3) var<storage, read> neighbourList: array<u32>;
 @group(0) @binding(4) var<storage, read_write> state: StepState;
-@group(0) @binding(5) var<storage, read> factors: array<vec4f>;          // sorted, two per particle: (G^P, α'), (G^S, 0)
+@group(0) @binding(5) var<storage, read> factors: array<vec4f>;          // sorted (G, α')
 @group(0) @binding(6) var<storage, read> velocities: array<vec4f>;       // the solve's, sorted
 @group(0) @binding(7) var<storage, read_write> stiffness: array<f32>;
 @group(0) @binding(8) var<storage, read_write> partials: array<f32>;
@@ -61,7 +61,7 @@ fn main(
     let vi = velocities[i].xyz;
     var sums = PairSums(0.0);
     forEachNeighbour(&sums, Particle(xi, vi), i);
-    let factor = factors[2u * i];
+    let factor = factors[i];
     // The x = min wall moves with the piston; the ghosts' x gradient there is that wall's
     // (the one at x = max is a tank length away).
     var wallVelocity = vec3f(0.0);

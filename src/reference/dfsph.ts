@@ -1,5 +1,5 @@
-import { poly6GradFactor, spikyGradFactor } from '../physics/kernels.ts';
-import { ghostDensityGradient, ghostTerms } from '../physics/walls.ts';
+import { poly6GradFactor } from '../physics/kernels.ts';
+import { ghostDensityGradient } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { DIVERGENCE_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
@@ -11,15 +11,13 @@ import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPl
  *   neighbours → density → factor → divergence solve → non-pressure forces → v* → density solve
  *   → positions and walls.
  *
- * For particle i with neighbours j (mass m each), two gradients: ∇P of the density kernel (poly6),
- * for the density rate — the solves must predict the change of the density the next step
- * computes (with Müller's spiky gradient there the tank settled 2–6 % over ρ0 while the solves
- * reported 0.01 %) — and ∇S of the spiky kernel, for the corrections, as Müller's pressure force
- * (poly6's gradient vanishes as two particles close in, and with it the dam break blew up); the
- * ghost walls' sums G^P_i = ∇_i Σ_ghosts W_ib and G^S_i = Σ_ghosts ∇S_ib (src/physics/walls.ts):
- *   density rate  Dρ_i/Dt = Σ_j m (v_i − v_j)·∇P_ij + m (v_i − v_wall)·G^P_i
- *   factor        α'_i = 1 / ((Σ_j m ∇S_ij + m G^S_i)·(Σ_j m ∇P_ij + m G^P_i) + Σ_j m² ∇S_ij·∇P_ij)
- *   correction    Δv_i = −Σ_j m (s_i + s_j) ∇S_ij − m s_i G^S_i            (eq. 9, s_i = dt κ_i/ρ_i)
+ * For particle i with neighbours j (mass m each), ∇W the gradient of the density kernel (poly6:
+ * the solves must predict the change of the density the next step computes, and Müller's spiky
+ * gradient is not that kernel's; with it the tank settled 2–6 % over ρ0 while the solves reported
+ * 0.01 %), and the ghost walls' density gradient G_i = ∇_i Σ_ghosts W_ib (src/physics/walls.ts):
+ *   density rate  Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i
+ *   factor        α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²)      (eq. 11 over ρ_i)
+ *   correction    Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i              (eq. 9, s_i = dt κ_i/ρ_i)
  * With α' the Jacobi diagonal, s_i cancels particle i's own error:
  *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
  *   density solve     s_i = (ρ*_i − ρ0)/dt · α'_i,  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),  until mean max(ρ* − ρ0, 0)/ρ0 ≤ η
@@ -70,47 +68,35 @@ interface SolveContext {
   readonly neighbors: NeighborLists;
   readonly density: Float64Array;
   readonly factor: Float64Array;
-  /** G^P_i and G^S_i, xyz per particle. */
+  /** G_i, xyz per particle. */
   readonly ghost: Float64Array;
-  readonly ghostSpiky: Float64Array;
   readonly p: SphParameters;
   readonly c: DerivedConstants;
   readonly dt: number;
 }
 
-/** α'_i, G^P_i and G^S_i. */
-function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphParameters, c: DerivedConstants): { factor: Float64Array; ghost: Float64Array; ghostSpiky: Float64Array } {
+/** α'_i and G_i. */
+function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphParameters, c: DerivedConstants): { factor: Float64Array; ghost: Float64Array } {
   const { position: x, count } = state;
   const m = c.particleMass;
   const factor = new Float64Array(count);
   const ghost = new Float64Array(3 * count);
-  const ghostSpiky = new Float64Array(3 * count);
   const walls = c.walls ? wallPlanes(p, state.time) : [];
   for (let i = 0; i < count; i++) {
-    const sSum = [0, 0, 0], pSum = [0, 0, 0];
-    let cross = 0;
-    for (let k = neighbors.offsets[i]; k < neighbors.offsets[i + 1]; k++) {
-      const j = neighbors.indices[k];
-      const d = [x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]];
-      const r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      const fs = m * spikyGradFactor(Math.sqrt(r2), c.kernel);
-      const fp = m * poly6GradFactor(r2, c.kernel);
-      for (let a = 0; a < 3; a++) {
-        sSum[a] += fs * d[a];
-        pSum[a] += fp * d[a];
-      }
-      cross += fs * fp * r2;
+    let gx = 0, gy = 0, gz = 0, squares = 0;
+    for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
+      const j = neighbors.indices[s];
+      const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      const f = m * poly6GradFactor(dx * dx + dy * dy + dz * dz, c.kernel);
+      gx += f * dx; gy += f * dy; gz += f * dz;
+      squares += f * f * (dx * dx + dy * dy + dz * dz);
     }
-    if (walls.length > 0) {
-      const distances = wallDistances(walls, x, i);
-      ghost.set(ghostDensityGradient(c.walls!, distances), 3 * i);
-      ghostSpiky.set(ghostTerms(c.walls!, distances).force, 3 * i);
-    }
-    let denominator = cross;
-    for (let a = 0; a < 3; a++) denominator += (sSum[a] + m * ghostSpiky[3 * i + a]) * (pSum[a] + m * ghost[3 * i + a]);
+    if (walls.length > 0) ghost.set(ghostDensityGradient(c.walls!, wallDistances(walls, x, i)), 3 * i);
+    const tx = gx + m * ghost[3 * i], ty = gy + m * ghost[3 * i + 1], tz = gz + m * ghost[3 * i + 2];
+    const denominator = tx * tx + ty * ty + tz * tz + squares;
     factor[i] = denominator > 0 ? 1 / denominator : 0;
   }
-  return { factor, ghost, ghostSpiky };
+  return { factor, ghost };
 }
 
 /** Dρ_i/Dt of the velocities v (xyz per particle). */
@@ -136,7 +122,7 @@ function densityRate(ctx: SolveContext, v: Float64Array, i: number): number {
 /** Δv of the stiffnesses s, added to v. */
 function applyStiffness(ctx: SolveContext, v: Float64Array, s: Float64Array): void {
   const { position: x, count } = ctx.state;
-  const { neighbors, c, ghostSpiky: ghost } = ctx;
+  const { neighbors, c, ghost } = ctx;
   const m = c.particleMass;
   const dv = new Float64Array(3 * count);
   for (let i = 0; i < count; i++) {
@@ -144,7 +130,7 @@ function applyStiffness(ctx: SolveContext, v: Float64Array, s: Float64Array): vo
     for (let k = neighbors.offsets[i]; k < neighbors.offsets[i + 1]; k++) {
       const j = neighbors.indices[k];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      const f = (s[i] + s[j]) * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+      const f = (s[i] + s[j]) * poly6GradFactor(dx * dx + dy * dy + dz * dz, c.kernel);
       ax += f * dx; ay += f * dy; az += f * dz;
     }
     dv[3 * i] = -m * (ax + s[i] * ghost[3 * i]);
@@ -195,8 +181,8 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   const dt = p.timeStep;
   const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
   const density = computeDensity(state, neighbors, c, p);
-  const { factor, ghost, ghostSpiky } = computeFactor(state, neighbors, p, c);
-  const ctx: SolveContext = { state, neighbors, density, factor, ghost, ghostSpiky, p, c, dt };
+  const { factor, ghost } = computeFactor(state, neighbors, p, c);
+  const ctx: SolveContext = { state, neighbors, density, factor, ghost, p, c, dt };
   const inside = (i: number) => (density[i] >= SURFACE_DENSITY_RATIO * p.restDensity ? 1 : 0);
   const divergenceStiffness = state.divergenceStiffness.map((s, i) => inside(i) * WARM_START_FRACTION.divergence * s);
   const densityStiffness = state.densityStiffness.map((s, i) => inside(i) * WARM_START_FRACTION.density * s * dt);
@@ -225,8 +211,8 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
 export function meanDivergenceError(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): number {
   const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
   const density = computeDensity(state, neighbors, c, p);
-  const { factor, ghost, ghostSpiky } = computeFactor(state, neighbors, p, c);
-  const ctx: SolveContext = { state: createDfsphState(state), neighbors, density, factor, ghost, ghostSpiky, p, c, dt: p.timeStep };
+  const { factor, ghost } = computeFactor(state, neighbors, p, c);
+  const ctx: SolveContext = { state: createDfsphState(state), neighbors, density, factor, ghost, p, c, dt: p.timeStep };
   let sum = 0;
   for (let i = 0; i < state.count; i++) {
     const rate = densityRate(ctx, state.velocity, i);

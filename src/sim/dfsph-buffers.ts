@@ -9,7 +9,7 @@ export const SOLVE_CONTROL_BYTES = 16;
 
 /**
  * What only DFSPH uses (built for DFSPH scenes only): per particle in sorted order the factor
- * and the walls' gradient sums ((G^P, α'), (G^S, 0)), the iteration's stiffness and the stiffness accumulated this step; per particle in the
+ * (G, α'), the iteration's stiffness and the stiffness accumulated this step; per particle in the
  * previous step's order the warm start; the error pass's partial sums; the two solves' loop
  * control (also their indirect dispatch arguments); the uniforms.
  */
@@ -27,7 +27,7 @@ export class DfsphBuffers {
     private readonly registry: BufferRegistry,
     readonly count: number,
   ) {
-    this.factors = registry.create({ label: 'dfsph factors', size: 2 * count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
+    this.factors = registry.create({ label: 'dfsph factors', size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
     this.stiffness = registry.create({ label: 'dfsph stiffness', size: count * 4, usage: STORAGE });
     this.accumulated = registry.create({ label: 'dfsph accumulated stiffness', size: count * 8, usage: STORAGE });
     this.warmStart = registry.create({ label: 'dfsph warm start', size: count * 8, usage: STORAGE | GPUBufferUsage.COPY_DST });

@@ -444,7 +444,7 @@ export class Simulation {
   async readDfsphFactors(): Promise<Float32Array> {
     if (!this.dfsph) throw new Error('readDfsphFactors: the solver is not DFSPH');
     const [factors] = await this.readBuffers([this.dfsph.factors]);
-    return new Float32Array(factors).filter((_, k) => k % 8 === 3);
+    return new Float32Array(factors).filter((_, k) => k % 4 === 3);
   }
 
   /** Just the GPU-side step state (dt, time, counters). */
