@@ -41,7 +41,7 @@ struct SimParams {
   artificialViscosity: f32, // α c h of Monaghan's artificial viscosity
   wallInset: f32,           // walls keep particle centres this far (s/2) from the tank's faces
   neighbourStride: u32,     // u32s per particle in the neighbour list: a count, then up to stride − 1 indices
-  poly6GradScaled: f32,     // −945 / (32 π h⁵): ∇W_poly6(r⃗) = poly6GradScaled · (1 − q²)² · r⃗ (DFSPH)
+  _pad2: f32,
 }
 
 // Simulation state that lives on the GPU between steps (written by the step's own passes, read

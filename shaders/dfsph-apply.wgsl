@@ -1,5 +1,5 @@
 // DFSPH, one iteration's second half: the velocity correction of the stiffnesses s (Bender &
-// Koschier 2017, eq. 9 and 12, with s_i = dt κ_i/ρ_i; ∇W of poly6, the density kernel),
+// Koschier 2017, eq. 9 and 12, with s_i = dt κ_i/ρ_i),
 //   Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i,
 // the walls' ghosts taking the particle's own stiffness. Each particle writes only its own
 // velocity, and reads its neighbours' stiffness: no thread reads what another writes. The
@@ -25,7 +25,7 @@ struct Particle {
 }
 
 struct PairSums {
-  gradient: vec3f,  // Σ_j (s_i + s_j) ∇W_ij / poly6GradScaled
+  gradient: vec3f,  // Σ_j (s_i + s_j) ∇W_ij / spikyGradScaled
 }
 
 fn stiffnessOf(j: u32) -> f32 {
@@ -40,8 +40,9 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let w = 1.0 - r2 * params.invH * params.invH;
-  (*sums).gradient += ((me.s + stiffnessOf(j)) * w * w) * d;
+  let invR = inverseSqrt(r2);
+  let w = 1.0 - r2 * invR * params.invH;
+  (*sums).gradient += ((me.s + stiffnessOf(j)) * w * w * invR) * d;
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -51,7 +52,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let me = Particle(packedPositions[i].xyz, stiffnessOf(i));
   var sums = PairSums(vec3f(0.0));
   forEachNeighbour(&sums, me, i);
-  let dv = -params.mass * (params.poly6GradScaled * sums.gradient + me.s * factors[i].xyz);
+  let dv = -params.mass * (params.spikyGradScaled * sums.gradient + me.s * factors[i].xyz);
   let v = velocities[i];
   velocities[i] = vec4f(v.xyz + dv, v.w);
   if (!WARM_START) {

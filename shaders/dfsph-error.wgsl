@@ -1,5 +1,5 @@
 // DFSPH, one iteration's first half (Bender & Koschier 2017, Algorithms 2 and 3): each particle's
-// density rate from the solve's velocities (∇W of poly6, the density kernel),
+// density rate from the solve's velocities,
 //   Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i,
 // its stiffness s_i (the velocity correction per unit gradient that cancels its own error with
 // the Jacobi diagonal α'_i of dfsph-factor.wgsl) and its error:
@@ -34,15 +34,16 @@ struct Particle {
 }
 
 struct PairSums {
-  change: f32,  // Σ_j (v_i − v_j)·∇W_ij / poly6GradScaled
+  change: f32,  // Σ_j (v_i − v_j)·∇W_ij / spikyGradScaled
 }
 
 fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let w = 1.0 - r2 * params.invH * params.invH;
-  (*sums).change += (w * w) * dot(me.v - velocities[j].xyz, d);
+  let invR = inverseSqrt(r2);
+  let w = 1.0 - r2 * invR * params.invH;
+  (*sums).change += (w * w * invR) * dot(me.v - velocities[j].xyz, d);
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -69,7 +70,7 @@ fn main(
       let xMin = pistonPosition(state.pistonTime);
       if (xi.x - xMin < params.domainMax.x - xi.x) { wallVelocity.x = pistonVelocity(state.pistonTime); }
     }
-    let rate = params.mass * (params.poly6GradScaled * sums.change + dot(vi - wallVelocity, factor.xyz));
+    let rate = params.mass * (params.spikyGradScaled * sums.change + dot(vi - wallVelocity, factor.xyz));
     var s = 0.0;
     let dt = state.dt;
     if (DENSITY_SOLVE) {

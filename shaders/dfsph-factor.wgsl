@@ -1,7 +1,5 @@
 // DFSPH factor (Bender & Koschier 2017, eq. 11, per unit density): with the neighbours j and the
-// ghost walls' density gradient G_i = ∇_i Σ_ghosts W_ib (shaders/ghost-walls.wgsl), and ∇W the
-// gradient of the density kernel (poly6), so that every predicted density change is that of the
-// density the next step computes,
+// ghost walls' gradient sum G_i = Σ_ghosts ∇W_ib (shaders/ghost-walls.wgsl),
 //   α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²),
 // the Jacobi diagonal of both solves: a stiffness s_i that moves particle i by
 // Δv_i = −s_i (Σ_j m ∇W_ij + m G_i) and its neighbours by Δv_j = m s_i ∇W_ij changes its density
@@ -36,8 +34,9 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let w = 1.0 - r2 * params.invH * params.invH;
-  let g = (params.mass * params.poly6GradScaled * w * w) * d;
+  let invR = inverseSqrt(r2);
+  let w = 1.0 - r2 * invR * params.invH;
+  let g = (params.mass * params.spikyGradScaled * w * w * invR) * d;
   (*sums).gradient += g;
   (*sums).squares += dot(g, g);
 }
@@ -51,7 +50,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   forEachNeighbour(&sums, Particle(xi), i);
   var xMin = params.domainMin.x;
   if (PISTON) { xMin = pistonPosition(state.pistonTime); }
-  let ghost = ghostDensityGradient(xi, xMin);
+  let ghost = ghostTerms(xi, xMin).force;
   let total = sums.gradient + params.mass * ghost;
   let denominator = dot(total, total) + sums.squares;
   // A particle with no neighbour and no wall within h has nothing to correct (α' = 0).

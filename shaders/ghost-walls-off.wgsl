@@ -9,7 +9,3 @@ struct GhostTerms {
 fn ghostTerms(p: vec3f, xMin: f32) -> GhostTerms {
   return GhostTerms(0.0, vec3f(0.0));
 }
-
-fn ghostDensityGradient(p: vec3f, xMin: f32) -> vec3f {
-  return vec3f(0.0);
-}

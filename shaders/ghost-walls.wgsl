@@ -59,26 +59,6 @@ fn quadrantSample(d1: f32, d2: f32) -> vec3f {
   return vec3f(dot(qd, w), dot(qf1, w) * pushes(d1), dot(qf2, w) * pushes(d2));
 }
 
-// ∇ of the ghosts' density sum (multiply by m): Σ over the walls within h of D'(d) n̂, the slope of
-// the table's interpolation (zero closer than d0 and beyond h; the quadrants' correction left out),
-// as ghostDensityGradient in src/physics/walls.ts. DFSPH's density rate uses it.
-fn ghostDensityGradient(p: vec3f, xMin: f32) -> vec3f {
-  let low = vec3f(xMin, params.domainMin.y, params.domainMin.z);
-  let dLow = p - low;
-  let dHigh = params.domainMax - p;
-  var g = vec3f(0.0);
-  for (var a = 0u; a < 3u; a++) {
-    g[a] += densitySlope(dLow[a]) - densitySlope(dHigh[a]);
-  }
-  return g;
-}
-
-fn densitySlope(d: f32) -> f32 {
-  if (d >= params.h || d < walls.range.x) { return 0.0; }
-  let i = u32(tablePosition(d).x);
-  return (density1(i + 1u) - density1(i)) * walls.range.y * f32(WALL_SAMPLES - 1u);
-}
-
 // The ghosts' density sum (multiply by m) and pressure-gradient sum (multiply by −m p_i/ρ_i²)
 // for a particle at p, with the x = min wall at xMin: six walls, minus the twelve edges' quadrants.
 struct GhostTerms {

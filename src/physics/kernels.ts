@@ -52,17 +52,6 @@ export function poly6(r2: number, c: KernelCoefficients): number {
   return c.poly6 * d * d * d;
 }
 
-/**
- * Scalar s with ∇W_poly6(r⃗) = s · r⃗: −6 · 315/(64π h⁹) · (h² − r²)² = −945/(32π h⁹) (h² − r²)². The
- * gradient of the density kernel itself: DFSPH's density rate and corrections use it, so that
- * their predicted density change is that of the density the next step computes.
- */
-export function poly6GradFactor(r2: number, c: KernelCoefficients): number {
-  if (r2 >= c.h2) return 0;
-  const d = c.h2 - r2;
-  return -6 * c.poly6 * d * d;
-}
-
 /** Spiky kernel value (used only to check normalisation and the gradient). */
 export function spiky(r: number, c: KernelCoefficients): number {
   if (r >= c.h) return 0;

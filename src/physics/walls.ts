@@ -126,24 +126,6 @@ export interface WallDistance {
  * Σ over walls of the ghost density (multiply by m), and of the ghost pressure gradient (multiply
  * by −m p_i/ρ_i² for the acceleration), with the edges' quadrants subtracted once.
  */
-/**
- * ∇_i of the ghosts' density sum D, per unit mass: Σ over the walls within h of D'(d) n̂ (n̂ the
- * inward normal), with D' the slope of the table's linear interpolation (zero closer than d0,
- * where D is held, and beyond h). For DFSPH's density rate, which must be the rate of the density
- * the walls add. The quadrants' small correction where two walls meet is left out.
- */
-export function ghostDensityGradient(table: WallTable, walls: readonly WallDistance[]): [number, number, number] {
-  const g: [number, number, number] = [0, 0, 0];
-  const n = WALL_TABLE_SIZE;
-  for (const w of walls) {
-    if (w.d >= table.h || w.d < table.d0) continue;
-    const x = Math.min(1, (w.d - table.d0) / (table.h - table.d0)) * (n - 1);
-    const i = Math.min(Math.floor(x), n - 2);
-    g[w.axis] += ((table.density[i + 1] - table.density[i]) * (n - 1)) / (table.h - table.d0) * w.inward;
-  }
-  return g;
-}
-
 export function ghostTerms(table: WallTable, walls: readonly WallDistance[]): { density: number; force: [number, number, number] } {
   let density = 0;
   const force: [number, number, number] = [0, 0, 0];

@@ -1,5 +1,5 @@
-import { poly6GradFactor } from '../physics/kernels.ts';
-import { ghostDensityGradient } from '../physics/walls.ts';
+import { spikyGradFactor } from '../physics/kernels.ts';
+import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { DIVERGENCE_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
@@ -11,10 +11,8 @@ import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPl
  *   neighbours → density → factor → divergence solve → non-pressure forces → v* → density solve
  *   → positions and walls.
  *
- * For particle i with neighbours j (mass m each), ∇W the gradient of the density kernel (poly6:
- * the solves must predict the change of the density the next step computes, and Müller's spiky
- * gradient is not that kernel's; with it the tank settled 2–6 % over ρ0 while the solves reported
- * 0.01 %), and the ghost walls' density gradient G_i = ∇_i Σ_ghosts W_ib (src/physics/walls.ts):
+ * For particle i with neighbours j (mass m each) and the ghost walls' gradient sum
+ * G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts):
  *   density rate  Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i
  *   factor        α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²)      (eq. 11 over ρ_i)
  *   correction    Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i              (eq. 9, s_i = dt κ_i/ρ_i)
@@ -87,11 +85,11 @@ function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphPar
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
       const j = neighbors.indices[s];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      const f = m * poly6GradFactor(dx * dx + dy * dy + dz * dz, c.kernel);
+      const f = m * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
       gx += f * dx; gy += f * dy; gz += f * dz;
       squares += f * f * (dx * dx + dy * dy + dz * dz);
     }
-    if (walls.length > 0) ghost.set(ghostDensityGradient(c.walls!, wallDistances(walls, x, i)), 3 * i);
+    if (walls.length > 0) ghost.set(ghostTerms(c.walls!, wallDistances(walls, x, i)).force, 3 * i);
     const tx = gx + m * ghost[3 * i], ty = gy + m * ghost[3 * i + 1], tz = gz + m * ghost[3 * i + 2];
     const denominator = tx * tx + ty * ty + tz * tz + squares;
     factor[i] = denominator > 0 ? 1 / denominator : 0;
@@ -108,7 +106,7 @@ function densityRate(ctx: SolveContext, v: Float64Array, i: number): number {
   for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
     const j = neighbors.indices[s];
     const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-    const f = poly6GradFactor(dx * dx + dy * dy + dz * dz, c.kernel);
+    const f = spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
     rate += m * f * ((v[3 * i] - v[3 * j]) * dx + (v[3 * i + 1] - v[3 * j + 1]) * dy + (v[3 * i + 2] - v[3 * j + 2]) * dz);
   }
   // The x = min wall moves with the piston: the ghosts' x gradient is attributed to the nearer x wall.
@@ -130,7 +128,7 @@ function applyStiffness(ctx: SolveContext, v: Float64Array, s: Float64Array): vo
     for (let k = neighbors.offsets[i]; k < neighbors.offsets[i + 1]; k++) {
       const j = neighbors.indices[k];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      const f = (s[i] + s[j]) * poly6GradFactor(dx * dx + dy * dy + dz * dz, c.kernel);
+      const f = (s[i] + s[j]) * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
       ax += f * dx; ay += f * dy; az += f * dz;
     }
     dv[3 * i] = -m * (ax + s[i] * ghost[3 * i]);

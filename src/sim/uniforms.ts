@@ -40,7 +40,7 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['artificialViscosity', 'f32'],
   ['wallInset', 'f32'],
   ['neighbourStride', 'u32'],
-  ['poly6GradScaled', 'f32'],
+  ['_pad2', 'f32'],
 ]);
 
 /** Host layout of `struct StepState` in shaders/common.wgsl (a storage buffer the host reads back). */
@@ -196,7 +196,7 @@ export function packSimParams(
     artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
     wallInset: wallInset(p),
     neighbourStride: stride,
-    poly6GradScaled: -945 / (32 * Math.PI * h ** 5),
+    _pad2: 0,
   });
 }
 
