@@ -6,7 +6,7 @@
  * Martin & Moyce and the hydrostatic tank (the report's validation cases, src/validation/sweep.ts),
  * with WCSPH at k = 225 m²/s² adaptive (the report's accurate stiffness) and DFSPH at the papers'
  * tolerances. --scenes adds every scene at its defaults: steps per simulated second and ×real time
- * per solver. Writes bench/results/solvers-<adapter>.json and .md.
+ * per solver. --solvers dfsph runs one solver's validation only. Writes bench/results/solvers[-<only>]-<adapter>.json and .md.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
@@ -19,6 +19,8 @@ const args = parseArgs(process.argv.slice(2));
 const rounds = Number(args.get('rounds') ?? 2);
 const particles = Number(args.get('particles') ?? 8000);
 const only = args.get('only');
+/** --solvers dfsph: only these solvers' validation runs (the other's figures then come from an earlier run). */
+const solvers = (typeof args.get('solvers') === 'string' ? String(args.get('solvers')).split(',') : ['wcsph', 'dfsph']) as Solver[];
 const gpu = args.has('gpu');
 const started = Date.now();
 
@@ -30,7 +32,7 @@ const SOLVER_SETTINGS: Record<Solver, Partial<RunSetting>> = {
 const cases = (['dam-break', 'hydrostatic'] as const).filter((c) => only === undefined || only === c);
 const settings: { solver: Solver; setting: RunSetting }[] = [];
 for (const c of cases)
-  for (const solver of ['wcsph', 'dfsph'] as const)
+  for (const solver of solvers)
     settings.push({ solver, setting: { case: c, particles: c === 'dam-break' ? particles : 8192, sort: 'counting', k: 225, dt: 'adaptive', ...SOLVER_SETTINGS[solver] } as RunSetting });
 
 const MODULE = '/bench/browser/solvers.ts';
@@ -73,19 +75,21 @@ for (const c of cases) {
   const metric = c === 'dam-break' ? 'front RMS Z' : 'pressure L2 / density mean [%]';
   lines.push(`## ${c}, ${w[0]?.particles ?? '?'} particles`, '', `| solver | ${metric} | wall s per sim s | steps per sim s | iterations per step (divergence + density) | stable |`, '|---|---:|---:|---:|---:|:-:|');
   for (const [name, list] of [['WCSPH k = 225, adaptive', w], ['DFSPH η = 0.01 %, η_v = 0.1 %', d]] as const) {
+    if (list.length === 0) continue;
     const err = c === 'dam-break' ? median(list.map((r) => r.error ?? NaN)).toFixed(3) : `${median(list.map((r) => r.error ?? NaN)).toFixed(3)} / ${(100 * median(list.map((r) => r.details.densityMean ?? NaN))).toFixed(3)}`;
     const it = list[0]?.iterationsPerStep ? `${median(list.map((r) => r.iterationsPerStep!.divergence)).toFixed(2)} + ${median(list.map((r) => r.iterationsPerStep!.density)).toFixed(2)}` : '–';
     lines.push(`| ${name} | ${err} | ${median(list.map((r) => r.wallPerSimSecond)).toPrecision(3)} | ${median(list.map((r) => r.stepsPerSimSecond)).toFixed(0)} | ${it} | ${list.every((r) => r.stable) ? '✓' : '✗'} |`);
   }
   const ratios = w.map((r, i) => (d[i] ? d[i].wallPerSimSecond / r.wallPerSimSecond : NaN));
-  lines.push('', `DFSPH / WCSPH wall time per simulated second: ×${median(ratios).toFixed(3)} (rounds: ${ratios.map((x) => x.toFixed(3)).join(', ')})`, '');
+  if (ratios.length > 0) lines.push('', `DFSPH / WCSPH wall time per simulated second: ×${median(ratios).toFixed(3)} (rounds: ${ratios.map((x) => x.toFixed(3)).join(', ')})`);
+  lines.push('');
 }
 if (outcome.scenes.length > 0) {
   lines.push('## Every scene at its defaults', '', '| scene | particles | solver | steps per sim s | ×real time | stable |', '|---|---:|---|---:|---:|:-:|');
   for (const s of outcome.scenes) lines.push(`| ${s.scene} | ${s.particles} | ${s.solver} | ${s.stepsPerSimSecond.toFixed(0)} | ${s.realTime.toPrecision(2)} | ${s.stable ? '✓' : '✗'} |`);
 }
 mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
-const base = new URL(`./results/solvers-${slug(adapter)}`, import.meta.url);
+const base = new URL(`./results/solvers-${typeof only === 'string' ? `${only}-` : ''}${slug(adapter)}`, import.meta.url);
 writeFileSync(`${base.pathname}.json`, JSON.stringify(record, null, 2));
 writeFileSync(`${base.pathname}.md`, lines.join('\n') + '\n');
 console.log(lines.join('\n'));

@@ -17,7 +17,7 @@ export interface SceneRun {
 }
 
 /** Simulated time each scene runs for: long enough to leave the start's first steps behind. */
-const SCENE_TIME = 0.04;
+const SCENE_TIME = 0.02;
 
 let device: GPUDevice | undefined;
 
