@@ -99,6 +99,11 @@ export class SphFluidElement extends HTMLElement {
     return this.messages.texts;
   }
 
+  /** Texts of the warnings and errors shown now (hints such as the slow-device offer left out). */
+  get problemTexts(): string[] {
+    return this.messages.problems;
+  }
+
   /** The text of the card over the canvas (compiling, or why it could not start), or null. */
   get cardText(): string | null {
     return this.card.text;

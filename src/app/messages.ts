@@ -66,4 +66,9 @@ export class MessageList {
   get texts(): string[] {
     return [...this.element.querySelectorAll('.sph-message span')].map((s) => s.textContent ?? '');
   }
+
+  /** The texts of the warnings and errors shown now (not the informational hints). */
+  get problems(): string[] {
+    return [...this.element.querySelectorAll('.sph-message:not(.sph-info) span')].map((s) => s.textContent ?? '');
+  }
 }

@@ -98,7 +98,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   solver: {
     kind: 'enum', options: SOLVERS, default: 'wcsph', label: 'pressure solver',
-    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), incompressible to the tolerances below, dt limited by the flow speed.',
+    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed — experimental: its dam-break front is still off the experiment (docs/solvers.md).',
     group: 'fluid', effect: 'reset',
   },
   eta: {

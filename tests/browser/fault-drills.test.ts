@@ -117,6 +117,13 @@ describe('fault drills: a long run', () => {
     await p.page.setViewport({ width: 240, height: 180 });
     await p.goto('/embed.html');
     await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: unknown }).fluid !== undefined, { timeout: 60_000 });
+    // The baseline once every buffer a running app makes on the way has been made: the stability
+    // guard's two checkpoints appear at frames 30 and 60 (and would otherwise read as a leak).
+    for (let waited = 0; waited < 90_000; waited += 1000) {
+      const labels = await p.run<Record<string, number>>(FIXTURE, 'liveBufferLabels');
+      if (Object.keys(labels).some((l) => l.startsWith('checkpoint 1.'))) break;
+      await new Promise((r) => setTimeout(r, 1000));
+    }
     const start = await p.run<Live>(FIXTURE, 'liveGpuObjects');
     const heapStart = await heapAfterGc(p.page);
     const started = Date.now();
