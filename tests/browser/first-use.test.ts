@@ -38,12 +38,12 @@ async function dragEffect(p: TestPage, steps: number): Promise<{ dx: number; sti
 }
 
 // A drag 1.25a to the right across the column must shift the whole fluid's centre of mass to the
-// right by at least 0.2 mm: 20× the 9 µm the push managed when its point lay outside the thin
+// right by at least 0.1 mm: 10× the 9 µm the push managed when its point lay outside the thin
 // tank. How far the fluid goes depends on how many frames the drag spans, which the page's frame
-// pacing decides (measured 0.43–6.2 mm across runs and machine loads), so the bound is set under
-// the smallest measured shift. The untouched run is the same seeded fill, so anything else moves
+// pacing decides (measured 0.27–6.2 mm across runs and machine loads), so the bound is set well
+// under the smallest measured shift. The untouched run is the same seeded fill, so anything else moves
 // both runs alike.
-const MIN_SHIFT = 2e-4;
+const MIN_SHIFT = 1e-4;
 
 describe('first use: a fixed 2 steps per frame', () => {
   const page = usePage('/index.html?scene=dam-break&gravity=0&particles=2048&realtime=0&substeps=2&controls=0');
