@@ -41,9 +41,7 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let invR = inverseSqrt(r2);
-  let w = 1.0 - r2 * invR * params.invH;
-  (*sums).change += (w * w * invR) * dot(me.v - velocities[j].xyz, d);
+  (*sums).change += spikyPairFactor(r2) * dot(me.v - velocities[j].xyz, d);
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)

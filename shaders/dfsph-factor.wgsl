@@ -34,9 +34,7 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let invR = inverseSqrt(r2);
-  let w = 1.0 - r2 * invR * params.invH;
-  let g = (params.mass * params.spikyGradScaled * w * w * invR) * d;
+  let g = (params.mass * params.spikyGradScaled * spikyPairFactor(r2)) * d;
   (*sums).gradient += g;
   (*sums).squares += dot(g, g);
 }
