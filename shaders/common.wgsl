@@ -39,9 +39,9 @@ struct SimParams {
   soundSpeed: f32,          // c = √k, of the equation of state (adaptive dt)
   kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
   artificialViscosity: f32, // α c h of Monaghan's artificial viscosity
-  wallInset: f32,           // walls keep particle centres this far (s/2) from the tank's faces
+  wallInset: f32,           // walls keep particle centres this far from the tank's faces (s/2; 0 with DFSPH's ghost walls)
   neighbourStride: u32,     // u32s per particle in the neighbour list: a count, then up to stride − 1 indices
-  _pad2: f32,
+  cubicScaled: f32,         // 8 / (π h³):        W(r)   = cubicScaled · cubicShape(q)   (DFSPH)
 }
 
 // Simulation state that lives on the GPU between steps (written by the step's own passes, read
@@ -101,4 +101,26 @@ fn finite(x: f32) -> bool {
 // Equation of state p = p0 + k(ρ − ρ0) (Harada et al. 2007), floored at minPressure.
 fn pressureOf(rho: f32) -> f32 {
   return max(params.restPressure + params.stiffness * (rho - params.restDensity), params.minPressure);
+}
+
+// The cubic spline DFSPH sums density with and differentiates (src/physics/kernels.ts), in q = r/h:
+// W = cubicScaled · cubicShape(q).
+fn cubicShape(q: f32) -> f32 {
+  if (q <= 0.5) { return (6.0 * q - 6.0) * q * q + 1.0; }
+  let w = 1.0 - q;
+  return 2.0 * w * w * w;
+}
+
+// ∇W_cubic(r⃗) = cubicGradScale() · cubicPairFactor(r2) · r⃗ for 0 < r2 < h²: the factor is
+// 6 · cubicScaled / h = 48/(π h⁴), the pair factor (3q² − 2q)/r for q ≤ 1/2, −(1 − q)²/r beyond.
+fn cubicGradScale() -> f32 {
+  return 6.0 * params.cubicScaled * params.invH;
+}
+
+fn cubicPairFactor(r2: f32) -> f32 {
+  let invR = inverseSqrt(r2);
+  let q = r2 * invR * params.invH;
+  if (q <= 0.5) { return (3.0 * q - 2.0) * q * invR; }
+  let w = 1.0 - q;
+  return -w * w * invR;
 }

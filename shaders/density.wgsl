@@ -1,5 +1,6 @@
-// 2.0 Density: ρ_i = Σ_j m W_poly6(|x_i − x_j|) over the voxels within h of particle i (self
-// included), plus the ghost walls' density with GHOST_WALLS. The voxels of a row along x are
+// 2.0 Density: ρ_i = Σ_j m W(|x_i − x_j|) over the voxels within h of particle i (self included),
+// plus the ghost walls' density with GHOST_WALLS; W is poly6, or with CUBIC_KERNEL the cubic
+// spline DFSPH differentiates (src/physics/kernels.ts). The voxels of a row along x are
 // contiguous in sorted order, so one range is read per row: 9 rows of 3 voxels of h, or 25 of 5
 // voxels of h/2 (SEARCH_RADIUS).
 //
@@ -7,6 +8,7 @@
 // neighbour there costs two loads and no division: (x, 1/ρ) and (v, p/(2ρ)).
 
 override GHOST_WALLS: bool = false;
+override CUBIC_KERNEL: bool = false;
 override PISTON: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
@@ -35,8 +37,9 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let search = rowSearch(xi);
   let c = search.cell;
   let dims = vec3i(params.gridDims);
-  // Poly6 (Müller et al. 2003, eq. 20) in q = r/h: W = poly6Scaled (1 − q²)³. The loop sums
-  // (1 − q²)³; the factor multiplies the sum once, at the end.
+  // Poly6 (Müller et al. 2003, eq. 20) in q = r/h: W = poly6Scaled (1 − q²)³ (or the cubic
+  // spline's cubicScaled · cubicShape(q)). The loop sums the shape; the factor multiplies the sum
+  // once, at the end.
   let h2 = params.h2;
   let invH2 = params.invH * params.invH;
   var sum = 0.0;
@@ -53,8 +56,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
         let d = xi - positions[j].xyz;
         let r2 = dot(d, d);
         if (r2 < h2) {
-          let w = 1.0 - r2 * invH2;
-          sum += w * w * w;
+          if (CUBIC_KERNEL) {
+            sum += cubicShape(sqrt(r2) * params.invH);
+          } else {
+            let w = 1.0 - r2 * invH2;
+            sum += w * w * w;
+          }
           if (j != i) {
             neighbourList[base + 1u + min(found, capacity)] = j;
             found++;
@@ -63,7 +70,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
       }
     }
   }
-  sum *= params.poly6Scaled;
+  sum *= select(params.poly6Scaled, params.cubicScaled, CUBIC_KERNEL);
   if (GHOST_WALLS) {
     var xMin = params.domainMin.x;
     if (PISTON) { xMin = pistonPosition(state.pistonTime); }

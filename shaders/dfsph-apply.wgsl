@@ -25,7 +25,7 @@ struct Particle {
 }
 
 struct PairSums {
-  gradient: vec3f,  // Σ_j (s_i + s_j) ∇W_ij / spikyGradScaled
+  gradient: vec3f,  // Σ_j (s_i + s_j) ∇W_ij / cubicGradScale()
 }
 
 fn stiffnessOf(j: u32) -> f32 {
@@ -40,7 +40,7 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  (*sums).gradient += ((me.s + stiffnessOf(j)) * spikyPairFactor(r2)) * d;
+  (*sums).gradient += ((me.s + stiffnessOf(j)) * cubicPairFactor(r2)) * d;
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -50,7 +50,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let me = Particle(packedPositions[i].xyz, stiffnessOf(i));
   var sums = PairSums(vec3f(0.0));
   forEachNeighbour(&sums, me, i);
-  let dv = -params.mass * (params.spikyGradScaled * sums.gradient + me.s * factors[i].xyz);
+  let dv = -params.mass * (cubicGradScale() * sums.gradient + me.s * factors[i].xyz);
   let v = velocities[i];
   velocities[i] = vec4f(v.xyz + dv, v.w);
   if (!WARM_START) {

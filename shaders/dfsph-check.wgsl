@@ -27,6 +27,9 @@ fn solveIndex() -> u32 {
 @compute @workgroup_size(1)
 fn begin() {
   control[solveIndex()] = SolveControl(vec3u(dfsph.workgroups, 1u), 0u);
+  // The density solve's error pass reads the corrections so far here (its Chebyshev weight), which
+  // saves it a binding of the control.
+  if (DENSITY_SOLVE) { state.densityIterations = 0u; }
 }
 
 @compute @workgroup_size(CHECK_THREADS)
@@ -63,5 +66,6 @@ fn check(@builtin(local_invocation_index) local: u32) {
     }
   } else {
     control[c].iteration = iteration + 1u;
+    if (DENSITY_SOLVE) { state.densityIterations = iteration + 1u; }
   }
 }

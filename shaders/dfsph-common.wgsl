@@ -6,14 +6,15 @@ struct DfsphParams {
   workgroups: vec2u,        // one thread per particle, as the host folds the dispatch (x, y)
   iterationLimit: vec2u,    // corrections the host encoded per step (divergence, density): at most maxIterations
   partialCount: u32,        // workgroups of that dispatch: the error sums the check reduces
-  densityTolerance: f32,    // η: mean max(ρ* − ρ0, 0)/ρ0
+  densityTolerance: f32,    // η: mean density error (dfsph-error.wgsl)
   divergenceTolerance: f32, // η_v: mean |Dρ/Dt| dt/ρ0
   warmStartDensity: f32,    // fraction of the last step's stiffness the density solve starts from
   surfaceDensity: f32,      // below this density [kg/m³] a particle is at a free surface
-  divergenceRelaxation: f32, // ω of the divergence solve's Jacobi step
+  relaxation: f32,          // ω of both solves' Jacobi steps
   warmStartDivergence: f32, // … and the divergence solve
-  _pad1: f32,
+  chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (chebyshevWeight)
 }
+
 
 // One solve's loop, read by the GPU as the indirect dispatch arguments of the solve's passes: the
 // check zeroes `workgroups` once the solve has converged, so the remaining iterations the host

@@ -3,11 +3,14 @@
 //   Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i,
 // its stiffness s_i (the velocity correction per unit gradient that cancels its own error with
 // the Jacobi diagonal α'_i of dfsph-factor.wgsl) and its error:
-//   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,  s_i = max(ρ*_i − ρ0, 0)/dt · α'_i,
-//                                  error max(ρ*_i − ρ0, 0)/ρ0
+//   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,
+//                                  s_i = max(S_i + ω_k ω (ρ*_i − ρ0)/dt · α'_i + (ω_k − 1) s_i', 0) − S_i
+//                                  with S_i the stiffness accumulated so far (a pressure, ≥ 0), s_i'
+//                                  the last correction and ω_k the Chebyshev weight of correction k,
+//                                  error |ρ*_i − ρ0|/ρ0 where S_i > 0, max(ρ*_i − ρ0, 0)/ρ0 where S_i = 0
 //   divergence solve:              s_i = ω Dρ_i/Dt · α'_i,  error |Dρ_i/Dt| dt/ρ0,
-//                                  compression only (Dρ/Dt > 0) at a free surface (ρ_i < surfaceDensity),
-//                                  ω = divergenceRelaxation (src/physics/dfsph.ts says why)
+//                                  compression only (Dρ/Dt > 0) at a free surface (ρ_i < surfaceDensity)
+// ω = dfsph.relaxation (src/physics/dfsph.ts says why; src/reference/dfsph.ts why the projection).
 // The errors are summed per workgroup into `partials` for the check (dfsph-check.wgsl).
 // Dispatched indirectly from the solve's SolveControl: nothing runs once the solve has converged.
 
@@ -25,8 +28,20 @@ override PISTON: bool = false;
 @group(0) @binding(7) var<storage, read_write> stiffness: array<f32>;
 @group(0) @binding(8) var<storage, read_write> partials: array<f32>;
 @group(0) @binding(9) var<uniform> dfsph: DfsphParams;
+@group(0) @binding(10) var<storage, read> accumulated: array<vec2f>; // sorted (divergence, density)
 
 var<workgroup> errors: array<f32, WORKGROUP_SIZE>;
+
+// The Chebyshev weight ω_k of the density solve's k-th correction (src/physics/dfsph.ts,
+// chebyshevWeight: 2 cosh(kθ) / (ρ cosh((k+1)θ)), θ = acosh(1/ρ), ω_0 = 1).
+fn chebyshevWeight(iteration: u32) -> f32 {
+  let rho = dfsph.chebyshevRho;
+  if (iteration == 0u || rho <= 0.0) { return 1.0; }
+  let theta = log(1.0 / rho + sqrt(1.0 / (rho * rho) - 1.0));
+  let k = f32(iteration);
+  let ratio = exp(-theta) * (1.0 + exp(-2.0 * k * theta)) / (1.0 + exp(-2.0 * (k + 1.0) * theta));
+  return 2.0 * ratio / rho;
+}
 
 struct Particle {
   x: vec3f,
@@ -34,14 +49,14 @@ struct Particle {
 }
 
 struct PairSums {
-  change: f32,  // Σ_j (v_i − v_j)·∇W_ij / spikyGradScaled
+  change: f32,  // Σ_j (v_i − v_j)·∇W_ij / cubicGradScale()
 }
 
 fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  (*sums).change += spikyPairFactor(r2) * dot(me.v - velocities[j].xyz, d);
+  (*sums).change += cubicPairFactor(r2) * dot(me.v - velocities[j].xyz, d);
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -68,17 +83,20 @@ fn main(
       let xMin = pistonPosition(state.pistonTime);
       if (xi.x - xMin < params.domainMax.x - xi.x) { wallVelocity.x = pistonVelocity(state.pistonTime); }
     }
-    let rate = params.mass * (params.spikyGradScaled * sums.change + dot(vi - wallVelocity, factor.xyz));
+    let rate = params.mass * (cubicGradScale() * sums.change + dot(vi - wallVelocity, factor.xyz));
     var s = 0.0;
     let dt = state.dt;
     if (DENSITY_SOLVE) {
-      let excess = max(rho + dt * rate - params.restDensity, 0.0);
-      s = excess / dt * factor.w;
-      error = excess / params.restDensity;
+      let excess = rho + dt * rate - params.restDensity;
+      let held = accumulated[i].y;
+      // stiffness[i] still holds this particle's last correction (the first, ω_0 = 1, ignores it).
+      let omega = chebyshevWeight(state.densityIterations);
+      s = max(held + omega * dfsph.relaxation * excess / dt * factor.w + (omega - 1.0) * stiffness[i], 0.0) - held;
+      error = select(max(excess, 0.0), abs(excess), held > 0.0) / params.restDensity;
     } else {
       var r = rate;
       if (rho < dfsph.surfaceDensity) { r = max(r, 0.0); }
-      s = dfsph.divergenceRelaxation * r * factor.w;
+      s = dfsph.relaxation * r * factor.w;
       error = abs(r) * dt / params.restDensity;
     }
     stiffness[i] = s;

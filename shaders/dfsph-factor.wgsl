@@ -34,7 +34,7 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let d = me.x - packedPositions[j].xyz;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  let g = (params.mass * params.spikyGradScaled * spikyPairFactor(r2)) * d;
+  let g = (params.mass * cubicGradScale() * cubicPairFactor(r2)) * d;
   (*sums).gradient += g;
   (*sums).squares += dot(g, g);
 }

@@ -1,5 +1,5 @@
 // Ghost walls (src/physics/walls.ts): the density D(d) and pressure gradient F(d) of a ghost
-// lattice behind a wall at distance d, tabulated over [d0, h] (d0 = s/2) in 64 samples, and the
+// lattice behind a wall at distance d, tabulated over [d0, h] (d0 = s/2; 0 with DFSPH) in 64 samples, and the
 // quadrant terms Q(d1, d2) that inclusion–exclusion subtracts where two walls meet (64 × 64, row
 // d1). Closer than d0, D is held at D(d0) and the force is zero. Included (with its bind group 1)
 // only in the variants compiled with GHOST_WALLS; the others include ghost-walls-off.wgsl.

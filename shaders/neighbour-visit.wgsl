@@ -7,14 +7,6 @@
 // (more neighbours than it holds, as in a strongly compressed start) the loop visits every
 // candidate of the voxels within h, the particle itself included.
 
-// The spiky gradient's radial factor of a pair at squared distance r2 (0 < r2 < h²), in q = r/h:
-// ∇W_spiky(r⃗) = spikyGradScaled · spikyPairFactor(r2) · r⃗, with spikyPairFactor = (1 − q)²/r.
-fn spikyPairFactor(r2: f32) -> f32 {
-  let invR = inverseSqrt(r2);
-  let w = 1.0 - r2 * invR * params.invH;
-  return w * w * invR;
-}
-
 fn forEachNeighbour(sums: ptr<function, PairSums>, me: Particle, i: u32) {
   let base = i * params.neighbourStride;
   let listed = neighbourList[base];

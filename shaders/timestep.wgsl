@@ -7,12 +7,14 @@
 
 override ADAPTIVE: bool = false;
 override PISTON: bool = false;
+override DFSPH: bool = false;
 override CHUNK: u32 = 256u;
 
 // λc, λν, λf and the floor of dt: set from src/physics/timestep.ts (the one definition).
 override CFL_FACTOR: f32;
 override VISCOUS_FACTOR: f32;
 override FORCE_FACTOR: f32;
+override DFSPH_FORCE_FACTOR: f32;  // λf of DFSPH (forceFactor in src/physics/timestep.ts)
 override MIN_DT: f32;
 
 struct StepPartial {
@@ -81,7 +83,7 @@ fn advance() {
       if (viscous < next) { next = viscous; limit = 1u; }
     }
     if (maxAcceleration > 0.0) {
-      let force = FORCE_FACTOR * sqrt(params.h / maxAcceleration);
+      let force = select(FORCE_FACTOR, DFSPH_FORCE_FACTOR, DFSPH) * sqrt(params.h / maxAcceleration);
       if (force < next) { next = force; limit = 2u; }
     }
     if (params.maxDt < next) { next = params.maxDt; limit = 3u; }

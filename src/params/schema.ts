@@ -3,7 +3,7 @@ import type { SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
 import type { SmoothingMethod } from '../render/renderer.ts';
-import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
+import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 import { DFSPH_DEFAULTS, SOLVERS, type Solver } from '../physics/dfsph.ts';
 import { formatNumber } from './format.ts';
 
@@ -144,7 +144,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   adaptive: {
     kind: 'boolean', default: true, label: 'adaptive time step',
-    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step, at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
+    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max)), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
   },
   dt: {
     kind: 'number', unit: 's', default: 2e-4, min: 1e-6, max: 1 / 30, step: 1e-5,

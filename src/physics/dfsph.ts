@@ -10,7 +10,7 @@ export type Solver = 'wcsph' | 'dfsph';
 export const SOLVERS: readonly Solver[] = ['wcsph', 'dfsph'];
 
 export interface DfsphSettings {
-  /** η: the density solve stops once the mean predicted compression max(ρ* − ρ0, 0)/ρ0 is at most this. */
+  /** η: the density solve stops once the mean predicted density error is at most this (src/reference/dfsph.ts defines it). */
   readonly densityTolerance: number;
   /** η_v: the divergence solve stops once the mean |Dρ/Dt| dt/ρ0 (density change per step) is at most this. */
   readonly divergenceTolerance: number;
@@ -51,11 +51,34 @@ export const WARM_START_FRACTION = { divergence: 0.5, density: 1 } as const;
 export const SURFACE_DENSITY_RATIO = 0.99;
 
 /**
- * Relaxation ω of the divergence solve's Jacobi step, s_i = ω Dρ_i/Dt α'_i. Inside the fluid that
- * solve corrects expansion as well as compression, and there the plain step (ω = 1) diverges: the
- * diagonal α' underestimates the coupling of a particle's stiffness to its neighbours', and the
- * alternating mode grows (measured on a closed tank: an imposed expansion's error halves in two
- * iterations, then grows without bound at ω ≥ 0.8). ω = 0.5, the relaxed Jacobi of IISPH (Ihmsen et
- * al. 2014), converges. The density solve corrects compression only and keeps ω = 1, as in the paper.
+ * Relaxation ω of both solves' Jacobi steps (s_i = ω × the correction of i's own error). Both
+ * correct expansion as well as compression where the fluid holds a pressure, and there the plain
+ * step (ω = 1) diverges: the diagonal α' underestimates the coupling of a particle's stiffness to
+ * its neighbours', and the alternating mode grows (measured on a closed tank: an imposed
+ * expansion's error halves in two iterations, then grows without bound at ω ≥ 0.8; the hydrostatic
+ * tank's density solve blows up at ω = 0.7). ω = 0.5, the relaxed Jacobi of IISPH (Ihmsen et al.
+ * 2014), converges.
  */
-export const DIVERGENCE_RELAXATION = 0.5;
+export const JACOBI_RELAXATION = 0.5;
+
+/**
+ * The density solve's Jacobi iteration, Chebyshev-accelerated (Golub & Varga 1961; as Wang 2015
+ * does for projective dynamics): the k-th correction (k = 0, 1, …) is
+ *   s⁽ᵏ⁾ = ω_k · (the relaxed Jacobi correction) + (ω_k − 1) · s⁽ᵏ⁻¹⁾,
+ *   ω_0 = 1,  ω_k = 2 T_k(1/ρ) / (ρ T_{k+1}(1/ρ)) for k ≥ 1,
+ * the weights of the recursion ω_{k+1} = 4/(4 − ρ² ω_k) written with T_k(1/ρ) = cosh(kθ),
+ * θ = acosh(1/ρ), so that each iteration computes its own from k. ρ estimates the relaxed Jacobi
+ * iteration's spectral radius: the smooth, tank-deep pressure mode decays by ~1 − 1/L² per plain
+ * iteration on a column L particles deep, which is why the plain iteration needed 80–100
+ * corrections to hold a still tank. Measured with the float64 reference (1,000 particles; docs/solvers.md):
+ * ρ = 0.95 takes the tank from 82 to 24 corrections per step and the dam break from 25 to 11.
+ */
+export const CHEBYSHEV_RHO = 0.95;
+
+export function chebyshevWeight(iteration: number, rho = CHEBYSHEV_RHO): number {
+  if (iteration === 0 || rho <= 0) return 1;
+  const theta = Math.acosh(1 / rho);
+  // cosh(kθ)/cosh((k+1)θ) without overflow: e^−θ (1 + e^−2kθ) / (1 + e^−2(k+1)θ).
+  const ratio = (Math.exp(-theta) * (1 + Math.exp(-2 * iteration * theta))) / (1 + Math.exp(-2 * (iteration + 1) * theta));
+  return (2 * ratio) / rho;
+}

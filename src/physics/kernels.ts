@@ -9,6 +9,14 @@
  *   viscosity   W(r)    = 15 / (2π h³) · (−r³/2h³ + r²/h² + h/2r − 1)
  *               ∇²W(r)  = 45 / (π h⁶) · (h − r)                   viscosity force
  *
+ * DFSPH (src/physics/dfsph.ts) uses one kernel for both the density and its gradient, the cubic
+ * spline of Monaghan & Lattanzio 1985 as Bender & Koschier 2015 do, with support h (q = r/h):
+ *   cubic       W(r)    = 8 / (π h³) · (6q³ − 6q² + 1)   for q ≤ 1/2,   8 / (π h³) · 2(1 − q)³   for q ≤ 1
+ *               ∇W(r)   = 48 / (π h⁴) · (3q² − 2q) r̂      for q ≤ 1/2,   −48 / (π h⁴) · (1 − q)² r̂ for q ≤ 1
+ * An implicit pressure solve predicts the density change from the gradient of the kernel that
+ * sums the density; Müller's pair (poly6 density, spiky gradient) would let it zero a quantity
+ * 10 % off the density's actual rate on a lattice at h = 2s.
+ *
  * The seed slides print the spiky gradient with (h − r)³ and without the minus sign; the correct
  * derivative of the spiky kernel is the one above (tests/unit/kernels.test.ts checks it against a
  * numerical derivative).
@@ -29,6 +37,8 @@ export interface KernelCoefficients {
   readonly spikyGrad: number;
   /** 45 / (π h⁶): the viscosity Laplacian's factor [1/m⁶]. */
   readonly viscLaplacian: number;
+  /** 8 / (π h³): the cubic spline's factor [1/m³]. */
+  readonly cubic: number;
 }
 
 export function kernelCoefficients(h: number): KernelCoefficients {
@@ -42,6 +52,7 @@ export function kernelCoefficients(h: number): KernelCoefficients {
     poly6: 315 / (64 * Math.PI * h9),
     spikyGrad: -45 / (Math.PI * h6),
     viscLaplacian: 45 / (Math.PI * h6),
+    cubic: 8 / (Math.PI * h3),
   };
 }
 
@@ -82,3 +93,34 @@ export function viscosityLaplacian(r: number, c: KernelCoefficients): number {
   if (r >= c.h) return 0;
   return c.viscLaplacian * (c.h - r);
 }
+
+/** Cubic spline kernel value from the squared distance r². */
+export function cubicSpline(r2: number, c: KernelCoefficients): number {
+  if (r2 >= c.h2) return 0;
+  const q = Math.sqrt(r2) / c.h;
+  return q <= 0.5 ? c.cubic * (6 * q * q * q - 6 * q * q + 1) : c.cubic * 2 * (1 - q) ** 3;
+}
+
+/** Scalar s with ∇W_cubic(r⃗) = s · r⃗ (zero for r ≥ h and at r = 0, as spikyGradFactor). */
+export function cubicGradFactor(r: number, c: KernelCoefficients): number {
+  if (r >= c.h || r <= 0) return 0;
+  const q = r / c.h;
+  const derivative = q <= 0.5 ? (6 * c.cubic * (3 * q * q - 2 * q)) / c.h : (-6 * c.cubic * (1 - q) * (1 - q)) / c.h;
+  return derivative / r;
+}
+
+/**
+ * The kernels a solver sums the density with and takes the pressure gradient of: Müller's pair for
+ * WCSPH (poly6 needs no square root, spiky keeps its gradient finite as particles close in), one
+ * cubic spline for DFSPH (see above).
+ */
+export interface KernelPair {
+  readonly name: 'poly6/spiky' | 'cubic';
+  /** W(r) from r². */
+  readonly density: (r2: number, c: KernelCoefficients) => number;
+  /** s with ∇W(r⃗) = s r⃗, from r. */
+  readonly gradient: (r: number, c: KernelCoefficients) => number;
+}
+
+export const MULLER_KERNELS: KernelPair = { name: 'poly6/spiky', density: poly6, gradient: spikyGradFactor };
+export const CUBIC_KERNELS: KernelPair = { name: 'cubic', density: cubicSpline, gradient: cubicGradFactor };

@@ -1,5 +1,5 @@
 import { boxSize, type Box, type Vec3 } from './vec.ts';
-import { kernelCoefficients, poly6, type KernelCoefficients } from './kernels.ts';
+import { CUBIC_KERNELS, kernelCoefficients, MULLER_KERNELS, type KernelCoefficients, type KernelPair } from './kernels.ts';
 import { gridForDomain, type GridSpec } from './grid.ts';
 import { wallTable, type WallTable } from './walls.ts';
 import { DFSPH_DEFAULTS, type DfsphSettings, type Solver } from './dfsph.ts';
@@ -72,6 +72,11 @@ export function solverOf(p: SphParameters): Solver {
   return p.solver ?? 'wcsph';
 }
 
+/** The kernels the solver sums density with and differentiates (src/physics/kernels.ts). */
+export function solverKernels(p: SphParameters): KernelPair {
+  return solverOf(p) === 'dfsph' ? CUBIC_KERNELS : MULLER_KERNELS;
+}
+
 export function dfsphSettings(p: SphParameters): DfsphSettings {
   return p.dfsph ?? DFSPH_DEFAULTS;
 }
@@ -83,6 +88,7 @@ export function dfsphSettings(p: SphParameters): DfsphSettings {
  * a tank six particles deep, and a free surface 25 % lower than the water put in.
  */
 export function wallInset(p: SphParameters): number {
+  if (solverOf(p) === 'dfsph' && p.wallModel === 'ghost') return 0;
   return p.particleSpacing / 2;
 }
 
@@ -97,6 +103,8 @@ export function pistonWall(p: SphParameters, t: number): { x: number; u: number 
 /** Everything computed once from the parameters (on the CPU) and shared by the reference and the GPU. */
 export interface DerivedConstants {
   readonly kernel: KernelCoefficients;
+  /** The solver's density kernel and pressure gradient. */
+  readonly kernels: KernelPair;
   readonly particleMass: number;
   readonly grid: GridSpec;
   /** The ghost-wall table (wallModel 'ghost' only). */
@@ -104,28 +112,30 @@ export interface DerivedConstants {
 }
 
 /**
- * Particle mass for lattice spacing s: m = ρ0 / Σ_j W_poly6(|x_j|), the sum over the points x_j of an
+ * Particle mass for lattice spacing s: m = ρ0 / Σ_j W(|x_j|) (the solver's density kernel), the sum over the points x_j of an
  * infinite cubic lattice of spacing s (the particle itself included). A particle inside a freshly
  * filled block then sums to exactly ρ0, so the fluid starts at rest pressure instead of with the
  * few-percent density error of the naïve m = ρ0 s³ (the SPH sum is not the integral at h ≈ 2s).
  */
-export function particleMass(spacing: number, h: number, restDensity: number): number {
+export function particleMass(spacing: number, h: number, restDensity: number, kernels: KernelPair = MULLER_KERNELS): number {
   const c = kernelCoefficients(h);
   const n = Math.ceil(h / spacing);
   let sum = 0;
   for (let i = -n; i <= n; i++)
     for (let j = -n; j <= n; j++)
-      for (let k = -n; k <= n; k++) sum += poly6((i * i + j * j + k * k) * spacing * spacing, c);
+      for (let k = -n; k <= n; k++) sum += kernels.density((i * i + j * j + k * k) * spacing * spacing, c);
   return restDensity / sum;
 }
 
 export function deriveConstants(p: SphParameters): DerivedConstants {
   validateParameters(p);
+  const kernels = solverKernels(p);
   return {
     kernel: kernelCoefficients(p.smoothingRadius),
-    particleMass: particleMass(p.particleSpacing, p.smoothingRadius, p.restDensity),
+    kernels,
+    particleMass: particleMass(p.particleSpacing, p.smoothingRadius, p.restDensity, kernels),
     grid: gridForDomain(p.domain, p.smoothingRadius),
-    walls: p.wallModel === 'ghost' ? wallTable(p.particleSpacing, p.smoothingRadius) : undefined,
+    walls: p.wallModel === 'ghost' ? wallTable(p.particleSpacing, p.smoothingRadius, kernels, solverOf(p) === 'dfsph' ? 'face' : 'lattice') : undefined,
   };
 }
 

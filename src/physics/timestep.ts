@@ -19,6 +19,18 @@ import { solverOf, type SphParameters } from './parameters.ts';
 export const CFL_FACTOR = 0.4;
 export const VISCOUS_FACTOR = 0.05;
 export const FORCE_FACTOR = 0.25;
+/**
+ * λf of DFSPH. Its density solve predicts each step's density change to first order in dt, and
+ * the fluid under its own weight is only held if the step's compression stays small: the still
+ * tank's column stands at dt ≤ 3.4 ms at 1,000 particles (h = 11.4 mm, 0.1 √(h/g)) and heats up and
+ * compresses 12–20 % at 4–5 ms (measured with the float64 reference; docs/solvers.md).
+ */
+export const DFSPH_FORCE_FACTOR = 0.08;
+
+/** λf of the solver of p. */
+export function forceFactor(p: SphParameters): number {
+  return solverOf(p) === 'dfsph' ? DFSPH_FORCE_FACTOR : FORCE_FACTOR;
+}
 /** Below this dt a run is not going to get anywhere; the step is floored and the page warns. */
 export const MIN_TIME_STEP = 1e-7;
 
@@ -51,7 +63,7 @@ export function adaptiveTimeStep(p: SphParameters, maxSpeed: number, maxAccelera
   const candidates: [number, TimeStepLimit][] = [
     [(CFL_FACTOR * h) / (soundSpeed(p) + maxSpeed), 'sound'],
     [p.viscosity > 0 ? (VISCOUS_FACTOR * h * h) / (p.viscosity / p.restDensity) : Infinity, 'viscosity'],
-    [maxAcceleration > 0 ? FORCE_FACTOR * Math.sqrt(h / maxAcceleration) : Infinity, 'force'],
+    [maxAcceleration > 0 ? forceFactor(p) * Math.sqrt(h / maxAcceleration) : Infinity, 'force'],
     [p.timeStep, 'maximum'],
   ];
   let [dt, limitedBy] = candidates.reduce((best, c) => (c[0] < best[0] ? c : best));

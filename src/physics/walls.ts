@@ -1,4 +1,4 @@
-import { kernelCoefficients, poly6, spikyGradFactor } from './kernels.ts';
+import { kernelCoefficients, MULLER_KERNELS, type KernelPair } from './kernels.ts';
 
 /**
  * The "virtual particles" the seed slides ask for, as an equivalent wall term: behind each wall
@@ -8,7 +8,7 @@ import { kernelCoefficients, poly6, spikyGradFactor } from './kernels.ts';
  * once here and the passes add, per wall within h:
  *   ρ_i += m D(d)
  *   a_i += −(m p_i / ρ_i²) F(d) n̂     (n̂ the wall's inward normal; F < 0, so this pushes out of the wall)
- * where D(d) = Σ_ghosts W_poly6 and F(d) = Σ_ghosts ∇W_spiky · n̂.
+ * where D(d) = Σ_ghosts W and F(d) = Σ_ghosts ∇W · n̂ with the solver's kernel pair (src/physics/kernels.ts).
  *
  * The ghosts sit laterally where the fluid's lattice puts its particles. The particle mass is
  * calibrated on that lattice (particleMass), so a lattice particle at s/2 from a wall then sums to
@@ -21,11 +21,32 @@ import { kernelCoefficients, poly6, spikyGradFactor } from './kernels.ts';
  * put it back on the face. Were D to keep rising towards d = 0, putting a particle back on the face
  * would place it high up a steep potential it never climbed, and every such contact would add
  * energy (measured: +45 % of the released potential energy in a 0.08 s dam break).
+ *
+ * DFSPH's tables reach the face instead (reach 'face'): its density solve predicts the density from
+ * the gradient of D, which must therefore be D's derivative on both sides of the lattice layer,
+ * and the solve, not a position clamp, keeps particles off the walls (src/physics/parameters.ts,
+ * wallInset). Held at s/2, D has a kink exactly where the resting layer sits, and the solve sees no
+ * wall at all for a particle a rounding error closer (measured: the predicted density of the wall
+ * layers 30 % off its finite-difference rate, a still tank 2–9 % compressed each step).
  */
 export const WALL_TABLE_SIZE = 64;
 
+/**
+ * Where the table starts: at the lattice's first layer, s/2 ('lattice', WCSPH), or a little behind
+ * the face ('face', DFSPH) with s/2 on a sample (FACE_SAMPLE), so that the resting layer reads an
+ * exact sample rather than an interpolation (1e-4 off ρ0 otherwise).
+ */
+export type WallTableReach = 'lattice' | 'face';
+const FACE_SAMPLE = 16;
+
+function tableStart(spacing: number, h: number, reach: WallTableReach): number {
+  if (reach === 'lattice') return spacing / 2;
+  const step = (h - spacing / 2) / (WALL_TABLE_SIZE - 1 - FACE_SAMPLE);
+  return spacing / 2 - FACE_SAMPLE * step;
+}
+
 export interface WallTable {
-  /** The table spans d ∈ [d0, h], d0 = s/2; closer than d0 the density is D(d0) and the force 0. */
+  /** The table spans d ∈ [d0, h] (d0 by WallTableReach); closer than d0 the density is D(d0) and the force 0. */
   readonly d0: number;
   readonly h: number;
   /** D at d = d0 + i·(h − d0)/(SIZE − 1) [1/m³]. */
@@ -43,7 +64,8 @@ export interface WallTable {
   readonly quadrantForce: Float64Array;
 }
 
-export function wallTable(spacing: number, h: number): WallTable {
+export function wallTable(spacing: number, h: number, kernels: KernelPair = MULLER_KERNELS, reach: WallTableReach = 'lattice'): WallTable {
+  const d0 = tableStart(spacing, h, reach);
   const c = kernelCoefficients(h);
   const N = WALL_TABLE_SIZE;
   const density = new Float64Array(N);
@@ -51,7 +73,6 @@ export function wallTable(spacing: number, h: number): WallTable {
   const quadrantDensity = new Float64Array(N * N);
   const quadrantForce = new Float64Array(N * N);
   const n = Math.ceil(h / spacing) + 1;
-  const d0 = spacing / 2;
   const at = (t: number) => d0 + (t / (N - 1)) * (h - d0);
   for (let t = 0; t < N; t++) {
     const d = at(t);
@@ -63,8 +84,8 @@ export function wallTable(spacing: number, h: number): WallTable {
           const dx = i * spacing, dy = j * spacing;
           const r2 = dx * dx + dy * dy + dz * dz;
           if (r2 >= c.h2) continue;
-          sumD += poly6(r2, c);
-          sumF += spikyGradFactor(Math.sqrt(r2), c) * dz;
+          sumD += kernels.density(r2, c);
+          sumF += kernels.gradient(Math.sqrt(r2), c) * dz;
         }
     }
     density[t] = sumD;
@@ -78,8 +99,8 @@ export function wallTable(spacing: number, h: number): WallTable {
           for (let i = -n; i <= n; i++) {
             const r2 = a * a + b * b + (i * spacing) ** 2;
             if (r2 >= c.h2) continue;
-            qD += poly6(r2, c);
-            qF += spikyGradFactor(Math.sqrt(r2), c) * a;
+            qD += kernels.density(r2, c);
+            qF += kernels.gradient(Math.sqrt(r2), c) * a;
           }
         }
       quadrantDensity[t * N + u] = qD;

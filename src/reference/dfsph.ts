@@ -1,7 +1,6 @@
-import { spikyGradFactor } from '../physics/kernels.ts';
 import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
-import { DIVERGENCE_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { chebyshevWeight, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
 
@@ -16,14 +15,21 @@ import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPl
  *   density rate  Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i
  *   factor        α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²)      (eq. 11 over ρ_i)
  *   correction    Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i              (eq. 9, s_i = dt κ_i/ρ_i)
- * With α' the Jacobi diagonal, s_i cancels particle i's own error:
+ * With α' the Jacobi diagonal and ω = JACOBI_RELAXATION (src/physics/dfsph.ts), s_i is the
+ * relaxed correction of particle i's own error:
  *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
- *   density solve     s_i = (ρ*_i − ρ0)/dt · α'_i,  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),  until mean max(ρ* − ρ0, 0)/ρ0 ≤ η
- * The density solve corrects compression only (a liquid is not pulled together by the air); so
- * does the divergence solve at a free surface (ρ_i below SURFACE_DENSITY_RATIO ρ0); inside, it
- * corrects both signs, relaxed by ω = DIVERGENCE_RELAXATION (src/physics/dfsph.ts). Each solve
- * starts from WARM_START_FRACTION of the stiffness the particle accumulated in the previous step,
- * where the particle is inside the fluid now.
+ *   density solve     S_i ← max(S_i + ω_k ω (ρ*_i − ρ0)/dt · α'_i + (ω_k − 1) s_i, 0),  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),
+ *                     s_i the last correction, ω_k the Chebyshev weight of correction k (chebyshevWeight),
+ *                     until the mean complementarity residual ≤ η: |ρ*_i − ρ0|/ρ0 where S_i > 0,
+ *                     max(ρ*_i − ρ0, 0)/ρ0 where S_i = 0
+ * The density solve's accumulated stiffness S_i (a pressure: a liquid is not pulled together by
+ * the air) stays ≥ 0, and where it is positive the particle is held at ρ0: a projected Jacobi
+ * iteration of the complementarity problem 0 ≤ S ⊥ ρ0 − ρ* ≥ 0. The projection lets a solve
+ * take back what its warm start over-pushed (the paper's compression-only update cannot, and its
+ * full warm start then heats a still tank: measured 2.5e-4 J against 4e-6 J in 0.6 s). The
+ * divergence solve corrects compression only at a free surface (ρ_i below SURFACE_DENSITY_RATIO
+ * ρ0) and both signs inside. Each solve starts from WARM_START_FRACTION of the stiffness the
+ * particle accumulated in the previous step, where the particle is inside the fluid now.
  * The ghosts are walls: they do not move (except the piston's) and take the particle's own s.
  */
 
@@ -46,6 +52,8 @@ export interface SolveRecord {
 
 export interface DfsphStepRecord {
   readonly density: Float64Array;
+  /** ρ*_i = ρ_i + dt Dρ_i/Dt of the final velocities: the density solve's prediction of the next step's density. */
+  readonly predictedDensity: Float64Array;
   /** α'_i. */
   readonly factor: Float64Array;
   readonly divergenceSolve: SolveRecord;
@@ -85,7 +93,7 @@ function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphPar
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
       const j = neighbors.indices[s];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      const f = m * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+      const f = m * c.kernels.gradient(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
       gx += f * dx; gy += f * dy; gz += f * dz;
       squares += f * f * (dx * dx + dy * dy + dz * dz);
     }
@@ -106,7 +114,7 @@ function densityRate(ctx: SolveContext, v: Float64Array, i: number): number {
   for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
     const j = neighbors.indices[s];
     const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-    const f = spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+    const f = c.kernels.gradient(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
     rate += m * f * ((v[3 * i] - v[3 * j]) * dx + (v[3 * i + 1] - v[3 * j + 1]) * dy + (v[3 * i + 2] - v[3 * j + 2]) * dz);
   }
   // The x = min wall moves with the piston: the ghosts' x gradient is attributed to the nearer x wall.
@@ -128,7 +136,7 @@ function applyStiffness(ctx: SolveContext, v: Float64Array, s: Float64Array): vo
     for (let k = neighbors.offsets[i]; k < neighbors.offsets[i + 1]; k++) {
       const j = neighbors.indices[k];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      const f = (s[i] + s[j]) * spikyGradFactor(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+      const f = (s[i] + s[j]) * c.kernels.gradient(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
       ax += f * dx; ay += f * dy; az += f * dz;
     }
     dv[3 * i] = -m * (ax + s[i] * ghost[3 * i]);
@@ -154,15 +162,18 @@ function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Arra
   const s = new Float64Array(count);
   for (let iteration = 0; ; iteration++) {
     let errorSum = 0;
+    const omega = chebyshevWeight(iteration);
     for (let i = 0; i < count; i++) {
       const rate = densityRate(ctx, v, i);
       if (kind === 'density') {
-        const excess = Math.max(density[i] + dt * rate - rho0, 0);
-        s[i] = (excess / dt) * factor[i];
-        errorSum += excess / rho0;
+        // s still holds the last correction (zero before the first, whose ω is 1).
+        const excess = density[i] + dt * rate - rho0;
+        const held = Math.max(accumulated[i] + omega * JACOBI_RELAXATION * (excess / dt) * factor[i] + (omega - 1) * s[i], 0);
+        s[i] = held - accumulated[i];
+        errorSum += (accumulated[i] > 0 ? Math.abs(excess) : Math.max(excess, 0)) / rho0;
       } else {
         const r = density[i] < SURFACE_DENSITY_RATIO * rho0 ? Math.max(rate, 0) : rate;
-        s[i] = DIVERGENCE_RELAXATION * r * factor[i];
+        s[i] = JACOBI_RELAXATION * r * factor[i];
         errorSum += (Math.abs(r) * dt) / rho0;
       }
     }
@@ -196,25 +207,31 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
     v[k] += dt * nonPressureAcceleration[k];
   }
   const densityRecord = solve(ctx, 'density', v, densityStiffness);
+  const predictedDensity = density.map((rho, i) => rho + dt * densityRate(ctx, v, i));
 
   for (let k = 0; k < 3 * count; k++) state.position[k] += dt * v[k];
   state.time += dt;
   const wallContacts = applyWalls(state, p);
   state.divergenceStiffness.set(divergenceStiffness);
   state.densityStiffness.set(densityStiffness.map((s) => s / dt));
-  return { density, factor, divergenceSolve: divergence, densitySolve: densityRecord, divergenceFreeVelocity, nonPressureAcceleration, wallContacts };
+  return { density, predictedDensity, factor, divergenceSolve: divergence, densitySolve: densityRecord, divergenceFreeVelocity, nonPressureAcceleration, wallContacts };
 }
 
-/** The divergence solve's error measure of the state as it is: mean |Dρ/Dt| dt/ρ0 (compression only at a free surface). */
-export function meanDivergenceError(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): number {
+/** Dρ_i/Dt of the state as it is, per particle (the rate both solves predict the density with). */
+export function densityRates(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): { density: Float64Array; rate: Float64Array } {
   const neighbors = findNeighbors(state.position, state.count, c.grid, p.smoothingRadius);
   const density = computeDensity(state, neighbors, c, p);
   const { factor, ghost } = computeFactor(state, neighbors, p, c);
   const ctx: SolveContext = { state: createDfsphState(state), neighbors, density, factor, ghost, p, c, dt: p.timeStep };
+  return { density, rate: density.map((_, i) => densityRate(ctx, state.velocity, i)) };
+}
+
+/** The divergence solve's error measure of the state as it is: mean |Dρ/Dt| dt/ρ0 (compression only at a free surface). */
+export function meanDivergenceError(state: ParticleState, p: SphParameters, c: DerivedConstants = deriveConstants(p)): number {
+  const { density, rate } = densityRates(state, p, c);
   let sum = 0;
   for (let i = 0; i < state.count; i++) {
-    const rate = densityRate(ctx, state.velocity, i);
-    const r = density[i] < SURFACE_DENSITY_RATIO * p.restDensity ? Math.max(rate, 0) : rate;
+    const r = density[i] < SURFACE_DENSITY_RATIO * p.restDensity ? Math.max(rate[i], 0) : rate[i];
     sum += (Math.abs(r) * p.timeStep) / p.restDensity;
   }
   return sum / state.count;

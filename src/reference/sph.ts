@@ -1,4 +1,4 @@
-import { poly6, spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
+import { spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
 import { ghostTerms, type WallDistance } from '../physics/walls.ts';
 import { deriveConstants, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
@@ -83,7 +83,7 @@ export function computeDensity(state: ParticleState, neighbors: NeighborLists, c
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
       const j = neighbors.indices[s];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      sum += poly6(dx * dx + dy * dy + dz * dz, c.kernel);
+      sum += c.kernels.density(dx * dx + dy * dy + dz * dz, c.kernel);
     }
     if (walls.length > 0) sum += ghostTerms(c.walls!, wallDistances(walls, x, i)).density;
     density[i] = c.particleMass * sum;

@@ -1,7 +1,7 @@
 import { structLayout } from '../gpu/struct-layout.ts';
 import { dfsphSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { soundSpeed } from '../physics/timestep.ts';
-import { DIVERGENCE_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { CHEBYSHEV_RHO, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 
@@ -40,7 +40,7 @@ export const SIM_PARAMS = structLayout('SimParams', [
   ['artificialViscosity', 'f32'],
   ['wallInset', 'f32'],
   ['neighbourStride', 'u32'],
-  ['_pad2', 'f32'],
+  ['cubicScaled', 'f32'],
 ]);
 
 /** Host layout of `struct StepState` in shaders/common.wgsl (a storage buffer the host reads back). */
@@ -72,9 +72,9 @@ export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['divergenceTolerance', 'f32'],
   ['warmStartDensity', 'f32'],
   ['surfaceDensity', 'f32'],
-  ['divergenceRelaxation', 'f32'],
+  ['relaxation', 'f32'],
   ['warmStartDivergence', 'f32'],
-  ['_pad1', 'f32'],
+  ['chebyshevRho', 'f32'],
 ]);
 
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
@@ -109,12 +109,14 @@ export const BITONIC_STAGE = structLayout('BitonicStage', [
  *   W_poly6(r)   = 315/(64π h⁹)(h² − r²)³ = [315/(64π h³)] (1 − q²)³
  *   ∇W_spiky(r⃗)  = −45/(π h⁶)(h − r)² r̂   = [−45/(π h⁴)] (1 − q)² r̂
  *   ∇²W_visc(r)  = 45/(π h⁶)(h − r)       = [45/(π h⁵)]  (1 − q)
+ *   W_cubic(r)   = [8/(π h³)] w(q)  (DFSPH's kernel; the gradient's factor 6 · 8/(π h⁴) follows in WGSL)
  */
-export function kernelsForGpu(h: number): { poly6Scaled: number; spikyGradScaled: number; viscLaplacianScaled: number } {
+export function kernelsForGpu(h: number): { poly6Scaled: number; spikyGradScaled: number; viscLaplacianScaled: number; cubicScaled: number } {
   return {
     poly6Scaled: 315 / (64 * Math.PI * h ** 3),
     spikyGradScaled: -45 / (Math.PI * h ** 4),
     viscLaplacianScaled: 45 / (Math.PI * h ** 5),
+    cubicScaled: 8 / (Math.PI * h ** 3),
   };
 }
 
@@ -196,7 +198,6 @@ export function packSimParams(
     artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
     wallInset: wallInset(p),
     neighbourStride: stride,
-    _pad2: 0,
   });
 }
 
@@ -223,9 +224,9 @@ export function packDfsphParams(
     divergenceTolerance: settings.divergenceTolerance,
     warmStartDensity: WARM_START_FRACTION.density,
     surfaceDensity: SURFACE_DENSITY_RATIO * p.restDensity,
-    divergenceRelaxation: DIVERGENCE_RELAXATION,
+    relaxation: JACOBI_RELAXATION,
     warmStartDivergence: WARM_START_FRACTION.divergence,
-    _pad1: 0,
+    chebyshevRho: CHEBYSHEV_RHO,
   });
 }
 

@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
+  cubicGradFactor,
+  cubicSpline,
   kernelCoefficients,
   poly6,
   spiky,
@@ -30,6 +32,22 @@ describe('smoothing kernels', () => {
     expect(Math.abs(integrateOverBall((r) => poly6(r * r, c)) - 1)).toBeLessThan(0.005);
     expect(Math.abs(integrateOverBall((r) => spiky(r, c)) - 1)).toBeLessThan(0.005);
     expect(Math.abs(integrateOverBall((r) => viscosityKernel(r, c)) - 1)).toBeLessThan(0.005);
+    expect(Math.abs(integrateOverBall((r) => cubicSpline(r * r, c)) - 1)).toBeLessThan(0.005);
+  });
+
+  it("the cubic spline's gradient is its derivative, continuous at q = 1/2, and points from i towards j", () => {
+    for (const f of [0.1, 0.3, 0.45, 0.55, 0.7, 0.9]) {
+      const r = f * h;
+      const d = 1e-7 * h;
+      const numeric = (cubicSpline((r + d) ** 2, c) - cubicSpline((r - d) ** 2, c)) / (2 * d);
+      expect(Math.abs(cubicGradFactor(r, c) * r - numeric) / Math.abs(numeric)).toBeLessThan(1e-6);
+      expect(cubicGradFactor(r, c)).toBeLessThan(0);
+    }
+    const below = cubicGradFactor(0.5 * h * (1 - 1e-9), c), above = cubicGradFactor(0.5 * h * (1 + 1e-9), c);
+    expect(Math.abs(below - above) / Math.abs(above)).toBeLessThan(1e-6);
+    expect(cubicGradFactor(0, c)).toBe(0);
+    expect(cubicGradFactor(h, c)).toBe(0);
+    expect(cubicSpline(h * h, c)).toBe(0);
   });
 
   it('is zero at and beyond h', () => {

@@ -3,9 +3,9 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type DensityFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+type DensityFlags = { GHOST_WALLS: boolean; PISTON: boolean; CUBIC_KERNEL: boolean };
 
-/** 2.0 Density by poly6 over the voxels within h of each particle (27 of h or 125 of h/2), plus the ghost walls when used. */
+/** 2.0 Density by poly6 (the cubic spline with DFSPH, src/physics/kernels.ts) over the voxels within h of each particle (27 of h or 125 of h/2), plus the ghost walls when used. */
 export class DensityPass implements SimStage {
   readonly label = 'density';
   private resources?: SimResources;
@@ -28,7 +28,7 @@ export class DensityPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls });
+    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls, CUBIC_KERNEL: f.solver === 'dfsph' });
   }
 
   bind(r: SimResources): void {

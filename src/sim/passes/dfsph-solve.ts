@@ -41,7 +41,7 @@ export class DfsphSolvePass implements SimStage {
       label: `${solve} error`,
       shader: 'dfsph-error',
       constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density },
-      bindings: [...loop, 'storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'uniform'],
+      bindings: [...loop, 'storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'uniform', 'read-only-storage'],
     });
     const correction = (warm: number) =>
       new KernelVariants<Record<string, never>>(device, {
@@ -79,7 +79,7 @@ export class DfsphSolvePass implements SimStage {
     const d = dfsphOf(r);
     const velocities = this.solve === 'divergence' ? p.packedVelocities : p.current.velocities;
     const loop = [r.params, p.packedPositions, r.grid.cellStart, p.neighbourList];
-    this.error.bind([...loop, r.stepState, d.factors, velocities, d.stiffness, d.partials, d.params]);
+    this.error.bind([...loop, r.stepState, d.factors, velocities, d.stiffness, d.partials, d.params, d.accumulated]);
     this.error.bindWalls(r.walls);
     this.apply.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
     this.warm.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
