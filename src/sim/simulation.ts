@@ -441,6 +441,19 @@ export class Simulation {
   }
 
   /** DFSPH's factor α' of each particle in the last step, in `current`'s order (tests and analysis). */
+  /**
+   * DFSPH's pressure per particle [Pa], in readState()'s order: what the last density solve held,
+   * p_i = ρ_i² S_i/dt (its correction Δv_i = −Σ_j m (S_i + S_j) ∇W_ij is that of the pressure
+   * acceleration −Σ_j m (p_i/ρ_i² + p_j/ρ_j²) ∇W_ij over one step; the warm-start buffer keeps S/dt).
+   */
+  async readDfsphPressure(): Promise<Float32Array> {
+    if (!this.dfsph) throw new Error('readDfsphPressure: the solver is not DFSPH');
+    const [density, warmStart] = await this.readBuffers([this.particles.density, this.dfsph.warmStart]);
+    const rho = new Float32Array(density);
+    const stiffness = new Float32Array(warmStart);
+    return rho.map((r, i) => r * r * stiffness[2 * i + 1]).slice(0, this.particles.count);
+  }
+
   async readDfsphFactors(): Promise<Float32Array> {
     if (!this.dfsph) throw new Error('readDfsphFactors: the solver is not DFSPH');
     const [factors] = await this.readBuffers([this.dfsph.factors]);

@@ -15,6 +15,11 @@ export interface ParticleSample {
   readonly positions: ArrayLike<number>;
   readonly velocities?: ArrayLike<number>;
   readonly density: ArrayLike<number>;
+  /**
+   * The pressure [Pa] the solver applied, where it is not the equation of state's (DFSPH:
+   * Simulation.readDfsphPressure). Without it the pressure is p0 + k(ρ − ρ0).
+   */
+  readonly pressure?: ArrayLike<number>;
 }
 
 /**
@@ -107,7 +112,8 @@ export interface HydrostaticError {
 }
 
 /**
- * Hydrostatic tank: pressure from each particle's density by the equation of state, against the
+ * Hydrostatic tank: pressure from each particle's density by the equation of state (or the
+ * solver's own, sample.pressure), against the
  * incompressible profile p = ρ0 g (H − y) for still water of depth H (from the mass: what an
  * incompressible fluid of this mass would do). The density error excludes the particles within h
  * of the free surface, whose SPH density is low for lack of neighbours, not for compression.
@@ -118,7 +124,10 @@ export function hydrostaticError(samples: ParticleSample | readonly ParticleSamp
   const g = Math.hypot(...p.gravity);
   const reference = (y: number) => p.restDensity * g * Math.max(depth - y, 0);
   const floor = p.clampNegativePressure ? 0 : -Infinity;
-  const forcePressure = (rho: number) => (Math.max(p.restPressure + p.stiffness * (rho - p.restDensity), floor) - p.restPressure) / 2;
+  // Müller's symmetrised force sees half the EOS pressure (forceSoundSpeed2); DFSPH's correction,
+  // −Σ_j m (p_i/ρ_i² + p_j/ρ_j²) ∇W_ij, all of its own.
+  const forcePressure = (s: ParticleSample, i: number) =>
+    s.pressure ? s.pressure[i] : (Math.max(p.restPressure + p.stiffness * (s.density[i] - p.restDensity), floor) - p.restPressure) / 2;
   const binHeight = p.smoothingRadius;
   const bins = new Map<number, { n: number; y: number; p: number }>();
   let errSq = 0, refSq = 0, devMax = 0, devSum = 0, devCount = 0, speed = 0, particles = 0;
@@ -126,7 +135,7 @@ export function hydrostaticError(samples: ParticleSample | readonly ParticleSamp
     for (let i = 0; i < s.count; i++) {
       const y = s.positions[s.stride * i + 1] - p.domain.min[1];
       const rho = s.density[i];
-      const pressure = forcePressure(rho);
+      const pressure = forcePressure(s, i);
       errSq += (pressure - reference(y)) ** 2;
       refSq += reference(y) ** 2;
       const b = Math.floor(y / binHeight);

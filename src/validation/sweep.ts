@@ -105,7 +105,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     }
     stable = finite && maxSpeed < speedLimit && state.step.nonFinite === 0;
     if (setting.case === 'dam-break') curve.push({ t: time, x: surgeFront({ ...state, stride: 4 }, p.restDensity) });
-    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4 });
+    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4, pressure: p.solver === 'dfsph' ? await sim.readDfsphPressure() : undefined });
     progress?.(Math.min(1, time / duration));
   }
   let error: number | null = null;

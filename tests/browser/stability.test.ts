@@ -77,21 +77,16 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
  */
 const DFSPH = { solver: 'dfsph' } as const;
 /**
- * DFSPH is not yet stable on most of this matrix (docs/solvers.md: its density rate does not
- * measure the density it should hold, and energy is created). Those cases run as expected
- * failures: each still runs the whole case and checks it, and turns red here the day it passes,
- * so that it moves to the stable list.
+ * DFSPH is not stable on three cases of this matrix (docs/solvers.md): far denser than the rest
+ * spacing (packed at half of it, all in one voxel) the relaxed Jacobi correction overshoots, each
+ * step more, until the velocities are NaN; and at dt ≤ 1e-4 s the kinetic energy ends 5.1 % above
+ * the energy released (the budget allows 5 %). They run as expected failures: each still runs the
+ * whole case and checks it, and turns red here the day it passes, so that it moves to the stable list.
  */
 const DFSPH_KNOWN_UNSTABLE = new Set([
-  'DFSPH: no viscosity',
-  'DFSPH: viscosity 100 Pa·s',
-  'DFSPH: gravity 100 m/s²',
   'DFSPH: dt at most 1e-4 s',
   'DFSPH: packed at half the rest spacing',
   'DFSPH: all particles in one voxel',
-  'DFSPH: a pool over the whole floor, settling',
-  'DFSPH: density tolerance 1 %',
-  'DFSPH: every step at the maximum of 2 iterations',
 ]);
 const DFSPH_CASES: MatrixCase[] = [
   ...CASES.filter((c) => c.params?.stiffness === undefined).map((c) => ({ ...c, name: `DFSPH: ${c.name}`, params: { ...c.params, ...DFSPH } })),
