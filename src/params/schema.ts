@@ -98,12 +98,12 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   solver: {
     kind: 'enum', options: SOLVERS, default: 'wcsph', label: 'pressure solver',
-    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed — experimental: its dam-break front is still off the experiment (docs/solvers.md).',
+    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed — experimental: its dam-break front runs ahead of the experiment at fine resolution and the deep tank needs many iterations (docs/solvers.md).',
     group: 'fluid', effect: 'reset',
   },
   eta: {
     kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.densityTolerance, min: 0, max: 10, step: 0.001,
-    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean compression is at most this (0: always the maximum iterations).', group: 'fluid', effect: 'physics',
+    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean density error (compression; expansion too where the fluid holds a pressure) is at most this (0: always the maximum iterations).', group: 'fluid', effect: 'physics',
   },
   etav: {
     kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.divergenceTolerance, min: 0, max: 10, step: 0.01,
