@@ -18,7 +18,7 @@ import { join } from 'node:path';
 import { machineDescription, parseArgs, slug } from './lib/headless.ts';
 import type { StepBenchPoint } from './browser/step-bench.ts';
 import type { AbRecord, AbSummary } from './lib/ab-record.ts';
-import { median } from './lib/median.ts';
+import { median } from '../src/validation/statistics.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const ablation = args.get('without');

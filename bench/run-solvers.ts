@@ -14,6 +14,7 @@ import type { RunResult, RunSetting } from '../src/validation/sweep.ts';
 import type { SceneRun } from './browser/solvers.ts';
 import { SCENE_IDS } from '../src/params/schema.ts';
 import type { Solver } from '../src/physics/dfsph.ts';
+import { median } from '../src/validation/statistics.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const rounds = Number(args.get('rounds') ?? 2);
@@ -67,7 +68,6 @@ const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html'
 
 const adapter = outcome.about.adapter;
 const record = { kind: 'solver-comparison', date: new Date().toISOString(), adapter, browser: outcome.browserVersion, machine: machineDescription(), rounds, settings, runs: outcome.runs.map(({ result: { curve, ...r }, ...rest }) => ({ ...rest, result: r })), scenes: outcome.scenes, wallSeconds: (Date.now() - started) / 1000 };
-const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 const lines = [`# WCSPH against DFSPH (${adapter}, ${record.date.slice(0, 10)})`, '', 'Runs alternate W D / D W per round; figures are medians over the rounds, the ratio the median of the rounds\' ratios.', ''];
 for (const c of cases) {
   const of = (solver: Solver) => outcome.runs.filter((r) => r.solver === solver && r.result.setting.case === c).map((r) => r.result);

@@ -27,7 +27,7 @@ struct SimParams {
   spikyGradScaled: f32,     // −45 / (π h⁴):      ∇W(r⃗)  = spikyGradScaled · (1 − q)² · r⃗/r
   viscLaplacianScaled: f32, // 45 / (π h⁵):       ∇²W(r) = viscLaplacianScaled · (1 − q)
   minPressure: f32,         // 0 when negative pressure is clamped, else −FLT_MAX
-  // The user's push (src/sim/interaction.ts): particles within interactionRadius of the point are
+  // The user's push (src/reference/push.ts is its float64 form): particles within interactionRadius of the point are
   // pulled towards the cursor's velocity, a = strength · (1 − r/R)² · (u − v).
   interactionPoint: vec3f,
   interactionRadius: f32,

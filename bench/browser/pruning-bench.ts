@@ -13,6 +13,7 @@ import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
+import { median } from '../../src/validation/statistics.ts';
 
 export interface PruningPoint {
   scene: SceneId;
@@ -25,7 +26,6 @@ export interface PruningPoint {
   passes: Record<string, number>;
 }
 
-const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 
 /**
  * The cases: each scene at its defaults, and the hydrostatic tank with every optional term off

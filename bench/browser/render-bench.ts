@@ -9,6 +9,7 @@ import { sceneDefaults, buildScene } from '../../src/scenes/setup.ts';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { Renderer, type SmoothingMethod } from '../../src/render/renderer.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
+import { median } from '../../src/validation/statistics.ts';
 
 export interface RenderBenchConfig {
   counts: number[];
@@ -30,7 +31,6 @@ export interface RenderBenchPoint {
   perPassMs: Record<string, number>;
 }
 
-const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 
 /** The open benchmark: one device, and the scene of the particle count being measured. */
 let bench: {

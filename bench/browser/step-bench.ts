@@ -9,7 +9,7 @@ import { deriveConstants } from '../../src/physics/parameters.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
 import { Simulation, type SortMethod } from '../../src/sim/simulation.ts';
 import { benchBlock } from './blocks.ts';
-import { median } from '../lib/median.ts';
+import { median } from '../../src/validation/statistics.ts';
 
 export interface StepBenchConfig {
   counts: number[];

@@ -40,6 +40,12 @@ export interface FluidHandle {
  * share one GPU device.
  */
 export async function createFluid(canvas: HTMLCanvasElement, options: CreateFluidOptions = {}): Promise<FluidHandle> {
+  const p: unknown = options.params;
+  if (p !== undefined && typeof p !== 'string' && (typeof p !== 'object' || p === null || Array.isArray(p))) {
+    const message = `createFluid: options.params must be an object of parameter values or a query string, got ${Array.isArray(p) ? 'an array' : p === null ? 'null' : typeof p} (${String(p)})`;
+    console.error(message);
+    throw new TypeError(message);
+  }
   const given = typeof options.params === 'string' ? parseParams(new URLSearchParams(options.params)) : { values: options.params ?? {}, errors: [] };
   const { values, errors } = resolveValues([given.values]);
   const startErrors = [...given.errors, ...errors];

@@ -1,10 +1,4 @@
-/** The median (the mean of the middle two for an even count; 0 for none). */
-export function median(values: readonly number[]): number {
-  if (values.length === 0) return 0;
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
-}
+import { median } from '../validation/statistics.ts';
 
 /** The median of the last `size` values pushed. */
 export class RollingMedian {
@@ -21,7 +15,8 @@ export class RollingMedian {
     this.values.length = 0;
   }
 
+  /** 0 before the first value. */
   get value(): number {
-    return median(this.values);
+    return this.values.length > 0 ? median(this.values) : 0;
   }
 }

@@ -1,5 +1,5 @@
 import { PARAMS } from '../params/schema.ts';
-import { median } from './median.ts';
+import { median } from '../validation/statistics.ts';
 
 /**
  * A step should fit in a frame at 30 fps: slower than that the simulation cannot take even one
@@ -17,7 +17,7 @@ export interface ParticleSuggestion {
 /**
  * A smaller particle count for a device too slow for this one, from the measured GPU step times
  * [ms]: the step's cost grows about linearly with the count (the per-particle-step figures of the
- * README's Performance section are flat within ~15 % from 4,096 to 262,144), so the count that fits
+ * docs/performance.md are flat within ~15 % from 4,096 to 262,144), so the count that fits
  * the budget is N · budget / t_step, rounded down to a power of two. undefined: not enough samples
  * yet; null: fast enough, or nothing smaller would fit.
  */

@@ -33,7 +33,3 @@ export function cellCoord(x: number, axis: 0 | 1 | 2, grid: GridSpec): number {
 export function cellId(cx: number, cy: number, cz: number, grid: GridSpec): number {
   return cx + grid.dims[0] * (cy + grid.dims[1] * cz);
 }
-
-export function cellOfPoint(x: number, y: number, z: number, grid: GridSpec): number {
-  return cellId(cellCoord(x, 0, grid), cellCoord(y, 1, grid), cellCoord(z, 2, grid), grid);
-}

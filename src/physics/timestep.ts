@@ -42,7 +42,7 @@ export const TIME_STEP_LIMITS: readonly TimeStepLimit[] = ['sound', 'viscosity',
  *   a_i = −(1/ρ_i) Σ_j m_j (p_i + p_j)/(2ρ_j) ∇W_ij
  * loses its p_i half, p_i Σ_j (m_j/ρ_j) ∇W_ij ≈ p_i ∇1 = 0, and keeps a ≈ −∇p/(2ρ): it acts as if
  * the pressure were p/2 and the stiffness k/2. Still water therefore settles at p = 2ρ0 g (H − y),
- * ρ/ρ0 = 1 + 2g(H − y)/k (measured in the hydrostatic tank; see the README). The CFL limit keeps
+ * ρ/ρ0 = 1 + 2g(H − y)/k (measured in the hydrostatic tank; docs/validation.md). The CFL limit keeps
  * c = √k, √2 on the safe side.
  */
 export function forceSoundSpeed2(stiffness: number): number {

@@ -13,7 +13,7 @@ export const SCAN_CHUNK = 128;
  * Voxels per smoothing radius of the GPU grid (SEARCH_RADIUS in shaders/density.wgsl and
  * forces.wgsl): with voxels of h/2 the neighbour loops visit the 5 × 5 × 5 voxels around a
  * particle, 125·(h/2)³ = 15.6 h³ of candidates against 27 h³ with voxels of h (42 % fewer), for 8×
- * the voxels to count and scan. Chosen by measurement (README, "Performance").
+ * the voxels to count and scan. Chosen by measurement (docs/performance.md).
  */
 export const CELLS_PER_H = 2;
 

@@ -32,7 +32,6 @@ export type { StepStateReadback };
 
 /** How the (voxel, particle) pairs are sorted: both give the same permutation. */
 export type SortMethod = 'counting' | 'bitonic';
-export const SORT_METHODS: readonly SortMethod[] = ['counting', 'bitonic'];
 
 export interface SimulationSetup {
   readonly params: SphParameters;

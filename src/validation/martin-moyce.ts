@@ -5,7 +5,7 @@
  * and 6).
  *
  * Z = x_front / a, with x measured from the wall the column leans on (Z = 1 at t = 0).
- * n² = 2 (height 2a): T = t·√(2g/a). n² = 1 (square column): T = t·√(g/a).
+ * n² = 2 (height 2a, the column the scenes use): T = t·√(2g/a).
  * The experiment's gate release is not instantaneous; comparisons often shift the simulated time
  * by about +0.175 in T (n² = 2). The report states which it uses.
  */
@@ -28,30 +28,6 @@ export const SURGE_N2_2: readonly (readonly [number, number])[] = [
   [2.98, 3.67],
   [3.11, 3.89],
   [3.33, 4.11],
-];
-
-/** [T, Z] for the square column (n² = 1), T = t √(g/a). */
-export const SURGE_N2_1: readonly (readonly [number, number])[] = [
-  [0.43, 1.11],
-  [0.62, 1.22],
-  [0.8, 1.44],
-  [0.97, 1.67],
-  [1.14, 1.89],
-  [1.29, 2.11],
-  [1.45, 2.33],
-  [1.62, 2.56],
-  [1.76, 2.78],
-  [1.93, 3.0],
-  [2.07, 3.22],
-  [2.24, 3.44],
-  [2.4, 3.67],
-  [2.54, 3.89],
-  [2.71, 4.11],
-  [2.87, 4.33],
-  [3.04, 4.56],
-  [3.21, 4.78],
-  [3.29, 4.89],
-  [3.32, 5.0],
 ];
 
 /** The time shift (in T) for the gate release that published comparisons use for n² = 2. */

@@ -4,6 +4,7 @@ import { buildScene, sceneDefaults } from '../scenes/setup.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { RunSetting, ValidationCase } from './plan.ts';
 import { columnPeriod, compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
+import { median } from './statistics.ts';
 
 /**
  * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
@@ -44,7 +45,6 @@ export const CASE_DURATION: Record<ValidationCase, number> = { 'dam-break': 0.18
  */
 const CASE_SETTINGS: Record<ValidationCase, Partial<ParamValues>> = { 'dam-break': {}, hydrostatic: { viscosity: 0.5 } };
 
-const median = (v: number[]) => (v.length ? [...v].sort((a, b) => a - b)[v.length >> 1] : NaN);
 
 export async function runValidation(device: GPUDevice, setting: RunSetting, progress?: (fraction: number) => void): Promise<RunResult> {
   const values: ParamValues = {

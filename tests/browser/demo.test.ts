@@ -115,6 +115,13 @@ describe('programmatic API', () => {
     expect(r.running).toBeGreaterThan(10);
     expect(r.afterDestroy).toBe(0);
   });
+
+  it('createFluid with params that are not parameter values rejects at once, saying so in the console too', async () => {
+    const message = await page().run<string>(FIXTURE, 'apiWrongParams');
+    expect(message).toMatch(/options\.params must be an object of parameter values or a query string, got number \(42\)/);
+    const logged = page().errors.splice(0);
+    expect(logged.some((e) => e.includes('options.params must be'))).toBe(true);
+  });
 });
 
 describe('errors the user can act on', () => {
