@@ -136,3 +136,34 @@ describe('CPU reference DFSPH', () => {
     expect(chebyshevWeight(10_000)).toBeCloseTo(2 / (1 + Math.sqrt(1 - rho * rho)), 12);
   });
 });
+
+describe('CPU reference DFSPH, a still column under gravity', () => {
+  it('stays at ρ0 and at rest: the density the solve predicts is the one the next step computes', () => {
+    // 6 × 12 × 4 lattice cells of s = 5 mm under gravity in a tank with 2 cells of air above.
+    const s = 0.005;
+    const fluid = { min: [0, 0, 0] as [number, number, number], max: [6 * s, 12 * s, 4 * s] as [number, number, number] };
+    const { params } = closedTank({ gravity: [0, -9.81, 0], viscosity: 0.5, timeStep: 2e-3, domain: { min: [0, 0, 0], max: [6 * s, 14 * s, 4 * s] } });
+    const c = deriveConstants(params);
+    const state = createDfsphState(createState(fillBoxes([fluid], s, 5, 0)));
+    let worstMean = 0, kinetic = 0;
+    for (let step = 0; step < 100; step++) {
+      const record = dfsphStep(state, params, c);
+      // Below the top h (whose deficit is the free surface's, not compression).
+      let sum = 0, n = 0;
+      for (let i = 0; i < state.count; i++)
+        if (state.position[3 * i + 1] < 12 * s - params.smoothingRadius) {
+          sum += Math.abs(record.density[i] / params.restDensity - 1);
+          n++;
+        }
+      if (step >= 50) worstMean = Math.max(worstMean, sum / n);
+      kinetic = 0;
+      for (let k = 0; k < state.velocity.length; k++) kinetic += 0.5 * c.particleMass * state.velocity[k] ** 2;
+    }
+    const potential = state.count * c.particleMass * 9.81 * 6 * s;
+    console.log(`still column: worst mean |ρ/ρ0 − 1| over the second 0.1 s ${worstMean.toExponential(2)}, kinetic energy at 0.2 s ${(kinetic / potential).toExponential(2)} of the potential`);
+    // The mean density error the issue asks of the tank (0.1 %), and at rest: before the solve saw
+    // its walls (a kink in the wall table under the resting layer) the column ended 2–9 % compressed.
+    expect(worstMean).toBeLessThan(1e-3);
+    expect(kinetic / potential).toBeLessThan(1e-3);
+  });
+});
