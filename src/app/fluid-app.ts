@@ -14,7 +14,7 @@ import type { StepStateReadback } from '../sim/step-state.ts';
 import { solverOf } from '../physics/parameters.ts';
 import type { Solver } from '../physics/dfsph.ts';
 import type { Interaction } from '../sim/uniforms.ts';
-import { CFL_FACTOR, cflNumber, initialTimeStep, soundSpeed, type TimeStepLimit } from '../physics/timestep.ts';
+import { blowUpSpeed, CFL_FACTOR, cflNumber, initialTimeStep, soundSpeed, type TimeStepLimit } from '../physics/timestep.ts';
 import { Emitter } from './emitter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 import { StepScheduler } from './step-scheduler.ts';
@@ -500,8 +500,7 @@ export class FluidApp {
    */
   private guardCheck(frame: number, fluid: FluidStats): boolean {
     const p = this.setup.params;
-    const height = p.domain.max[1] - p.domain.min[1];
-    const speedLimit = 10 * (soundSpeed(p) + Math.sqrt(2 * Math.hypot(...p.gravity) * height));
+    const speedLimit = blowUpSpeed(p);
     const reason =
       fluid.nonFinite > 0 || fluid.step.nonFinite > 0
         ? 'NaN/Inf'

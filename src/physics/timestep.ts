@@ -83,3 +83,14 @@ export function cflNumber(p: SphParameters, dt: number, maxSpeed = 0): number {
 export function initialTimeStep(p: SphParameters): number {
   return adaptiveTimeStep(p, 0, Math.hypot(...p.gravity)).dt;
 }
+
+/**
+ * The speed above which a run has blown up: ten times the speed of sound plus the free-fall speed
+ * across the tank, 10 (c + √(2 g H)). An explicit step past its stability limit reaches it long
+ * before it overflows (the walls keep every particle in the box); no flow of these scenes comes
+ * near it.
+ */
+export function blowUpSpeed(p: SphParameters): number {
+  const height = p.domain.max[1] - p.domain.min[1];
+  return 10 * (soundSpeed(p) + Math.sqrt(2 * Math.hypot(...p.gravity) * height));
+}

@@ -4,6 +4,7 @@ import type { ParamValues } from '../params/schema.ts';
 import { buildScene, sceneDefaults } from '../scenes/setup.ts';
 import { Simulation } from '../sim/simulation.ts';
 import { energies } from './energy.ts';
+import { blowUpSpeed } from '../physics/timestep.ts';
 
 /**
  * The stability map of fixed stepping (issue: "say when a fixed setting is outside its stable
@@ -41,8 +42,7 @@ export async function runMapPoint(device: GPUDevice, k: number, dt: number, part
   const initial = createState(setup.positions);
   const density0 = computeDensity(initial, findNeighbors(initial.position, initial.count, sim.derived.grid, p.smoothingRadius), sim.derived, p);
   const e0 = energies({ count: initial.count, stride: 3, positions: setup.positions, density: density0 }, p, m);
-  const g = Math.hypot(...p.gravity);
-  const speedLimit = 10 * (Math.sqrt(p.stiffness) + Math.sqrt(2 * g * (p.domain.max[1] - p.domain.min[1])));
+  const speedLimit = blowUpSpeed(p);
   const total = Math.min(MAX_STEPS, Math.ceil(SPAN / dt));
   let steps = 0, reason = 'stable';
   while (steps < total && reason === 'stable') {

@@ -5,6 +5,7 @@ import { Simulation } from '../sim/simulation.ts';
 import type { RunSetting, ValidationCase } from './plan.ts';
 import { columnPeriod, compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
 import { median } from './statistics.ts';
+import { blowUpSpeed } from '../physics/timestep.ts';
 
 /**
  * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
@@ -72,8 +73,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
   const averageFrom = Math.max(duration / 2, duration - 2 * period);
   const sampleEvery = setting.case === 'dam-break' ? 0.004 : period / 20;
   const tankSamples: ParticleSample[] = [];
-  const soundSpeed = Math.sqrt(p.stiffness);
-  const speedLimit = 10 * (soundSpeed + Math.sqrt(2 * g * (p.domain.max[1] - p.domain.min[1])));
+  const speedLimit = blowUpSpeed(p);
   const curve: { t: number; x: number }[] = [];
   const gpuTimes: number[] = [];
   let wall = 0, steps = 0, time = 0, stable = true;

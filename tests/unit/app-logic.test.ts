@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { StepScheduler } from '../../src/app/step-scheduler.ts';
 import { StabilityGuard } from '../../src/app/stability-guard.ts';
 import { CFL_WARNING, cflAboveBound } from '../../src/app/cfl-warning.ts';
-import { adaptiveTimeStep, cflNumber } from '../../src/physics/timestep.ts';
+import { adaptiveTimeStep, blowUpSpeed, cflNumber, DFSPH_FORCE_FACTOR } from '../../src/physics/timestep.ts';
 import { damBreakSetup } from '../support/fluid.ts';
 
 describe('step scheduler', () => {
@@ -100,6 +100,28 @@ describe('CFL warning', () => {
     expect(cflAboveBound(cflNumber(fixed, bound * 1.001), false)).toBe(true);
     expect(cflAboveBound(cflNumber(fixed, 0.0333), false)).toBe(true);
     expect(cflAboveBound(cflNumber(fixed, bound * 0.999), false)).toBe(false);
+  });
+});
+
+describe('time-step limits by solver', () => {
+  const { params } = damBreakSetup();
+  const wcsph = { ...params, timeStepping: 'adaptive' as const, stiffness: 225, timeStep: 1 / 30 };
+  const dfsph = { ...wcsph, solver: 'dfsph' as const };
+  const height = params.domain.max[1] - params.domain.min[1];
+
+  it('a blow-up is ten times the speed of sound plus the free fall across the tank (no sound for DFSPH)', () => {
+    const fall = Math.sqrt(2 * 9.81 * height);
+    expect(blowUpSpeed(wcsph)).toBeCloseTo(10 * (15 + fall), 10);
+    expect(blowUpSpeed(dfsph)).toBeCloseTo(10 * fall, 10);
+  });
+
+  it('DFSPH still water is limited by the force limit with its own factor, moving water by the flow alone', () => {
+    const still = adaptiveTimeStep(dfsph, 0, 9.81);
+    expect(still.limitedBy).toBe('force');
+    expect(still.dt).toBeCloseTo(DFSPH_FORCE_FACTOR * Math.sqrt(params.smoothingRadius / 9.81), 12);
+    const fast = adaptiveTimeStep(dfsph, 3, 9.81);
+    expect(fast.limitedBy).toBe('sound');
+    expect(fast.dt).toBeCloseTo((0.4 * params.smoothingRadius) / 3, 12);
   });
 });
 
