@@ -56,7 +56,7 @@ for (const k of stiffnesses)
     const state = createState(setup.positions);
     const n = state.count;
     const { min, max } = p.domain;
-    const depth = stillDepth(n * c.particleMass, p.restDensity, (max[0] - min[0]) * (max[2] - min[2]));
+    const depth = stillDepth(p, n, c.particleMass);
     const period = columnPeriod(depth, k);
     // Like the report's tank: at least 0.4 s in all (μ = 0.5 Pa·s damps the start by then), and
     // at least three periods before the two that are sampled.

@@ -52,8 +52,7 @@ function measure(s: ParticleSnapshot, scene: SceneDescriptor, p: SphParameters, 
     return { kind: 'dam-break', T, Z, experimentZ: experimentAt(T) };
   }
   if (scene.reference === 'hydrostatic') {
-    const { min, max } = p.domain;
-    const depth = stillDepth(s.count * mass, p.restDensity, (max[0] - min[0]) * (max[2] - min[2]));
+    const depth = stillDepth(p, s.count, mass);
     const e = hydrostaticError(sample, p, depth);
     return { kind: 'hydrostatic', pressureL2: e.pressureL2, gradientRatio: e.gradientRatio, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed };
   }

@@ -77,9 +77,10 @@ export function compareWithExperiment(
   return { rms: points > 0 ? Math.sqrt(sum / points) : NaN, points, shift };
 }
 
-/** Depth of still water of the given mass in a tank of the given floor area (incompressible). */
-export function stillDepth(totalMass: number, restDensity: number, floorArea: number): number {
-  return totalMass / (restDensity * floorArea);
+/** Depth H of `particles` particles of mass m at rest in the tank of p (incompressible): N m / (ρ0 · floor area). */
+export function stillDepth(p: SphParameters, particles: number, particleMass: number): number {
+  const { min, max } = p.domain;
+  return (particles * particleMass) / (p.restDensity * (max[0] - min[0]) * (max[2] - min[2]));
 }
 
 export interface HydrostaticError {

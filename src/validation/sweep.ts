@@ -65,8 +65,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
   const profiler = new GpuProfiler(device);
   const duration = CASE_DURATION[setting.case];
   const g = Math.hypot(...p.gravity);
-  const { min, max } = p.domain;
-  const depth = stillDepth(sim.particleCount * sim.derived.particleMass, p.restDensity, (max[0] - min[0]) * (max[2] - min[2]));
+  const depth = stillDepth(p, sim.particleCount, sim.derived.particleMass);
   // The tank is sampled 20 times per period of its slowest acoustic mode over the last two periods
   // (or the second half of the run, if shorter), which averages its ringing out.
   const period = columnPeriod(depth, p.stiffness);
