@@ -3,6 +3,7 @@ import { ghostTerms, type WallDistance } from '../physics/walls.ts';
 import { deriveConstants, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
+import { artificialViscosityScale, equationOfState } from '../physics/state-equation.ts';
 
 /**
  * The CPU reference SPH step in float64: the ground truth the GPU step is tested against, and the
@@ -91,10 +92,9 @@ export function computeDensity(state: ParticleState, neighbors: NeighborLists, c
   return density;
 }
 
-/** The linear equation of state of Harada et al. 2007, p = p0 + k(ρ − ρ0), optionally clamped at 0. */
+/** The equation of state (src/physics/state-equation.ts) of every particle. */
 export function computePressure(density: Float64Array, p: SphParameters): Float64Array {
-  const floor = p.clampNegativePressure ? 0 : -Infinity;
-  return density.map((rho) => Math.max(p.restPressure + p.stiffness * (rho - p.restDensity), floor));
+  return density.map((rho) => equationOfState(rho, p));
 }
 
 /**
@@ -122,7 +122,7 @@ export function computeAccelerations(
   const aPressure = new Float64Array(3 * count);
   const aViscosity = new Float64Array(3 * count);
   const aArtificial = new Float64Array(3 * count);
-  const alphaCH = p.artificialViscosity * Math.sqrt(p.stiffness) * p.smoothingRadius;
+  const alphaCH = artificialViscosityScale(p);
   for (let i = 0; i < count; i++) {
     let px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0, ax = 0, ay = 0, az = 0;
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {

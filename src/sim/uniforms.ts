@@ -4,6 +4,7 @@ import { soundSpeed } from '../physics/timestep.ts';
 import { CHEBYSHEV_RHO, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
+import { artificialViscosityScale } from '../physics/state-equation.ts';
 
 /** Host layout of `struct SimParams` in shaders/common.wgsl. */
 export const SIM_PARAMS = structLayout('SimParams', [
@@ -195,7 +196,7 @@ export function packSimParams(
     pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
     soundSpeed: soundSpeed(p),
     kinematicViscosity: p.viscosity / p.restDensity,
-    artificialViscosity: p.artificialViscosity * Math.sqrt(p.stiffness) * h,
+    artificialViscosity: artificialViscosityScale(p),
     wallInset: wallInset(p),
     neighbourStride: stride,
   });

@@ -1,6 +1,7 @@
 import type { SphParameters } from '../physics/parameters.ts';
 import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { GATE_RELEASE_SHIFT, MARTIN_MOYCE_A, SURGE_N2_2 } from './martin-moyce.ts';
+import { equationOfState } from '../physics/state-equation.ts';
 
 /**
  * Error measures of the validation cases (the report, bench.html and the live overlay all use
@@ -124,11 +125,10 @@ export function hydrostaticError(samples: ParticleSample | readonly ParticleSamp
   const list = Array.isArray(samples) ? (samples as readonly ParticleSample[]) : [samples as ParticleSample];
   const g = Math.hypot(...p.gravity);
   const reference = (y: number) => p.restDensity * g * Math.max(depth - y, 0);
-  const floor = p.clampNegativePressure ? 0 : -Infinity;
   // Müller's symmetrised force sees half the EOS pressure (forceSoundSpeed2); DFSPH's correction,
   // −Σ_j m (p_i/ρ_i² + p_j/ρ_j²) ∇W_ij, all of its own.
   const forcePressure = (s: ParticleSample, i: number) =>
-    s.pressure ? s.pressure[i] : (Math.max(p.restPressure + p.stiffness * (s.density[i] - p.restDensity), floor) - p.restPressure) / 2;
+    s.pressure ? s.pressure[i] : (equationOfState(s.density[i], p) - p.restPressure) / 2;
   const binHeight = p.smoothingRadius;
   const bins = new Map<number, { n: number; y: number; p: number }>();
   let errSq = 0, refSq = 0, devMax = 0, devSum = 0, devCount = 0, speed = 0, particles = 0;

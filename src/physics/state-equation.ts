@@ -1,0 +1,15 @@
+import type { SphParameters } from './parameters.ts';
+
+/**
+ * The linear equation of state of Harada et al. 2007, p = p0 + k(ρ − ρ0), clamped at 0 when
+ * clampNegativePressure says so (shaders/common.wgsl, pressureOf, is its float32 form).
+ */
+export function equationOfState(rho: number, p: SphParameters): number {
+  const pressure = p.restPressure + p.stiffness * (rho - p.restDensity);
+  return p.clampNegativePressure ? Math.max(pressure, 0) : pressure;
+}
+
+/** Monaghan's artificial viscosity scale α c h, with the equation of state's speed of sound c = √k. */
+export function artificialViscosityScale(p: SphParameters): number {
+  return p.artificialViscosity * Math.sqrt(p.stiffness) * p.smoothingRadius;
+}
