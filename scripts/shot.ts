@@ -10,8 +10,8 @@
  */
 import { writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
-import { PARAM_KEYS, describeRange, type ParamKey } from '../src/params/schema.ts';
-import { checkValue } from '../src/params/validate.ts';
+import { describeRange } from '../src/params/schema.ts';
+import { checkValue, checkValues, isParamKey } from '../src/params/validate.ts';
 import { sceneDefaults } from '../src/scenes/setup.ts';
 import { parseArgs, runInHeadlessPage } from '../bench/lib/headless.ts';
 import type { ShotRequest, ShotResult } from './browser/shot.ts';
@@ -27,13 +27,9 @@ const args = parseArgs(process.argv.slice(2));
 const scene = checkValue('scene', args.get('scene') ?? 'dam-break');
 if (!scene.ok) fail(scene.error.message);
 const values = { ...sceneDefaults(scene.value), paused: true };
-for (const [flag, raw] of args) {
-  if (TOOL_FLAGS.has(flag) || flag === 'scene') continue;
-  if (!(PARAM_KEYS as string[]).includes(flag)) fail(`unknown option --${flag}; options: ${[...TOOL_FLAGS].join(', ')} and the parameters ${PARAM_KEYS.join(', ')}`);
-  const checked = checkValue(flag as ParamKey, raw === true ? 'true' : raw);
-  if (!checked.ok) fail(checked.error.message);
-  (values as Record<string, unknown>)[flag] = checked.value;
-}
+const given = checkValues([...args].filter(([flag]) => !TOOL_FLAGS.has(flag) && flag !== 'scene').map(([flag, raw]) => [flag, raw === true ? 'true' : raw] as const));
+if (given.errors.length > 0) fail(given.errors.map((e) => (isParamKey(e.key) ? e.message : `--${e.key}: ${e.message} Tool options: ${[...TOOL_FLAGS].join(', ')}.`)).join(' '));
+Object.assign(values, given.values);
 const number = (flag: string, fallback: number, min: number, max: number, integer = false) => {
   const raw = args.get(flag);
   if (raw === undefined) return fallback;

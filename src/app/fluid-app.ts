@@ -1,7 +1,7 @@
 import type { GpuContext } from '../gpu/device.ts';
 import { GpuProfiler, type PassTiming } from '../gpu/profiler.ts';
 import { PARAMS, type ParamKey, type ParamValues } from '../params/schema.ts';
-import { checkValue, type ParamError } from '../params/validate.ts';
+import { checkValues, type ParamError } from '../params/validate.ts';
 import { formatNumber } from '../params/format.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
@@ -257,17 +257,7 @@ export class FluidApp {
    */
   setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]> {
     return this.serialise(async () => {
-      const errors: ParamError[] = [];
-      const accepted: Partial<ParamValues> = {};
-      for (const [key, raw] of Object.entries(changes) as [ParamKey, unknown][]) {
-        if (!(key in PARAMS)) {
-          errors.push({ key, message: `unknown parameter "${key}"` });
-          continue;
-        }
-        const checked = checkValue(key, raw);
-        if (checked.ok) (accepted as Record<ParamKey, unknown>)[key] = checked.value;
-        else errors.push(checked.error);
-      }
+      const { values: accepted, errors } = checkValues(Object.entries(changes));
       const next: ParamValues =
         accepted.scene !== undefined && accepted.scene !== this.values.scene
           ? { ...sceneDefaults(accepted.scene, accepted.solver), ...keepPageValues(this.values), ...accepted }

@@ -1,8 +1,8 @@
 import { GpuStageError } from '../gpu/errors.ts';
 import { WebGpuUnavailableError } from '../gpu/device.ts';
 import { CapacityError } from '../sim/capacity.ts';
-import { PARAM_KEYS, type ParamKey, type ParamValues } from '../params/schema.ts';
-import { checkValue, type ParamError } from '../params/validate.ts';
+import { type ParamKey, type ParamValues } from '../params/schema.ts';
+import { checkValue, checkValues, type ParamError } from '../params/validate.ts';
 import { sceneDefaults } from '../scenes/setup.ts';
 import { FluidApp } from './fluid-app.ts';
 import { sharedGpu } from './shared-gpu.ts';
@@ -20,17 +20,11 @@ export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>
   if (!scene.ok) errors.push(scene.error);
   const solver = merged.solver === undefined ? undefined : checkValue('solver', merged.solver);
   const values: ParamValues = sceneDefaults(scene.ok ? scene.value : 'dam-break', solver?.ok ? solver.value : undefined);
-  for (const layer of layers)
-    for (const [key, raw] of Object.entries(layer) as [ParamKey, unknown][]) {
-      if (key === 'scene' || raw === undefined) continue;
-      if (!(PARAM_KEYS as string[]).includes(key)) {
-        errors.push({ key, message: `unknown parameter "${key}"; known parameters: ${PARAM_KEYS.join(', ')}.` });
-        continue;
-      }
-      const checked = checkValue(key, raw);
-      if (checked.ok) (values as unknown as Record<ParamKey, unknown>)[key] = checked.value;
-      else errors.push(checked.error);
-    }
+  for (const layer of layers) {
+    const checked = checkValues(Object.entries(layer).filter(([key, raw]) => key !== 'scene' && raw !== undefined));
+    Object.assign(values, checked.values);
+    errors.push(...checked.errors);
+  }
   return { values, errors };
 }
 

@@ -42,10 +42,11 @@ export function isParamKey(key: string): key is ParamKey {
 }
 
 /**
- * Parses URL parameters (or attributes): valid values are returned, every invalid or unknown one
- * gives an error naming it; nothing is clamped, an invalid value leaves the previous one in force.
+ * Checks (name, value) pairs from any source (URL, attributes, API, `npm run shot` flags): valid
+ * values are returned, every invalid or unknown one gives an error naming it; nothing is clamped,
+ * an invalid value leaves the previous one in force.
  */
-export function parseParams(entries: Iterable<[string, string]>): { values: Partial<ParamValues>; errors: ParamError[] } {
+export function checkValues(entries: Iterable<readonly [string, unknown]>): { values: Partial<ParamValues>; errors: ParamError[] } {
   const values: Partial<Record<ParamKey, unknown>> = {};
   const errors: ParamError[] = [];
   for (const [key, raw] of entries) {
@@ -58,6 +59,11 @@ export function parseParams(entries: Iterable<[string, string]>): { values: Part
     else errors.push(checked.error);
   }
   return { values: values as Partial<ParamValues>, errors };
+}
+
+/** URL parameters (or attributes), checked as checkValues does. */
+export function parseParams(entries: Iterable<[string, string]>): { values: Partial<ParamValues>; errors: ParamError[] } {
+  return checkValues(entries);
 }
 
 /** The query string that reproduces `values`: the scene, plus every value that differs from `defaults`. */
