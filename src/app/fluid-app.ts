@@ -7,7 +7,7 @@ import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
 import { renderSettings } from './render-settings.ts';
 import { SCENES } from '../scenes/catalog.ts';
-import { SOLVER_DEFAULTS, buildScene, sceneDefaults, type SceneSetup } from '../scenes/setup.ts';
+import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { StepStateReadback } from '../sim/step-state.ts';
@@ -299,7 +299,7 @@ export class FluidApp {
       if (previous.scene !== next.scene) this.camera.pose = scenePose(this.setup);
       this.events.emit('reset', { particles: this.simulation.particleCount });
     } else if (effects.has('physics')) {
-      this.setup = { ...this.setup, params: buildScene(next.scene, next).params };
+      this.setup = { ...this.setup, params: sceneParameters(next.scene, next) };
       await this.simulation.setParameters(this.setup.params);
       this.dtEstimate = this.expectedDt();
     }
@@ -505,7 +505,7 @@ export class FluidApp {
     void this.serialise(async () => {
       if (restore !== null && this.simulation.restoreCheckpoint(restore)) {
         this.values = { ...this.values, dt: smaller };
-        this.setup = { ...this.setup, params: buildScene(this.values.scene, this.values).params };
+        this.setup = { ...this.setup, params: sceneParameters(this.values.scene, this.values) };
         await this.simulation.setParameters(this.setup.params);
         this.guard.clear();
         this.dtEstimate = this.expectedDt();

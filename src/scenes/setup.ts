@@ -114,6 +114,11 @@ export interface SceneSetup {
   readonly requestedParticles: number;
 }
 
+/** The physical parameters of scene `id` at the given values, without filling its particles. */
+export function sceneParameters(id: SceneId, v: ParamValues): SphParameters {
+  return sphParameters(SCENES[id], v);
+}
+
 export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
   const scene = SCENES[id];
   const params = sphParameters(scene, v);

@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { PARAMS, PARAM_KEYS, describeRange, schemaDefaults } from '../../src/params/schema.ts';
+import { PARAMS, PARAM_KEYS, SCENE_IDS, describeRange, schemaDefaults } from '../../src/params/schema.ts';
 import { formatNumber } from '../../src/params/format.ts';
 import { checkValue, parseParams, toQueryString } from '../../src/params/validate.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
-import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import { validateParameters } from '../../src/physics/parameters.ts';
+import { buildScene, sceneDefaults, sceneParameters } from '../../src/scenes/setup.ts';
 
 describe('parameter schema', () => {
   it('every default is inside its own range and accepted by the validator', () => {
@@ -90,5 +90,15 @@ describe('formatNumber', () => {
     expect(describeRange('dt')).toBe('0.000001 … 0.0333 s');
     const error = parseParams([['dt', '0.05']]).errors[0];
     expect(error.message).toBe('dt=0.05 is out of range; time step dt (dt) accepts 0.000001 … 0.0333 s.');
+  });
+});
+
+describe('parameter-only changes', () => {
+  it('sceneParameters gives the parameters buildScene does, for every scene and solver, without filling particles', () => {
+    for (const id of SCENE_IDS)
+      for (const solver of ['wcsph', 'dfsph'] as const) {
+        const values = { ...sceneDefaults(id, solver), k: 150, viscosity: 0.3, gravity: 5 };
+        expect(sceneParameters(id, values)).toEqual(buildScene(id, values).params);
+      }
   });
 });
