@@ -94,8 +94,13 @@ describe('leaving a feature out changes nothing but the cost', () => {
       60,
     );
     console.log(`pruned vs full after 60 steps: positions ${r.maxPositionDiff.toExponential(2)} m, velocities ${r.maxVelocityDiff.toExponential(2)} m/s (of ${r.scale.toFixed(3)} m/s)`);
-    expect(r.pruned.every((l) => /VISCOSITY=0.*GHOST_WALLS=0|GHOST_WALLS=0/.test(l))).toBe(true);
-    expect(r.full.some((l) => l.includes('VISCOSITY=1'))).toBe(true);
+    // Every pruned variant that has the flag has it off (the force pass carries both viscosities).
+    const flagged = (name: string) => r.pruned.filter((l) => new RegExp(`\\b${name}=`).test(l));
+    for (const name of ['VISCOSITY', 'ARTIFICIAL_VISCOSITY', 'GHOST_WALLS']) {
+      expect(flagged(name).length, `pipelines with ${name}`).toBeGreaterThan(0);
+      expect(flagged(name).every((l) => new RegExp(`\\b${name}=0`).test(l)), `${name} compiled out`).toBe(true);
+    }
+    expect(r.full.some((l) => /\bVISCOSITY=1/.test(l))).toBe(true);
     // Zero-strength terms add exact zeros; only a compiler's different contraction of the same sums
     // could differ, at float32 rounding (1e-7 relative), amplified a little over 60 steps.
     expect(r.maxPositionDiff).toBeLessThan(1e-7);
