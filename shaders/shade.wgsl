@@ -63,6 +63,23 @@ fn normalAt(texture: texture_2d<f32>, p: vec2i, z: f32) -> vec3f {
   return select(n, -n, dot(n, -centre) < 0.0);
 }
 
+// How much of the G-buffer pixel p the fluid covers, for its silhouette: the fluid mask (raw depth
+// > 0) filtered by a 3 × 3 tent (weights 1 2 1 / 2 4 2 / 1 2 1, over 16). Inside the fluid it is 1;
+// along the silhouette it ramps over one pixel instead of stepping from background to water, so
+// the edge pixels are blended over the environment (the quad's blend state) instead of the stair
+// steps of a one-sample mask.
+fn silhouetteCoverage(p: vec2i) -> f32 {
+  var sum = 0.0;
+  for (var dy = -1; dy <= 1; dy++) {
+    for (var dx = -1; dx <= 1; dx++) {
+      let q = clamp(p + vec2i(dx, dy), vec2i(0), vec2i(render.gbufferSize) - 1);
+      let weight = f32((2 - abs(dx)) * (2 - abs(dy)));
+      sum += select(0.0, weight, loadDepth(rawDepth, q) > 0.0);
+    }
+  }
+  return sum / 16.0;
+}
+
 fn grey(t: f32) -> vec4f {
   return vec4f(vec3f(clamp(t, 0.0, 1.0)), 1.0);
 }
@@ -110,5 +127,5 @@ fn fsShade(@builtin(position) fragment: vec4f) -> @location(0) vec4f {
   let worldPosition = (render.inverseView * vec4f(position, 1.0)).xyz;
   let reflected = environmentColor(worldPosition, viewToWorldDirection(reflect(-v, n)), 0.25);
   let color = mix(body, reflected, fresnel) + vec3f(specular * 0.8);
-  return vec4f(color, 1.0);
+  return vec4f(color, silhouetteCoverage(p));
 }

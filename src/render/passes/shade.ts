@@ -115,7 +115,8 @@ export class ShadePass {
     const pipeline = await createRenderPipeline(this.device, `shade (${view})`, renderShaderSource('shade'), (module) => ({
       layout: this.pipelineLayout,
       vertex: { module, entryPoint: 'vsRect' },
-      fragment: { module, entryPoint: 'fsShade', targets: [{ format: this.format }], constants: { VIEW: VIEW_INDEX[view] } },
+      // The final view blends its silhouette's edge pixels over the environment (shade.wgsl, silhouetteCoverage).
+      fragment: { module, entryPoint: 'fsShade', targets: [{ format: this.format, blend: view === 'final' ? ALPHA_BLEND : undefined }], constants: { VIEW: VIEW_INDEX[view] } },
       primitive: { topology: 'triangle-strip' },
     }));
     this.fluidPipelines.set(view, pipeline);
