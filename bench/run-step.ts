@@ -1,5 +1,5 @@
 /**
- * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --h 2 --cells 2 --no-list --tag name --gpu --node]
+ * npm run bench [-- --counts 4096,16384 --sorts counting,bitonic --index slot-step|binary-search --h 2 --cells 2 --no-list --tag name --gpu --node]
  *
  * Median GPU ms per step and per pass for each particle count and sort path, in headless Chromium
  * (SwiftShader unless --gpu), or with --node in Node itself through Dawn (the `webgpu` package: the
@@ -17,6 +17,8 @@ const list = (key: string, fallback: string) => String(args.get(key) ?? fallback
 const config: StepBenchConfig = {
   counts: list('counts', '4096,32768,65536,262144').map(Number),
   sorts: list('sorts', 'counting,bitonic') as SortMethod[],
+  // The bitonic path's voxel index: binary-search is the slides' stage 1.2.
+  index: args.get('index') === 'binary-search' ? 'binary-search' : 'slot-step',
   // h = 1.7 s: ~20 neighbours, the load the performance target is stated for.
   hOverSpacing: Number(args.get('h') ?? 1.7),
   cellsPerH: ([1, 2, 3] as const).find((c) => c === Number(args.get('cells') ?? 2)) ?? 2,

@@ -7,13 +7,15 @@ import { GpuProfiler, timeSubmission } from '../../src/gpu/profiler.ts';
 import { fillBoxes } from '../../src/physics/fill.ts';
 import { deriveConstants } from '../../src/physics/parameters.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
-import { Simulation, type SortMethod } from '../../src/sim/simulation.ts';
+import { Simulation, type IndexMethod, type SortMethod } from '../../src/sim/simulation.ts';
 import { benchBlock } from './blocks.ts';
 import { median } from '../../src/validation/statistics.ts';
 
 export interface StepBenchConfig {
   counts: number[];
   sorts: SortMethod[];
+  /** The bitonic path's voxel index (src/sim/passes/grid-index.ts). */
+  index: IndexMethod;
   hOverSpacing: number;
   /** Voxels per h of the GPU grid (1, 2 or 3). */
   cellsPerH: 1 | 2 | 3;
@@ -70,7 +72,7 @@ export async function runStepBenchmark(config: StepBenchConfig): Promise<StepBen
     const positions = fillBoxes(fluid, params.particleSpacing, 7);
     const meanNeighbours = meanNeighbourCount(positions, params);
     for (const sort of config.sorts) {
-      const sim = await Simulation.create(device, { params, positions, sort, cellsPerH: config.cellsPerH, neighbourList: config.neighbourList });
+      const sim = await Simulation.create(device, { params, positions, sort, index: config.index, cellsPerH: config.cellsPerH, neighbourList: config.neighbourList });
       console.log(`bench: N=${count} ${sort}: warm-up ${config.warmupSteps} steps`);
       sim.step(config.warmupSteps);
       await device.queue.onSubmittedWorkDone();

@@ -21,7 +21,7 @@ installWebGpuGlobals((await import(webgpuEntry)) as typeof import('webgpu'), use
 const { runStepBenchmark } = await import('../browser/step-bench.ts');
 const counts = (countsArg ?? '32768,262144,1048576').split(',').map(Number);
 console.log(`device bench: N = ${counts.join(', ')}, counting sort, h = 1.7 s`);
-const result = await runStepBenchmark({ counts, sorts: ['counting'], hOverSpacing: 1.7, cellsPerH: 2, neighbourList: true, warmupSteps: 10, minSteps: 20, maxSteps: 200, minMs: 1000 });
+const result = await runStepBenchmark({ counts, sorts: ['counting'], index: 'slot-step', hOverSpacing: 1.7, cellsPerH: 2, neighbourList: true, warmupSteps: 10, minSteps: 20, maxSteps: 200, minMs: 1000 });
 writeFileSync(out, JSON.stringify({ kind: 'step-benchmark', tag: 'device', date: new Date().toISOString(), browser: userAgent, ...result }, null, 2) + '\n');
 for (const p of result.points) {
   const ms = p.gpuMsPerStep ?? p.wallMsPerStep;

@@ -155,6 +155,7 @@ export class FluidApp {
       params: setup.params,
       positions: setup.positions,
       sort: values.sort,
+      index: values.index,
       interaction: setup.scene.interaction && values.interaction,
     });
     const renderer = await Renderer.create(gpu.device, format, renderSettings(values, setup));
@@ -287,6 +288,7 @@ export class FluidApp {
     this.values = next;
     if (keys.includes('paused')) this.running = !next.paused;
     if (keys.includes('sort')) await this.simulation.setSortMethod(next.sort);
+    if (keys.includes('index')) await this.simulation.setIndexMethod(next.index);
     if (keys.includes('interaction') || keys.includes('scene')) await this.simulation.setInteractionEnabled(SCENES[next.scene].interaction && next.interaction);
     if (keys.includes('stats') && next.stats) await this.simulation.enableStats();
     if (keys.includes('substeps')) this.scheduler.setMaxSteps(next.substeps);

@@ -5,7 +5,7 @@ import type { ParamKey, ParamValues } from './schema.ts';
  * Whether a control acts on the current scene and view (the panel hides the others): the push only
  * where the scene offers it, the colour only in views that show it, the smoothing only in views
  * that use the smoothed depth, the absorption only in the final view, each solver's settings only
- * with that solver.
+ * with that solver, the voxel index only with the bitonic sort (the counting sort's scan is its index).
  */
 export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescriptor): boolean {
   switch (key) {
@@ -32,6 +32,8 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'etav':
     case 'maxiter':
       return v.solver === 'dfsph';
+    case 'index':
+      return v.sort === 'bitonic';
     default:
       return true;
   }

@@ -1,5 +1,5 @@
 import type { SceneId } from '../scenes/types.ts';
-import type { SortMethod } from '../sim/simulation.ts';
+import type { IndexMethod, SortMethod } from '../sim/simulation.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
 import type { SmoothingMethod } from '../render/renderer.ts';
@@ -35,6 +35,7 @@ export interface ParamValues {
   substeps: number;
   realtime: boolean;
   sort: SortMethod;
+  index: IndexMethod;
   paused: boolean;
   iterations: number;
   smoothing: SmoothingMethod;
@@ -160,6 +161,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     group: 'time', effect: 'page',
   },
   sort: { kind: 'enum', options: ['counting', 'bitonic'], default: 'counting', label: 'grid sort', help: 'Counting sort (O(N)) or bitonic merge sort (as in the slides).', group: 'time', effect: 'sort' },
+  index: {
+    kind: 'enum', options: ['slot-step', 'binary-search'], default: 'slot-step', label: 'voxel index',
+    help: "Bitonic sort: each voxel's first sorted slot, written by the slot where the sorted keys step past it (slot-step), or found by a binary search per voxel as in the slides' stage 1.2 (binary-search); the same offsets either way.",
+    group: 'time', effect: 'sort',
+  },
   paused: { kind: 'boolean', default: false, label: 'paused', help: 'Start paused.', group: 'time', effect: 'page' },
   iterations: {
     kind: 'number', integer: true, unit: '', default: 30, min: 0, max: 100, step: 1,

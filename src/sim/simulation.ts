@@ -14,7 +14,8 @@ import { GridInsertPass } from './passes/grid-insert.ts';
 import { PrefixSumPass } from './passes/prefix-sum.ts';
 import { CountingScatterPass } from './passes/counting-scatter.ts';
 import { BitonicSortPass } from './passes/bitonic-sort.ts';
-import { GridIndexPass } from './passes/grid-index.ts';
+import { GridIndexPass, type IndexMethod } from './passes/grid-index.ts';
+export type { IndexMethod };
 import { ReorderPass } from './passes/reorder.ts';
 import { DensityPass } from './passes/density.ts';
 import { ForcesPass } from './passes/forces.ts';
@@ -40,6 +41,8 @@ export interface SimulationSetup {
   /** xyz per particle [m/s]; zero when omitted. */
   readonly velocities?: Float32Array;
   readonly sort?: SortMethod;
+  /** How the bitonic path finds each voxel's first slot (default 'slot-step'; src/sim/passes/grid-index.ts). */
+  readonly index?: IndexMethod;
   /** Compile the user's push into the step (setInteraction then moves it). */
   readonly interaction?: boolean;
   /** Voxels per smoothing radius of the GPU grid (1, 2 or 3; default CELLS_PER_H). */
@@ -147,6 +150,9 @@ export class Simulation {
   private params: SphParameters;
   private constants: DerivedConstants;
   private sort: SortMethod;
+  private index: IndexMethod;
+  /** The bitonic path's index pass, once built. */
+  private gridIndex?: GridIndexPass;
   private stepCount = 0;
 
   private constructor(
@@ -157,6 +163,7 @@ export class Simulation {
     this.params = setup.params;
     this.constants = deriveConstants(setup.params);
     this.sort = setup.sort ?? 'counting';
+    this.index = setup.index ?? 'slot-step';
     this.interactionCompiled = setup.interaction ?? false;
     this.prune = setup.prune ?? true;
     this.cellsPerH = setup.cellsPerH ?? CELLS_PER_H;
@@ -302,6 +309,12 @@ export class Simulation {
   async setSortMethod(sort: SortMethod): Promise<void> {
     await this.stagesFor(sort);
     this.sort = sort;
+  }
+
+  /** How the bitonic path indexes the voxels from the next step on (the counting path has no index pass). */
+  async setIndexMethod(index: IndexMethod): Promise<void> {
+    await this.gridIndex?.setMethod(index);
+    this.index = index;
   }
 
   /** Replaces all particles. Buffers are rebuilt (old ones destroyed) when the count changes. */
@@ -509,7 +522,8 @@ export class Simulation {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
       set = { passes: [insert, scan, scatter, reorder, density, ...solver], destroy: () => scan.destroy() };
     } else {
-      const [bitonic, index] = await Promise.all([BitonicSortPass.create(d, this.buffers), GridIndexPass.create(d)]);
+      const [bitonic, index] = await Promise.all([BitonicSortPass.create(d, this.buffers), GridIndexPass.create(d, this.index)]);
+      this.gridIndex = index;
       set = { passes: [bitonic, index, reorder, density, ...solver], destroy: () => bitonic.destroy() };
     }
     for (const pass of set.passes) pass.bind(this.resources);

@@ -5,7 +5,7 @@ import { SCAN_CHUNK } from '../../src/sim/constants.ts';
 
 const FIXTURE = '/tests/browser/fixtures/sort-paths.ts';
 
-describe('counting sort and bitonic sort give identical sorted keys, sources and voxel ranges', () => {
+describe('counting sort and bitonic sort (voxel index by slot stepping and by the slides\' binary search) give identical sorted keys, sources and voxel ranges', () => {
   const page = usePage();
   const cases: [SortCase, (r: SortComparison) => void][] = [
     ['random', (r) => expect(r.nonEmptyCells).toBeGreaterThan(100)],
