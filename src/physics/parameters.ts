@@ -86,6 +86,8 @@ export function dfsphSettings(p: SphParameters): DfsphSettings {
  * the fluid within s/2 of its centre (the fill puts the first layer there); were centres allowed
  * onto the faces, the fluid would spread into that margin on every wall — 30 % more floor area in
  * a tank six particles deep, and a free surface 25 % lower than the water put in.
+ * DFSPH with ghost walls: 0. Its density solve holds the fluid off the walls itself, and a clamp at
+ * s/2 moved the resting layer in ways the solve cannot predict (src/physics/walls.ts, reach 'face').
  */
 export function wallInset(p: SphParameters): number {
   if (solverOf(p) === 'dfsph' && p.wallModel === 'ghost') return 0;

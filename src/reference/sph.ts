@@ -72,7 +72,8 @@ export function wallDistances(walls: ReturnType<typeof wallPlanes>, x: Float64Ar
 }
 
 /**
- * ρ_i = Σ_j m W_poly6(|x_i − x_j|), over the neighbour lists (which include i itself), plus the
+ * ρ_i = Σ_j m W(|x_i − x_j|) with the solver's density kernel (c.kernels: poly6 for WCSPH, the
+ * cubic spline for DFSPH), over the neighbour lists (which include i itself), plus the
  * ghost walls' m D(d) for each wall closer than h when wallModel is 'ghost'.
  */
 export function computeDensity(state: ParticleState, neighbors: NeighborLists, c: DerivedConstants, p?: SphParameters): Float64Array {
