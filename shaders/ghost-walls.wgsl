@@ -70,6 +70,35 @@ fn ghostTerms(p: vec3f, xMin: f32) -> GhostTerms {
   let low = vec3f(xMin, params.domainMin.y, params.domainMin.z);
   let dLow = p - low;
   let dHigh = params.domainMax - p;
+  // A tank at least 2h wide along an axis has at most one of its two walls there within h of a
+  // particle, the nearer: three wall samples and three edges instead of six and twelve. The same
+  // sum (the others are zero beyond h), at a quarter of the table reads, which dominate this
+  // function's cost. The condition is uniform: every invocation takes the same branch.
+  if (all(params.domainMax - low >= vec3f(2.0 * params.h))) {
+    let upper = dHigh < dLow;
+    let d = select(dLow, dHigh, upper);
+    let inward = select(vec3f(1.0), vec3f(-1.0), upper);
+    var out = GhostTerms(0.0, vec3f(0.0));
+    for (var a = 0u; a < 3u; a++) {
+      let w = wallSample(d[a]);
+      out.density += w.x;
+      out.force[a] += inward[a] * w.y;
+    }
+    for (var a = 0u; a < 2u; a++) {
+      for (var b = a + 1u; b < 3u; b++) {
+        let q = quadrantSample(d[a], d[b]);
+        out.density -= q.x;
+        out.force[a] -= q.y * inward[a];
+        out.force[b] -= q.z * inward[b];
+      }
+    }
+    return out;
+  }
+  return everyWallTerms(dLow, dHigh);
+}
+
+// ghostTerms for a tank narrower than 2h along some axis: all six walls and twelve edges.
+fn everyWallTerms(dLow: vec3f, dHigh: vec3f) -> GhostTerms {
   var out = GhostTerms(0.0, vec3f(0.0));
   for (var a = 0u; a < 3u; a++) {
     let lo = wallSample(dLow[a]);
