@@ -1,5 +1,5 @@
 // DFSPH convergence check, between an iteration's error pass and its correction: one workgroup
-// reduces the error pass's partial sums to the mean error, and stops the solve once it is at most
+// sums the error pass's per-particle errors to the mean error, and stops the solve once it is at most
 // the tolerance after MIN_ITERATIONS corrections, or at the iteration limit the host encoded.
 // Stopping zeroes the solve's indirect dispatch arguments, so the passes of the remaining
 // iterations do nothing, and records the iterations and the final error in the step state (and,
@@ -13,7 +13,7 @@ const CHECK_THREADS: u32 = 256u;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<uniform> dfsph: DfsphParams;
-@group(0) @binding(2) var<storage, read> partials: array<f32>;
+@group(0) @binding(2) var<storage, read> errors: array<f32>;
 @group(0) @binding(3) var<storage, read_write> control: array<SolveControl, 2>;  // divergence, density
 @group(0) @binding(4) var<storage, read_write> state: StepState;
 
@@ -38,7 +38,7 @@ fn check(@builtin(local_invocation_index) local: u32) {
   if (local == 0u) { running = control[c].workgroups.x; }
   if (workgroupUniformLoad(&running) == 0u) { return; }
   var sum = 0.0;
-  for (var k = local; k < dfsph.partialCount; k += CHECK_THREADS) { sum += partials[k]; }
+  for (var k = local; k < params.particleCount; k += CHECK_THREADS) { sum += errors[k]; }
   sums[local] = sum;
   workgroupBarrier();
   for (var stride = CHECK_THREADS / 2u; stride > 0u; stride >>= 1u) {

@@ -5,7 +5,6 @@
 struct DfsphParams {
   workgroups: vec2u,        // one thread per particle, as the host folds the dispatch (x, y)
   iterationLimit: vec2u,    // corrections the host encoded per step (divergence, density): at most maxIterations
-  partialCount: u32,        // workgroups of that dispatch: the error sums the check reduces
   densityTolerance: f32,    // η: mean density error (dfsph-error.wgsl)
   divergenceTolerance: f32, // η_v: mean |Dρ/Dt| dt/ρ0
   warmStartDensity: f32,    // fraction of the last step's stiffness the density solve starts from

@@ -11,7 +11,9 @@
 //   divergence solve:              s_i = ω Dρ_i/Dt · α'_i,  error |Dρ_i/Dt| dt/ρ0,
 //                                  compression only (Dρ/Dt > 0) at a free surface (ρ_i < surfaceDensity)
 // ω = dfsph.relaxation (src/physics/dfsph.ts says why; src/reference/dfsph.ts why the projection).
-// The errors are summed per workgroup into `partials` for the check (dfsph-check.wgsl).
+// Each particle writes its error to `errors`, which the check sums (dfsph-check.wgsl). The pass
+// has no workgroup reduction of its own: where workgroups are emulated, as on SwiftShader, a
+// barrier in a pass makes the whole neighbour loop run as interruptible code (docs/performance.md).
 // Dispatched indirectly from the solve's SolveControl: nothing runs once the solve has converged.
 
 override DENSITY_SOLVE: bool = false;
@@ -26,11 +28,9 @@ override PISTON: bool = false;
 @group(0) @binding(5) var<storage, read> factors: array<vec4f>;          // sorted (G, α')
 @group(0) @binding(6) var<storage, read> velocities: array<vec4f>;       // the solve's, sorted
 @group(0) @binding(7) var<storage, read_write> stiffness: array<f32>;
-@group(0) @binding(8) var<storage, read_write> partials: array<f32>;
+@group(0) @binding(8) var<storage, read_write> errors: array<f32>;     // per particle, sorted
 @group(0) @binding(9) var<uniform> dfsph: DfsphParams;
 @group(0) @binding(10) var<storage, read> accumulated: array<vec2f>; // sorted (divergence, density)
-
-var<workgroup> errors: array<f32, WORKGROUP_SIZE>;
 
 // The Chebyshev weight ω_k of the density solve's k-th correction (src/physics/dfsph.ts,
 // chebyshevWeight: 2 cosh(kθ) / (ρ cosh((k+1)θ)), θ = acosh(1/ρ), ω_0 = 1).
@@ -60,53 +60,40 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn main(
-  @builtin(global_invocation_id) gid: vec3u,
-  @builtin(num_workgroups) workgroups: vec3u,
-  @builtin(workgroup_id) group: vec3u,
-  @builtin(local_invocation_index) local: u32,
-) {
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
+  if (i >= params.particleCount) { return; }
+  let packed = packedPositions[i];
+  let xi = packed.xyz;
+  let rho = 1.0 / packed.w;
+  let vi = velocities[i].xyz;
+  var sums = PairSums(0.0);
+  forEachNeighbour(&sums, Particle(xi, vi), i);
+  let factor = factors[i];
+  // The x = min wall moves with the piston; the ghosts' x gradient there is that wall's
+  // (the one at x = max is a tank length away).
+  var wallVelocity = vec3f(0.0);
+  if (PISTON) {
+    let xMin = pistonPosition(state.pistonTime);
+    if (xi.x - xMin < params.domainMax.x - xi.x) { wallVelocity.x = pistonVelocity(state.pistonTime); }
+  }
+  let rate = params.mass * (cubicGradScale() * sums.change + dot(vi - wallVelocity, factor.xyz));
+  var s = 0.0;
   var error = 0.0;
-  if (i < params.particleCount) {
-    let packed = packedPositions[i];
-    let xi = packed.xyz;
-    let rho = 1.0 / packed.w;
-    let vi = velocities[i].xyz;
-    var sums = PairSums(0.0);
-    forEachNeighbour(&sums, Particle(xi, vi), i);
-    let factor = factors[i];
-    // The x = min wall moves with the piston; the ghosts' x gradient there is that wall's
-    // (the one at x = max is a tank length away).
-    var wallVelocity = vec3f(0.0);
-    if (PISTON) {
-      let xMin = pistonPosition(state.pistonTime);
-      if (xi.x - xMin < params.domainMax.x - xi.x) { wallVelocity.x = pistonVelocity(state.pistonTime); }
-    }
-    let rate = params.mass * (cubicGradScale() * sums.change + dot(vi - wallVelocity, factor.xyz));
-    var s = 0.0;
-    let dt = state.dt;
-    if (DENSITY_SOLVE) {
-      let excess = rho + dt * rate - params.restDensity;
-      let held = accumulated[i].y;
-      // stiffness[i] still holds this particle's last correction (the first, ω_0 = 1, ignores it).
-      let omega = chebyshevWeight(state.densityIterations);
-      s = max(held + omega * dfsph.relaxation * excess / dt * factor.w + (omega - 1.0) * stiffness[i], 0.0) - held;
-      error = select(max(excess, 0.0), abs(excess), held > 0.0) / params.restDensity;
-    } else {
-      var r = rate;
-      if (rho < dfsph.surfaceDensity) { r = max(r, 0.0); }
-      s = dfsph.relaxation * r * factor.w;
-      error = abs(r) * dt / params.restDensity;
-    }
-    stiffness[i] = s;
+  let dt = state.dt;
+  if (DENSITY_SOLVE) {
+    let excess = rho + dt * rate - params.restDensity;
+    let held = accumulated[i].y;
+    // stiffness[i] still holds this particle's last correction (the first, ω_0 = 1, ignores it).
+    let omega = chebyshevWeight(state.densityIterations);
+    s = max(held + omega * dfsph.relaxation * excess / dt * factor.w + (omega - 1.0) * stiffness[i], 0.0) - held;
+    error = select(max(excess, 0.0), abs(excess), held > 0.0) / params.restDensity;
+  } else {
+    var r = rate;
+    if (rho < dfsph.surfaceDensity) { r = max(r, 0.0); }
+    s = dfsph.relaxation * r * factor.w;
+    error = abs(r) * dt / params.restDensity;
   }
-  // The workgroup's error sum, by a tree in workgroup memory (WORKGROUP_SIZE is a power of two).
-  errors[local] = error;
-  workgroupBarrier();
-  for (var stride = WORKGROUP_SIZE / 2u; stride > 0u; stride >>= 1u) {
-    if (local < stride) { errors[local] += errors[local + stride]; }
-    workgroupBarrier();
-  }
-  if (local == 0u) { partials[group.x + group.y * workgroups.x] = errors[0]; }
+  stiffness[i] = s;
+  errors[i] = error;
 }

@@ -1,5 +1,5 @@
 import type { BufferRegistry } from '../gpu/buffer-registry.ts';
-import { VEC4_BYTES, WORKGROUP_SIZE } from './constants.ts';
+import { VEC4_BYTES } from './constants.ts';
 import { DFSPH_PARAMS } from './uniforms.ts';
 
 const STORAGE = GPUBufferUsage.STORAGE;
@@ -10,7 +10,7 @@ export const SOLVE_CONTROL_BYTES = 16;
 /**
  * What only DFSPH uses (built for DFSPH scenes only): per particle in sorted order the factor
  * (G, α'), the iteration's stiffness and the stiffness accumulated this step; per particle in the
- * previous step's order the warm start; the error pass's partial sums; the two solves' loop
+ * previous step's order the warm start; the error pass's per-particle errors; the two solves' loop
  * control (also their indirect dispatch arguments); the uniforms.
  */
 export class DfsphBuffers {
@@ -18,7 +18,7 @@ export class DfsphBuffers {
   readonly stiffness: GPUBuffer;
   readonly accumulated: GPUBuffer;
   readonly warmStart: GPUBuffer;
-  readonly partials: GPUBuffer;
+  readonly errors: GPUBuffer;
   /** array<SolveControl, 2>: divergence at offset 0, density at SOLVE_CONTROL_BYTES. */
   readonly control: GPUBuffer;
   readonly params: GPUBuffer;
@@ -31,12 +31,12 @@ export class DfsphBuffers {
     this.stiffness = registry.create({ label: 'dfsph stiffness', size: count * 4, usage: STORAGE });
     this.accumulated = registry.create({ label: 'dfsph accumulated stiffness', size: count * 8, usage: STORAGE });
     this.warmStart = registry.create({ label: 'dfsph warm start', size: count * 8, usage: STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
-    this.partials = registry.create({ label: 'dfsph error partials', size: Math.ceil(count / WORKGROUP_SIZE) * 4, usage: STORAGE });
+    this.errors = registry.create({ label: 'dfsph errors', size: count * 4, usage: STORAGE });
     this.control = registry.create({ label: 'dfsph solve control', size: 2 * SOLVE_CONTROL_BYTES, usage: STORAGE | GPUBufferUsage.INDIRECT });
     this.params = registry.create({ label: 'dfsph params', size: DFSPH_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
   }
 
   destroy(): void {
-    for (const b of [this.factors, this.stiffness, this.accumulated, this.warmStart, this.partials, this.control, this.params]) this.registry.destroy(b);
+    for (const b of [this.factors, this.stiffness, this.accumulated, this.warmStart, this.errors, this.control, this.params]) this.registry.destroy(b);
   }
 }

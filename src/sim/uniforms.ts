@@ -68,7 +68,6 @@ export const STEP_STATE = structLayout('StepState', [
 export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['workgroups', 'vec2u'],
   ['iterationLimit', 'vec2u'],
-  ['partialCount', 'u32'],
   ['densityTolerance', 'f32'],
   ['divergenceTolerance', 'f32'],
   ['warmStartDensity', 'f32'],
@@ -219,7 +218,6 @@ export function packDfsphParams(
   const settings = dfsphSettings(p);
   return DFSPH_PARAMS.pack({
     workgroups: [x, Math.ceil(groups / x)],
-    partialCount: x * Math.ceil(groups / x),
     iterationLimit,
     densityTolerance: settings.densityTolerance,
     divergenceTolerance: settings.divergenceTolerance,

@@ -79,11 +79,11 @@ export class DfsphSolvePass implements SimStage {
     const d = dfsphOf(r);
     const velocities = this.solve === 'divergence' ? p.packedVelocities : p.current.velocities;
     const loop = [r.params, p.packedPositions, r.grid.cellStart, p.neighbourList];
-    this.error.bind([...loop, r.stepState, d.factors, velocities, d.stiffness, d.partials, d.params, d.accumulated]);
+    this.error.bind([...loop, r.stepState, d.factors, velocities, d.stiffness, d.errors, d.params, d.accumulated]);
     this.error.bindWalls(r.walls);
     this.apply.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
     this.warm.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
-    const control = [r.params, d.params, d.partials, d.control, r.stepState];
+    const control = [r.params, d.params, d.errors, d.control, r.stepState];
     this.begin.bind(control);
     this.check.bind(control);
   }
