@@ -2,7 +2,7 @@ import type { SphParameters } from '../physics/parameters.ts';
 import type { SceneDescriptor } from '../scenes/types.ts';
 import type { ParticleSnapshot, Simulation } from '../sim/simulation.ts';
 import { SURGE_N2_2, MARTIN_MOYCE_A } from '../validation/martin-moyce.ts';
-import { dimensionless, hydrostaticError, stillDepth, surgeFront } from '../validation/metrics.ts';
+import { dimensionless, hydrostaticError, runSurgeFront, stillDepth } from '../validation/metrics.ts';
 
 /** The live error of a scene that has a reference, for the stats overlay. */
 export type LiveError =
@@ -48,7 +48,7 @@ function measure(s: ParticleSnapshot, scene: SceneDescriptor, p: SphParameters, 
   const g = Math.hypot(...p.gravity);
   const sample = { count: s.count, stride: 4, positions: s.positions, velocities: s.velocities, density: s.density };
   if (scene.reference === 'martin-moyce-1952') {
-    const { T, Z } = dimensionless(s.step.time, surgeFront(sample, p.restDensity) - p.domain.min[0], g, MARTIN_MOYCE_A);
+    const { T, Z } = dimensionless(s.step.time, runSurgeFront(sample, p, s.step.time) - p.domain.min[0], g, MARTIN_MOYCE_A);
     return { kind: 'dam-break', T, Z, experimentZ: experimentAt(T) };
   }
   if (scene.reference === 'hydrostatic') {

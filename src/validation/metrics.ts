@@ -1,4 +1,6 @@
-import type { SphParameters } from '../physics/parameters.ts';
+import { deriveConstants, solverOf, type SphParameters } from '../physics/parameters.ts';
+import { findNeighbors } from '../reference/neighbors.ts';
+import { computeDensity } from '../reference/sph.ts';
 import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { GATE_RELEASE_SHIFT, MARTIN_MOYCE_A, SURGE_N2_2 } from './martin-moyce.ts';
 import { equationOfState } from '../physics/state-equation.ts';
@@ -31,10 +33,36 @@ export interface ParticleSample {
  */
 export const FRONT_DENSITY = 0.4;
 
+/**
+ * The density the front criterion reads, the same whichever solver ran: Müller's poly6 sum at the
+ * sample's positions (float64, with the ghost walls' density where the run has ghost walls; for a
+ * WCSPH run, the density its step computed). The threshold is set by poly6 at h = 2s: a lone
+ * particle reads 0.2 ρ0, the middle one of three in a row at the spacing 0.36 ρ0. The cubic spline
+ * DFSPH sums with reads 0.32 ρ0 and 0.48 ρ0 there (a pair 0.40 ρ0): with its own density, droplets
+ * of a few particles ahead of the surge would count as the front.
+ */
+export function frontDensity(s: { readonly count: number; readonly stride: number; readonly positions: ArrayLike<number> }, p: SphParameters, time = 0): Float64Array {
+  const slides: SphParameters = { ...p, solver: 'wcsph' };
+  const c = deriveConstants(slides);
+  const position = new Float64Array(3 * s.count);
+  for (let i = 0; i < s.count; i++) for (let k = 0; k < 3; k++) position[3 * i + k] = s.positions[s.stride * i + k];
+  const state = { count: s.count, position, velocity: new Float64Array(3 * s.count), time };
+  return computeDensity(state, findNeighbors(position, s.count, c.grid, p.smoothingRadius), c, slides);
+}
+
 export function surgeFront(s: ParticleSample, restDensity: number, threshold = FRONT_DENSITY): number {
   let front = -Infinity;
   for (let i = 0; i < s.count; i++) if (s.density[i] >= threshold * restDensity) front = Math.max(front, s.positions[s.stride * i]);
   return front;
+}
+
+/**
+ * The surge front of a run's sample at `time`, by the one criterion for every solver: WCSPH's own
+ * density is poly6's already; another solver's sample is read with frontDensity.
+ */
+export function runSurgeFront(s: ParticleSample, p: SphParameters, time: number): number {
+  const density = solverOf(p) === 'wcsph' ? s.density : frontDensity(s, p, time);
+  return surgeFront({ ...s, density }, p.restDensity);
 }
 
 /** T = t √(2g/a) and Z = x/a of the Martin & Moyce n² = 2 experiment. */

@@ -3,7 +3,7 @@ import type { ParamValues } from '../params/schema.ts';
 import { buildScene, sceneDefaults } from '../scenes/setup.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { RunSetting, ValidationCase } from './plan.ts';
-import { columnPeriod, compareWithExperiment, hydrostaticError, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
+import { columnPeriod, compareWithExperiment, hydrostaticError, runSurgeFront, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
 import { median } from './statistics.ts';
 import { blowUpSpeed } from '../physics/timestep.ts';
 
@@ -103,7 +103,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
       else maxSpeed = Math.max(maxSpeed, v);
     }
     stable = finite && maxSpeed < speedLimit && state.step.nonFinite === 0;
-    if (setting.case === 'dam-break') curve.push({ t: time, x: surgeFront({ ...state, stride: 4 }, p.restDensity) });
+    if (setting.case === 'dam-break') curve.push({ t: time, x: runSurgeFront({ ...state, stride: 4 }, p, time) });
     else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4, pressure: p.solver === 'dfsph' ? await sim.readDfsphPressure() : undefined });
     progress?.(Math.min(1, time / duration));
   }

@@ -1,5 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { columnPeriod, compareWithExperiment, curveDifference, hydrostaticError, surgeFront, type ParticleSample } from '../../src/validation/metrics.ts';
+import { columnPeriod, compareWithExperiment, curveDifference, frontDensity, hydrostaticError, runSurgeFront, surgeFront, type ParticleSample } from '../../src/validation/metrics.ts';
+import { deriveConstants, type SphParameters } from '../../src/physics/parameters.ts';
+import { findNeighbors } from '../../src/reference/neighbors.ts';
+import { computeDensity } from '../../src/reference/sph.ts';
 import { MARTIN_MOYCE_A, SURGE_N2_2 } from '../../src/validation/martin-moyce.ts';
 import { damBreakSetup } from '../support/fluid.ts';
 
@@ -14,6 +17,41 @@ describe('surge front', () => {
     const s: ParticleSample = { count: xs.length, stride: 3, positions: xs.flatMap((x) => [x, 0, 0]), density };
     expect(surgeFront(s, 1000)).toBe(2 * a);
     expect(surgeFront(s, 1000) / a).toBeCloseTo(2, 12);
+  });
+});
+
+describe('surge front, whichever solver ran', () => {
+  // A lattice block at rest, and ahead of it (4h, mid-height) a droplet of three particles in a row at the spacing.
+  const { params } = damBreakSetup();
+  const sp = params.particleSpacing, h = params.smoothingRadius;
+  const positions: number[] = [];
+  for (let i = 0; i < 8; i++) for (let j = 0; j < 8; j++) for (let k = 0; k < 8; k++) positions.push((i + 0.5) * sp, (j + 0.5) * sp, (k + 0.5) * sp);
+  const blockFront = 7.5 * sp, droplet = blockFront + 4 * h;
+  positions.push(droplet, 4 * sp, 4 * sp, droplet + sp, 4 * sp, 4 * sp, droplet + 2 * sp, 4 * sp, 4 * sp);
+  const middle = positions.length / 3 - 2;
+  const count = positions.length / 3;
+  const ownDensity = (p: SphParameters) => {
+    const position = Float64Array.from(positions);
+    const c = deriveConstants(p);
+    return computeDensity({ count, position, velocity: new Float64Array(3 * count), time: 0 }, findNeighbors(position, count, c.grid, h), c, p);
+  };
+
+  it("DFSPH's own cubic-spline density would count the droplet as the front; the criterion's does not", () => {
+    const dfsph: SphParameters = { ...params, solver: 'dfsph' };
+    const own = ownDensity(dfsph);
+    // The droplet's middle particle reads 0.48 ρ0 with the cubic spline (0.32 ρ0 alone)…
+    expect(own[middle]).toBeGreaterThan(0.45 * params.restDensity);
+    expect(surgeFront({ count, stride: 3, positions, density: own }, params.restDensity)).toBeCloseTo(droplet + sp, 12);
+    // … and 0.36 ρ0 with poly6: the front is the block's.
+    expect(frontDensity({ count, stride: 3, positions }, dfsph)[middle]).toBeLessThan(0.38 * params.restDensity);
+    expect(runSurgeFront({ count, stride: 3, positions, density: own }, dfsph, 0)).toBeCloseTo(blockFront, 12);
+  });
+
+  it('for WCSPH the criterion reads its own poly6 density', () => {
+    const own = ownDensity(params);
+    const front = frontDensity({ count, stride: 3, positions }, params);
+    for (let i = 0; i < count; i++) expect(front[i]).toBeCloseTo(own[i], 9);
+    expect(runSurgeFront({ count, stride: 3, positions, density: own }, params, 0)).toBeCloseTo(blockFront, 12);
   });
 });
 
