@@ -23,9 +23,9 @@ struct RenderParams {
   cullToFluid: u32,           // 1: passes cover the fluid's screen rectangle only; 0: the whole screen
   flowSize: vec2f,           // pixels of the curvature flow's grid (the G-buffer's, or fewer: see flow-resample.wgsl)
   domainMin: vec3f,
-  _pad0: f32,
+  voxelSize: f32,             // edge of the simulation grid's voxels [m] (voxel colour mode)
   domainMax: vec3f,
-  _pad1: f32,
+  particleCount: f32,         // instances drawn (sorted colour mode)
   inverseView: mat4x4f,       // view → world (the eye at column 3)
   lightViewProjection: mat4x4f, // world → the light's orthographic view (the light-thickness map)
   worldLight: vec3f,          // world space, unit, towards the light (lightDirection in the world)

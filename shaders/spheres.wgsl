@@ -5,7 +5,6 @@
 //   fsGBuffer:  linear view depth (r32float), particle colour, hardware depth (frag_depth)
 //   fsThickness: the sphere's chord length, added up (blend one + one) for absorption
 
-override COLOR_MODE: u32 = 0u;  // 0 uniform, 1 speed, 2 density deviation
 
 struct VertexOut {
   @builtin(position) clip: vec4f,
@@ -51,6 +50,34 @@ fn vsSpeed(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @lo
 @vertex
 fn vsDensity(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32) -> VertexOut {
   return quad(vertex, position.xyz, colorMap(0.5 + 0.5 * (density / render.restDensity - 1.0) / render.colorRange));
+}
+
+// Pipeline views: what the step's first stages did, on the particles.
+// Voxel: the voxel of the simulation's grid the particle is in (edge voxelSize from the domain's
+// corner, as the grid insert computes it, shaders/grid-insert.wgsl), each voxel its own colour from
+// a hash of its coordinates: the particles that got one key share a colour.
+fn voxelColor(cell: vec3i) -> vec3f {
+  var x = (bitcast<u32>(cell.x) * 73856093u) ^ (bitcast<u32>(cell.y) * 19349663u) ^ (bitcast<u32>(cell.z) * 83492791u);
+  // PCG-style mixing, so that neighbouring voxels get unrelated colours.
+  x = x * 747796405u + 2891336453u;
+  x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+  x = (x >> 22u) ^ x;
+  let rgb = vec3f(f32(x & 255u), f32((x >> 8u) & 255u), f32((x >> 16u) & 255u)) / 255.0;
+  return 0.15 + 0.8 * rgb;
+}
+
+@vertex
+fn vsVoxel(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f) -> VertexOut {
+  let cell = vec3i(floor((position.xyz - render.domainMin) / render.voxelSize));
+  return quad(vertex, position.xyz, voxelColor(cell));
+}
+
+// Sorted: the particle's index in the buffer, which the step leaves in its sorted order (the solver
+// writes the state back in the order the sort made), on the colour map from 0 to N − 1: runs of
+// one colour are the voxels' particles, contiguous after the sort.
+@vertex
+fn vsSorted(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32, @location(0) position: vec4f) -> VertexOut {
+  return quad(vertex, position.xyz, colorMap(f32(instance) / max(render.particleCount - 1.0, 1.0)));
 }
 
 struct GBufferOut {

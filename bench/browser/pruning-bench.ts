@@ -64,7 +64,7 @@ export async function runPruningBenchmark(config: { particles: number; width: nu
         profiler.begin();
         const encoder = device.createCommandEncoder();
         b.sim.encodeStep(encoder, profiler);
-        b.renderer.encode(encoder, target.createView(), { particles: b.sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity }, profiler);
+        b.renderer.encode(encoder, target.createView(), { particles: b.sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity, voxelSize: b.sim.gridSpec.cellSize }, profiler);
         profiler.resolve(encoder);
         device.queue.submit([encoder.finish()]);
         const timings = (await profiler.collect()) ?? [];

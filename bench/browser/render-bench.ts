@@ -86,7 +86,7 @@ export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width'
       for (let f = 0; f < config.frames; f++) {
         const encoder = device.createCommandEncoder();
         profiler.begin();
-        renderer.encode(encoder, target.createView(), { particles: sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity }, profiler);
+        renderer.encode(encoder, target.createView(), { particles: sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity, voxelSize: sim.gridSpec.cellSize }, profiler);
         profiler.resolve(encoder);
         device.queue.submit([encoder.finish()]);
         const timings = (await profiler.collect()) ?? [];

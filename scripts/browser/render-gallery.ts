@@ -73,7 +73,7 @@ export async function renderGallery(request: { width: number; height: number; va
     await renderer.setSettings(renderSettings({ ...values, ...variant }, setup));
     renderer.resize(request.width, request.height);
     const encoder = device.createCommandEncoder();
-    renderer.encode(encoder, target.createView(), { particles: sim.state, camera: matrices, domain: setup.params.domain, restDensity: setup.params.restDensity });
+    renderer.encode(encoder, target.createView(), { particles: sim.state, camera: matrices, domain: setup.params.domain, restDensity: setup.params.restDensity, voxelSize: sim.gridSpec.cellSize });
     device.queue.submit([encoder.finish()]);
     images.push(toBase64(await readTexture(device, target, 4)));
   }

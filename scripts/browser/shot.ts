@@ -60,6 +60,7 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
     camera: new OrbitCamera(pose).matrices(request.width / request.height),
     domain: setup.params.domain,
     restDensity: setup.params.restDensity,
+    voxelSize: sim.gridSpec.cellSize,
   });
   device.queue.submit([encoder.finish()]);
   const rgba = toBase64(await readTexture(device, target, 4));

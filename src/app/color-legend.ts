@@ -3,14 +3,22 @@ import type { RenderSettings } from '../render/renderer.ts';
 
 const STOPS = 11;
 
+/** Hard-edged blocks of unrelated colours: what neighbouring voxels look like in the voxel mode. */
+const VOXEL_STRIP = `linear-gradient(to right, ${['#d98c3f', '#4fb0c6', '#a3d65c', '#c75fa8', '#e6d65a', '#5a74d9', '#66c28f', '#d9605a']
+  .map((c, k, all) => `${c} ${((100 * k) / all.length).toFixed(1)}% ${((100 * (k + 1)) / all.length).toFixed(1)}%`)
+  .join(', ')})`;
+
 /**
- * The scale of the speed and density colour modes: the colour map as a bar with its ends and
- * middle labelled in the mode's units. Hidden in uniform colour and in views without colour.
+ * The scale of the colour modes: for speed, density and sorted index the colour map as a bar with
+ * its ends and middle labelled in the mode's units; for voxels a strip of voxel colours and the
+ * voxel's edge. Hidden in uniform colour and in views without colour.
  */
 export class ColorLegend {
   readonly element: HTMLElement;
   private readonly title: HTMLElement;
   private readonly labels: HTMLElement[];
+  private readonly bar: HTMLElement;
+  private readonly mapBackground: string;
 
   constructor(doc: Document) {
     this.element = doc.createElement('div');
@@ -22,7 +30,9 @@ export class ColorLegend {
       const [r, g, b] = colorMap(k / (STOPS - 1)).map((c) => Math.round(255 * c));
       return `rgb(${r}, ${g}, ${b}) ${((100 * k) / (STOPS - 1)).toFixed(0)}%`;
     });
-    bar.style.background = `linear-gradient(to right, ${stops.join(', ')})`;
+    this.mapBackground = `linear-gradient(to right, ${stops.join(', ')})`;
+    bar.style.background = this.mapBackground;
+    this.bar = bar;
     const scale = doc.createElement('div');
     scale.className = 'sph-legend-scale';
     this.labels = [0, 1, 2].map(() => doc.createElement('span'));
@@ -31,17 +41,26 @@ export class ColorLegend {
     this.element.hidden = true;
   }
 
-  /** Shows the scale of the current mode (speed: 0 … range m/s; density: ρ/ρ0 − 1 in ± range). */
-  update(settings: Pick<RenderSettings, 'colorMode' | 'colorRange' | 'view'>): void {
-    const shown = settings.colorMode !== 'uniform' && (settings.view === 'final' || settings.view === 'spheres');
+  /**
+   * Shows the scale of the current mode (speed: 0 … range m/s; density: ρ/ρ0 − 1 in ± range;
+   * sorted: index 0 … N − 1; voxel: the grid's voxel edge).
+   */
+  update(settings: Pick<RenderSettings, 'colorMode' | 'colorRange' | 'view'>, grid: { voxelSize: number; particleCount: number }): void {
+    const mode = settings.colorMode;
+    const shown = mode !== 'uniform' && (settings.view === 'final' || settings.view === 'spheres');
     this.element.hidden = !shown;
-    if (!shown) return;
+    if (mode === 'uniform' || !shown) return;
     const r = settings.colorRange;
-    const texts =
-      settings.colorMode === 'speed'
-        ? ['0', `${(r / 2).toPrecision(2)}`, `≥ ${r.toPrecision(2)} m/s`]
-        : [`≤ −${(100 * r).toPrecision(2)} %`, '0', `≥ +${(100 * r).toPrecision(2)} %`];
-    this.title.textContent = settings.colorMode === 'speed' ? 'speed |v|' : 'density ρ/ρ0 − 1';
+    const n = grid.particleCount;
+    const legend: Record<Exclude<typeof mode, 'uniform'>, { title: string; texts: string[] }> = {
+      speed: { title: 'speed |v|', texts: ['0', `${(r / 2).toPrecision(2)}`, `≥ ${r.toPrecision(2)} m/s`] },
+      density: { title: 'density ρ/ρ0 − 1', texts: [`≤ −${(100 * r).toPrecision(2)} %`, '0', `≥ +${(100 * r).toPrecision(2)} %`] },
+      sorted: { title: 'index after the sort', texts: ['0', `${Math.floor((n - 1) / 2).toLocaleString('en')}`, `${(n - 1).toLocaleString('en')}`] },
+      voxel: { title: 'voxel of the grid (one colour each)', texts: ['', `edge ${(1000 * grid.voxelSize).toPrecision(3)} mm`, ''] },
+    };
+    const { title, texts } = legend[mode];
+    this.bar.style.background = mode === 'voxel' ? VOXEL_STRIP : this.mapBackground;
+    this.title.textContent = title;
     this.labels.forEach((label, k) => (label.textContent = texts[k]));
   }
 }

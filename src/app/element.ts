@@ -224,7 +224,7 @@ export class SphFluidElement extends HTMLElement {
       resetCamera: () => app.resetCamera(),
       copyLink: () => void this.copyLink(),
     });
-    this.legend.update(app.renderer.current);
+    this.legend.update(app.renderer.current, { voxelSize: app.simulation.gridSpec.cellSize, particleCount: app.simulation.particleCount });
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
@@ -240,7 +240,7 @@ export class SphFluidElement extends HTMLElement {
       app.events.on('change', (c) => {
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
-        this.legend.update(app.renderer.current);
+        this.legend.update(app.renderer.current, { voxelSize: app.simulation.gridSpec.cellSize, particleCount: app.simulation.particleCount });
         this.syncPanel();
         this.dispatch('sph-change', c);
       }),

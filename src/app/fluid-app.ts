@@ -402,6 +402,7 @@ export class FluidApp {
         camera: this.camera.matrices(this.canvas.width / this.canvas.height),
         domain: this.setup.params.domain,
         restDensity: this.setup.params.restDensity,
+        voxelSize: this.simulation.gridSpec.cellSize,
       },
       timed ? this.profiler : undefined,
     );

@@ -79,6 +79,8 @@ export interface FrameInputs {
   readonly camera: CameraMatrices;
   readonly domain: Box;
   readonly restDensity: number;
+  /** Edge of the simulation grid's voxels [m] (the voxel colour mode). */
+  readonly voxelSize: number;
 }
 
 /** How the curvature flow runs in a frame: its grid relative to the G-buffer (≤ 1) and its steps. */
@@ -387,9 +389,9 @@ export class Renderer {
         cullToFluid: s.cullToFluid ? 1 : 0,
         flowSize: [Math.max(1, Math.round(g.width * this.plan.scale)), Math.max(1, Math.round(g.height * this.plan.scale))],
         domainMin: frame.domain.min,
-        _pad0: 0,
+        voxelSize: frame.voxelSize,
         domainMax: frame.domain.max,
-        _pad1: 0,
+        particleCount: frame.particles.count,
         inverseView,
         lightViewProjection: lightCamera.viewProjection,
         worldLight: WORLD_LIGHT,

@@ -4,7 +4,11 @@ import { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import type { ParticleSource } from '../types.ts';
 
-export type ColorMode = 'uniform' | 'speed' | 'density';
+/**
+ * What colours the particles: uniform water, speed, density deviation, or one of the pipeline's
+ * data — the voxel each particle is in, its index after the sort.
+ */
+export type ColorMode = 'uniform' | 'speed' | 'density' | 'voxel' | 'sorted';
 
 const POSITION: GPUVertexBufferLayout = {
   arrayStride: 16,
@@ -15,13 +19,15 @@ const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
   uniform: null,
   speed: { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] },
   density: { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] },
+  voxel: null,
+  sorted: null,
 };
-const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity' };
+const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity', voxel: 'vsVoxel', sorted: 'vsSorted' };
 
 /**
  * Impostor spheres: the G-buffer pass (linear depth, colour, hardware depth) and the additive
  * thickness pass. One pipeline per colour mode, built the first time the mode is used; the
- * uniform mode binds no velocity or density buffer at all.
+ * uniform, voxel and sorted modes bind no velocity or density buffer at all.
  */
 export class SpheresPass {
   private readonly gbufferPipelines = new Map<ColorMode, GPURenderPipeline>();

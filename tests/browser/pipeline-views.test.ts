@@ -1,0 +1,51 @@
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness/page.ts';
+import { floatsOf, imageOf } from './harness/render.ts';
+import type { RenderRequest, RenderResult } from './fixtures/render.ts';
+import type { RenderSettings } from '../../src/render/renderer.ts';
+import type { Image } from './harness/png.ts';
+
+const FIXTURE = '/tests/browser/fixtures/render.ts';
+const W = 240, H = 180;
+
+/** How many distinct chromaticities (r, g)/(r + g + b), in steps of 0.04, the pixels show: lighting changes brightness, not these. */
+function chromaticities(image: Image, pixels: readonly number[]): number {
+  const seen = new Set<string>();
+  for (const i of pixels) {
+    const [r, g, b] = [image.data[4 * i], image.data[4 * i + 1], image.data[4 * i + 2]];
+    const sum = r + g + b;
+    if (sum < 60) continue; // too dark to have a colour
+    seen.add(`${Math.round(r / sum / 0.04)},${Math.round(g / sum / 0.04)}`);
+  }
+  return seen.size;
+}
+
+describe('pipeline colour modes', () => {
+  const page = usePage();
+  const render = (request: RenderRequest, views: Partial<RenderSettings>[]) => page().run<RenderResult[]>(FIXTURE, 'renderViews', request, views);
+
+  it('voxel and sorted colour the spheres by the grid and by the sort, unlike the uniform colour', async () => {
+    const results = await render({ width: W, height: H, steps: 50, withDepth: true, settings: { view: 'spheres', showTank: false } }, [
+      { colorMode: 'uniform' },
+      { colorMode: 'voxel' },
+      { colorMode: 'sorted' },
+    ]);
+    const [uniform, voxel, sorted] = results.map(imageOf);
+    // The fluid's pixels: those with a sphere's depth in the G-buffer (at the output's resolution).
+    expect([results[0].gbufferWidth, results[0].gbufferHeight]).toEqual([W, H]);
+    const depth = floatsOf(results[0].rawDepth!);
+    const pixels = [...depth.keys()].filter((i) => depth[i] > 0);
+    expect(pixels.length).toBeGreaterThan(1000);
+    const counts = { uniform: chromaticities(uniform, pixels), voxel: chromaticities(voxel, pixels), sorted: chromaticities(sorted, pixels) };
+    console.log('distinct chromaticities over the fluid:', JSON.stringify(counts));
+    // Each voxel its own colour: far more colours than one water colour under the same lighting.
+    expect(counts.voxel).toBeGreaterThan(Math.max(20, 4 * counts.uniform));
+    // The sorted index runs through the whole colour map over the block.
+    expect(counts.sorted).toBeGreaterThan(Math.max(8, 2 * counts.uniform));
+    // Both change most of the fluid's pixels.
+    for (const other of [voxel, sorted]) {
+      const changed = pixels.filter((i) => Math.abs(other.data[4 * i] - uniform.data[4 * i]) + Math.abs(other.data[4 * i + 1] - uniform.data[4 * i + 1]) + Math.abs(other.data[4 * i + 2] - uniform.data[4 * i + 2]) > 30).length;
+      expect(changed).toBeGreaterThan(0.5 * pixels.length);
+    }
+  });
+});
