@@ -54,12 +54,14 @@ export const SURFACE_DENSITY_RATIO = 0.99;
  * Relaxation ω of both solves' Jacobi steps (s_i = ω × the correction of i's own error). Both
  * correct expansion as well as compression where the fluid holds a pressure, and there the plain
  * step (ω = 1) diverges: the diagonal α' underestimates the coupling of a particle's stiffness to
- * its neighbours', and the alternating mode grows (measured on a closed tank: an imposed
- * expansion's error halves in two iterations, then grows without bound at ω ≥ 0.8; the hydrostatic
- * tank's density solve blows up at ω = 0.7). ω = 0.5, the relaxed Jacobi of IISPH (Ihmsen et al.
- * 2014), converges.
+ * its neighbours', and the alternating mode grows: the plain iteration's error on an imposed
+ * expansion grows without bound at ω ≥ 0.8, and the hydrostatic tank blows up at ω = 0.7. Below
+ * that, the larger ω the faster the smooth, tank-deep mode decays, which sets the density solve's
+ * count in a deep column (docs/solvers.md: ω = 0.6 against IISPH's 0.5, Ihmsen et al. 2014,
+ * takes a third fewer corrections in the 8,000-particle tank). With the Chebyshev weights below,
+ * the alternating mode stays bounded while ω λmax ≤ 1 + ρ.
  */
-export const JACOBI_RELAXATION = 0.5;
+export const JACOBI_RELAXATION = 0.6;
 
 /**
  * The density solve's Jacobi iteration, Chebyshev-accelerated (Golub & Varga 1961; as Wang 2015

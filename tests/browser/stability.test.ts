@@ -77,14 +77,12 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
  */
 const DFSPH = { solver: 'dfsph' } as const;
 /**
- * DFSPH is not stable on three cases of this matrix (docs/solvers.md): far denser than the rest
+ * DFSPH is not stable on two cases of this matrix (docs/solvers.md): far denser than the rest
  * spacing (packed at half of it, all in one voxel) the relaxed Jacobi correction overshoots, each
- * step more, until the velocities are NaN; and at dt ≤ 1e-4 s the kinetic energy ends 5.1 % above
- * the energy released (the budget allows 5 %). They run as expected failures: each still runs the
+ * step more, until the velocities are NaN. They run as expected failures: each still runs the
  * whole case and checks it, and turns red here the day it passes, so that it moves to the stable list.
  */
 const DFSPH_KNOWN_UNSTABLE = new Set([
-  'DFSPH: dt at most 1e-4 s',
   'DFSPH: packed at half the rest spacing',
   'DFSPH: all particles in one voxel',
 ]);
