@@ -60,7 +60,7 @@ export class ParticleBuffers {
     this.sortedSource = registry.create({ label: 'sorted source', size: this.paddedCount * 4, usage: STORAGE | COPY });
     this.scatteredSource = registry.create({ label: 'scattered source', size: count * 4, usage: STORAGE });
     this.neighbourStride = neighbourStride;
-    this.neighbourList = registry.create({ label: 'neighbour list', size: count * neighbourStride * 4, usage: STORAGE });
+    this.neighbourList = this.createNeighbourList(neighbourStride);
   }
 
   /** Resizes the neighbour list for a new stride (h/spacing changed); true when it did, and passes must rebind. */
@@ -68,8 +68,13 @@ export class ParticleBuffers {
     if (stride === this.neighbourStride) return false;
     this.registry.destroy(this.neighbourList);
     this.neighbourStride = stride;
-    this.neighbourList = this.registry.create({ label: 'neighbour list', size: this.count * stride * 4, usage: STORAGE });
+    this.neighbourList = this.createNeighbourList(stride);
     return true;
+  }
+
+  /** The lists, `stride` u32 per particle (the count first); also a vertex buffer: the neighbour-count colour reads the counts. */
+  private createNeighbourList(stride: number): GPUBuffer {
+    return this.registry.create({ label: 'neighbour list', size: this.count * stride * 4, usage: STORAGE | GPUBufferUsage.VERTEX });
   }
 
   destroy(): void {

@@ -216,12 +216,18 @@ export class Simulation {
     return this.stepCount;
   }
 
-  /** The buffers the renderer reads (never writes): current positions, velocities, density. */
-  get state(): { readonly positions: GPUBuffer; readonly velocities: GPUBuffer; readonly density: GPUBuffer; readonly count: number } {
+  /**
+   * The buffers the renderer reads (never writes): current positions, velocities, density, and
+   * the last step's neighbour lists (in the same, sorted, order; `neighbourStride` u32 per
+   * particle, the count first, at most `neighbourStride − 2` listed).
+   */
+  get state(): { readonly positions: GPUBuffer; readonly velocities: GPUBuffer; readonly density: GPUBuffer; readonly neighbourList: GPUBuffer; readonly neighbourStride: number; readonly count: number } {
     return {
       positions: this.particles.current.positions,
       velocities: this.particles.current.velocities,
       density: this.particles.density,
+      neighbourList: this.particles.neighbourList,
+      neighbourStride: this.particles.neighbourStride,
       count: this.particles.count,
     };
   }
