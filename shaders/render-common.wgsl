@@ -10,7 +10,8 @@ struct RenderParams {
   particleRadius: f32,        // impostor sphere radius [m]
   thicknessScale: f32,        // thickness splats are this many times the sphere radius
   absorption: f32,            // Beer-Lambert coefficient [1/m] of the thickness term
-  _pad2: vec2f,
+  neighbourStride: f32,       // u32 per particle of the neighbour lists (neighbour colour mode)
+  _pad2: f32,
   backgroundTop: vec3f,
   depthThreshold: f32,        // depth jump [m] treated as a silhouette by the curvature flow
   backgroundBottom: vec3f,

@@ -80,6 +80,18 @@ fn vsSorted(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instanc
   return quad(vertex, position.xyz, colorMap(f32(instance) / max(render.particleCount - 1.0, 1.0)));
 }
 
+// Neighbours: how many neighbours within h the density pass listed for the particle (the count
+// heads its list), from none to the list's capacity, stride − 2: beyond it the loops walk the
+// grid instead (shaders/neighbour-visit.wgsl).
+@group(1) @binding(0) var<storage, read> neighbourList: array<u32>;
+
+@vertex
+fn vsNeighbours(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instance: u32, @location(0) position: vec4f) -> VertexOut {
+  let stride = u32(render.neighbourStride);
+  let count = f32(neighbourList[instance * stride]);
+  return quad(vertex, position.xyz, colorMap(count / max(render.neighbourStride - 2.0, 1.0)));
+}
+
 struct GBufferOut {
   @location(0) depth: f32,
   @location(1) color: vec4f,

@@ -43,9 +43,9 @@ export class ColorLegend {
 
   /**
    * Shows the scale of the current mode (speed: 0 … range m/s; density: ρ/ρ0 − 1 in ± range;
-   * sorted: index 0 … N − 1; voxel: the grid's voxel edge).
+   * sorted: index 0 … N − 1; voxel: the grid's voxel edge; neighbours: 0 … the list's capacity).
    */
-  update(settings: Pick<RenderSettings, 'colorMode' | 'colorRange' | 'view'>, grid: { voxelSize: number; particleCount: number }): void {
+  update(settings: Pick<RenderSettings, 'colorMode' | 'colorRange' | 'view'>, grid: { voxelSize: number; particleCount: number; listCapacity: number }): void {
     const mode = settings.colorMode;
     const shown = mode !== 'uniform' && (settings.view === 'final' || settings.view === 'spheres');
     this.element.hidden = !shown;
@@ -57,6 +57,7 @@ export class ColorLegend {
       density: { title: 'density ρ/ρ0 − 1', texts: [`≤ −${(100 * r).toPrecision(2)} %`, '0', `≥ +${(100 * r).toPrecision(2)} %`] },
       sorted: { title: 'index after the sort', texts: ['0', `${Math.floor((n - 1) / 2).toLocaleString('en')}`, `${(n - 1).toLocaleString('en')}`] },
       voxel: { title: 'voxel of the grid (one colour each)', texts: ['', `edge ${(1000 * grid.voxelSize).toPrecision(3)} mm`, ''] },
+      neighbours: { title: 'neighbours within h', texts: ['0', `${Math.round(grid.listCapacity / 2)}`, `≥ ${grid.listCapacity} (list full)`] },
     };
     const { title, texts } = legend[mode];
     this.bar.style.background = mode === 'voxel' ? VOXEL_STRIP : this.mapBackground;

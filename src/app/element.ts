@@ -224,7 +224,7 @@ export class SphFluidElement extends HTMLElement {
       resetCamera: () => app.resetCamera(),
       copyLink: () => void this.copyLink(),
     });
-    this.legend.update(app.renderer.current, { voxelSize: app.simulation.gridSpec.cellSize, particleCount: app.simulation.particleCount });
+    this.updateLegend(app);
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
@@ -240,7 +240,7 @@ export class SphFluidElement extends HTMLElement {
       app.events.on('change', (c) => {
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
-        this.legend.update(app.renderer.current, { voxelSize: app.simulation.gridSpec.cellSize, particleCount: app.simulation.particleCount });
+        this.updateLegend(app);
         this.syncPanel();
         this.dispatch('sph-change', c);
       }),
@@ -274,6 +274,12 @@ export class SphFluidElement extends HTMLElement {
    * On a device too slow for the count (the median step of a few frames over the budget), offers
    * once per scene and count a smaller count that fits, as a message with a one-click action.
    */
+  /** The legend of the colour mode, with what the pipeline modes label: the voxel edge, the count, the lists' capacity. */
+  private updateLegend(app: FluidApp): void {
+    const sim = app.simulation;
+    this.legend.update(app.renderer.current, { voxelSize: sim.gridSpec.cellSize, particleCount: sim.particleCount, listCapacity: sim.state.neighbourStride - 2 });
+  }
+
   private offerFewerParticles(s: FrameStats): void {
     if (this.stepTimes === null || s.stepMs === null) return;
     this.stepTimes.push(s.stepMs);

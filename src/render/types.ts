@@ -6,5 +6,8 @@ export interface ParticleSource {
   readonly velocities: GPUBuffer;
   /** f32 per particle [kg/m³]. */
   readonly density: GPUBuffer;
+  /** The last step's neighbour lists in the same order: `neighbourStride` u32 per particle, the count first. */
+  readonly neighbourList: GPUBuffer;
+  readonly neighbourStride: number;
   readonly count: number;
 }

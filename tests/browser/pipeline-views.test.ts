@@ -24,26 +24,29 @@ describe('pipeline colour modes', () => {
   const page = usePage();
   const render = (request: RenderRequest, views: Partial<RenderSettings>[]) => page().run<RenderResult[]>(FIXTURE, 'renderViews', request, views);
 
-  it('voxel and sorted colour the spheres by the grid and by the sort, unlike the uniform colour', async () => {
+  it('voxel, sorted and neighbours colour the spheres by the grid, the sort and the neighbour lists, unlike the uniform colour', async () => {
     const results = await render({ width: W, height: H, steps: 50, withDepth: true, settings: { view: 'spheres', showTank: false } }, [
       { colorMode: 'uniform' },
       { colorMode: 'voxel' },
       { colorMode: 'sorted' },
+      { colorMode: 'neighbours' },
     ]);
-    const [uniform, voxel, sorted] = results.map(imageOf);
+    const [uniform, voxel, sorted, neighbours] = results.map(imageOf);
     // The fluid's pixels: those with a sphere's depth in the G-buffer (at the output's resolution).
     expect([results[0].gbufferWidth, results[0].gbufferHeight]).toEqual([W, H]);
     const depth = floatsOf(results[0].rawDepth!);
     const pixels = [...depth.keys()].filter((i) => depth[i] > 0);
     expect(pixels.length).toBeGreaterThan(1000);
-    const counts = { uniform: chromaticities(uniform, pixels), voxel: chromaticities(voxel, pixels), sorted: chromaticities(sorted, pixels) };
+    const counts = { uniform: chromaticities(uniform, pixels), voxel: chromaticities(voxel, pixels), sorted: chromaticities(sorted, pixels), neighbours: chromaticities(neighbours, pixels) };
     console.log('distinct chromaticities over the fluid:', JSON.stringify(counts));
     // Each voxel its own colour: far more colours than one water colour under the same lighting.
     expect(counts.voxel).toBeGreaterThan(Math.max(20, 4 * counts.uniform));
     // The sorted index runs through the whole colour map over the block.
     expect(counts.sorted).toBeGreaterThan(Math.max(8, 2 * counts.uniform));
-    // Both change most of the fluid's pixels.
-    for (const other of [voxel, sorted]) {
+    // Fewer neighbours at the surfaces and the corners than inside: several colours.
+    expect(counts.neighbours).toBeGreaterThan(Math.max(4, 2 * counts.uniform));
+    // Each changes most of the fluid's pixels.
+    for (const other of [voxel, sorted, neighbours]) {
       const changed = pixels.filter((i) => Math.abs(other.data[4 * i] - uniform.data[4 * i]) + Math.abs(other.data[4 * i + 1] - uniform.data[4 * i + 1]) + Math.abs(other.data[4 * i + 2] - uniform.data[4 * i + 2]) > 30).length;
       expect(changed).toBeGreaterThan(0.5 * pixels.length);
     }

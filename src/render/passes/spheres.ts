@@ -6,9 +6,9 @@ import type { ParticleSource } from '../types.ts';
 
 /**
  * What colours the particles: uniform water, speed, density deviation, or one of the pipeline's
- * data — the voxel each particle is in, its index after the sort.
+ * data — the voxel each particle is in, its index after the sort, its neighbour count.
  */
-export type ColorMode = 'uniform' | 'speed' | 'density' | 'voxel' | 'sorted';
+export type ColorMode = 'uniform' | 'speed' | 'density' | 'voxel' | 'sorted' | 'neighbours';
 
 const POSITION: GPUVertexBufferLayout = {
   arrayStride: 16,
@@ -21,22 +21,35 @@ const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
   density: { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] },
   voxel: null,
   sorted: null,
+  neighbours: null,
 };
-const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity', voxel: 'vsVoxel', sorted: 'vsSorted' };
+const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
 
 /**
  * Impostor spheres: the G-buffer pass (linear depth, colour, hardware depth) and the additive
  * thickness pass. One pipeline per colour mode, built the first time the mode is used; the
- * uniform, voxel and sorted modes bind no velocity or density buffer at all.
+ * uniform, voxel and sorted modes bind no velocity or density buffer at all;
+ * the neighbour mode reads the neighbour lists' counts as storage (group 1: their stride is a
+ * uniform, not part of the pipeline).
  */
 export class SpheresPass {
   private readonly gbufferPipelines = new Map<ColorMode, GPURenderPipeline>();
+  private readonly listsLayout: GPUBindGroupLayout;
+  private readonly listsPipelineLayout: GPUPipelineLayout;
+  private lists?: { buffer: GPUBuffer; group: GPUBindGroup };
 
   private constructor(
     private readonly device: GPUDevice,
     private readonly layout: GPUPipelineLayout,
     private readonly thicknessPipeline: GPURenderPipeline,
-  ) {}
+    uniformLayout: GPUBindGroupLayout,
+  ) {
+    this.listsLayout = device.createBindGroupLayout({
+      label: 'spheres: neighbour lists',
+      entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }],
+    });
+    this.listsPipelineLayout = device.createPipelineLayout({ label: 'spheres (neighbours)', bindGroupLayouts: [uniformLayout, this.listsLayout] });
+  }
 
   static async create(device: GPUDevice, uniformLayout: GPUBindGroupLayout): Promise<SpheresPass> {
     const layout = device.createPipelineLayout({ label: 'spheres', bindGroupLayouts: [uniformLayout] });
@@ -50,7 +63,7 @@ export class SpheresPass {
       },
       primitive: { topology: 'triangle-strip' },
     }));
-    return new SpheresPass(device, layout, thickness);
+    return new SpheresPass(device, layout, thickness, uniformLayout);
   }
 
   /** Builds the colour mode's pipeline if it is not built yet. */
@@ -58,7 +71,7 @@ export class SpheresPass {
     if (this.gbufferPipelines.has(mode)) return;
     const second = SECOND_ATTRIBUTE[mode];
     const pipeline = await createRenderPipeline(this.device, `spheres (${mode})`, renderShaderSource('spheres'), (module) => ({
-      layout: this.layout,
+      layout: mode === 'neighbours' ? this.listsPipelineLayout : this.layout,
       vertex: { module, entryPoint: ENTRY[mode], buffers: second ? [POSITION, second] : [POSITION] },
       fragment: {
         module,
@@ -88,8 +101,16 @@ export class SpheresPass {
     pass.setVertexBuffer(0, particles.positions);
     if (mode === 'speed') pass.setVertexBuffer(1, particles.velocities);
     if (mode === 'density') pass.setVertexBuffer(1, particles.density);
+    if (mode === 'neighbours') pass.setBindGroup(1, this.listsGroup(particles.neighbourList));
     pass.draw(4, particles.count);
     pass.end();
+  }
+
+  /** The neighbour lists' bind group, made again only when the simulation replaced the buffer. */
+  private listsGroup(buffer: GPUBuffer): GPUBindGroup {
+    if (this.lists?.buffer !== buffer)
+      this.lists = { buffer, group: this.device.createBindGroup({ label: 'spheres: neighbour lists', layout: this.listsLayout, entries: [{ binding: 0, resource: { buffer } }] }) };
+    return this.lists.group;
   }
 
   /**
