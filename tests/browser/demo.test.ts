@@ -161,12 +161,15 @@ describe('errors the user can act on', () => {
 });
 
 describe('a fixed time step above the CFL bound', () => {
-  const page = usePage('/index.html?particles=1024&adaptive=0&dt=0.0333&k=200&realtime=0&substeps=2');
+  // Paused at the start, so that "at once" means before any step: running, the first frame's two
+  // steps already blow up, and the restart re-flags the halved dt before a frame can be read.
+  const page = usePage('/index.html?particles=1024&adaptive=0&dt=0.0333&k=200&realtime=0&substeps=2&paused=1');
 
   it('is flagged at once, and when it blows up the last good state comes back with a smaller dt', async () => {
     const p = page();
     const started = await p.run<{ messages: string[] }>(FIXTURE, 'ready', '#fluid', 1);
     expect(started.messages.join('\n')).toMatch(/fixed time step dt = 0.0333 s is above the stable limit 0.4 h\/c/);
+    await p.page.evaluate(() => (document.getElementById('fluid') as unknown as { play(): void }).play());
     // It explodes within a few frames; the guard halves dt until it holds (never a frozen or NaN canvas).
     await p.page.waitForFunction(
       () => (document.getElementById('fluid') as unknown as { messageTexts: string[] }).messageTexts.some((m) => m.includes('became unstable')),
