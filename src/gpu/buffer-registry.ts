@@ -43,6 +43,11 @@ export class BufferRegistry {
     return [...this.live.keys()].map((b) => b.label);
   }
 
+  /** Label and size of each live buffer. */
+  get liveEntries(): { label: string; size: number }[] {
+    return [...this.live.entries()].map(([b, size]) => ({ label: b.label, size }));
+  }
+
   get liveBytes(): number {
     let sum = 0;
     for (const size of this.live.values()) sum += size;
