@@ -9,9 +9,9 @@ const VOXEL_STRIP = `linear-gradient(to right, ${['#d98c3f', '#4fb0c6', '#a3d65c
   .join(', ')})`;
 
 /**
- * The scale of the colour modes: for speed, density and sorted index the colour map as a bar with
- * its ends and middle labelled in the mode's units; for voxels a strip of voxel colours and the
- * voxel's edge. Hidden in uniform colour and in views without colour.
+ * The scale of the colour modes: for speed, density, sorted index and neighbour count the colour
+ * map as a bar with its ends and middle labelled in the mode's units; for voxels a strip of voxel
+ * colours and the voxel's edge. Hidden in uniform colour and in views without colour.
  */
 export class ColorLegend {
   readonly element: HTMLElement;

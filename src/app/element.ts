@@ -14,6 +14,7 @@ import { CenterCard, Hint } from './card.ts';
 import { WebGpuUnavailableError } from '../gpu/device.ts';
 import { slowDeviceSuggestion } from './slow-device.ts';
 import { ColorLegend } from './color-legend.ts';
+import { neighbourCapacity } from '../sim/uniforms.ts';
 import { ELEMENT_CSS, NARROW_WIDTH } from './styles.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
@@ -277,7 +278,7 @@ export class SphFluidElement extends HTMLElement {
   /** The legend of the colour mode, with what the pipeline modes label: the voxel edge, the count, the lists' capacity. */
   private updateLegend(app: FluidApp): void {
     const sim = app.simulation;
-    this.legend.update(app.renderer.current, { voxelSize: sim.gridSpec.cellSize, particleCount: sim.particleCount, listCapacity: sim.state.neighbourStride - 2 });
+    this.legend.update(app.renderer.current, { voxelSize: sim.gridSpec.cellSize, particleCount: sim.particleCount, listCapacity: neighbourCapacity(sim.state.neighbourStride) });
   }
 
   private offerFewerParticles(s: FrameStats): void {

@@ -133,6 +133,11 @@ export function neighbourStride(p: SphParameters): number {
   return 2 + Math.min(254, Math.max(16, Math.ceil(1.5 * expected) + 8));
 }
 
+/** Neighbours a list of `stride` u32 holds: the count and one spare slot take two (shaders/density.wgsl). */
+export function neighbourCapacity(stride: number): number {
+  return stride - 2;
+}
+
 /** The ghost-wall table (src/physics/walls.ts) as WallTable. */
 export function packWallTable(table: WallTable): ArrayBuffer {
   return WALL_TABLE.pack({
