@@ -1,13 +1,9 @@
-// 3.0 Force update, then integration and walls, as in the slides' step 3.0 (and src/reference/sph.ts):
-//   a_i = −(1/ρ_i) Σ_j m (p_i + p_j)/(2ρ_j) ∇W_spiky(r⃗_ij)   pressure (symmetrised)
-//       + (μ/ρ_i) Σ_j m (v_j − v_i)/ρ_j ∇²W_visc(r_ij)        viscosity
-//       − Σ_j m Π_ij ∇W_spiky(r⃗_ij)                            artificial viscosity (Monaghan 1992)
-//       + g  (+ the user's push)
+// 3.0 Force update, then integration and walls, as in the slides' step 3.0: the accelerations of
+// force-terms.wgsl, then
 //   v ← v + a dt,  x ← x + v dt  (semi-implicit Euler), then the walls.
 // Reads the sorted state and writes the new state to the other buffer, in the same (sorted) order,
 // so no thread reads a neighbour another thread has already moved.
 //
-// Terms a scene does not use are compiled out (override constants), not multiplied by zero.
 // The step's dt comes from the GPU-side StepState (fixed, or computed by the timestep pass); |a| is
 // left in velocity.w for the next adaptive dt.
 //
@@ -15,108 +11,28 @@
 // predicted velocity v* = v + a dt written to velocitiesOut (the positions move after the density
 // solve, in dfsph-integrate.wgsl).
 
-override VISCOSITY: bool = true;
-override INTERACTION: bool = false;
-override PISTON: bool = false;
-override GHOST_WALLS: bool = false;
-override ARTIFICIAL_VISCOSITY: bool = false;
-override PRESSURE: bool = true;
 override INTEGRATE: bool = true;
 
-@group(0) @binding(0) var<uniform> params: SimParams;
-@group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;   // sorted (x, 1/ρ)
-@group(0) @binding(2) var<storage, read> packedVelocities: array<vec4f>;  // sorted (v, p/(2ρ))
-@group(0) @binding(3) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(4) var<storage, read_write> positionsOut: array<vec4f>;
 @group(0) @binding(5) var<storage, read_write> velocitiesOut: array<vec4f>;
-@group(0) @binding(6) var<storage, read_write> state: StepState;
-
-@group(0) @binding(7) var<storage, read> neighbourList: array<u32>;
-
-// The pair sums of one particle's neighbours (see the formulas above).
-struct PairSums {
-  pressure: vec3f,
-  viscosity: vec3f,
-  artificial: vec3f,
-}
-
-// Particle i's own values the pair terms use.
-struct Particle {
-  x: vec3f,
-  v: vec3f,
-  rho: f32,
-  halfP: f32,
-}
-
-fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
-  let pj = packedPositions[j];
-  let d = me.x - pj.xyz;
-  let r2 = dot(d, d);
-  if (r2 >= params.h2) { return; }
-  // 1/r and r from one inverse square root; coincident particles (r = 0) get no pressure force
-  // (the gradient of a symmetric kernel at its centre is zero), never a NaN.
-  let invR = select(0.0, inverseSqrt(r2), r2 > 0.0);
-  let w = 1.0 - r2 * invR * params.invH;
-  let invRhoJ = pj.w;
-  let vj = packedVelocities[j];
-  // ∇W = spikyGradScaled (1 − q)² r⃗/r;  (p_i + p_j)/(2ρ_j) = p_i/2 · (1/ρ_j) + p_j/(2ρ_j).
-  let gradFactor = params.spikyGradScaled * w * w * invR;
-  if (PRESSURE) {
-    (*sums).pressure -= ((me.halfP * invRhoJ + vj.w) * gradFactor) * d;
-  }
-  if (VISCOSITY) {
-    (*sums).viscosity += (vj.xyz - me.v) * (params.viscLaplacianScaled * w * invRhoJ);
-  }
-  if (ARTIFICIAL_VISCOSITY) {
-    // Π_ij = −α c h (v_ij·r_ij)/((r² + 0.01h²) ρ̄_ij) for approaching pairs only.
-    let approach = dot(me.v - vj.xyz, d);
-    if (approach < 0.0) {
-      let pi = -params.artificialViscosity * approach / ((r2 + 0.01 * params.h2) * 0.5 * (me.rho + 1.0 / invRhoJ));
-      (*sums).artificial -= (pi * gradFactor) * d;
-    }
-  }
-}
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
   if (i >= params.particleCount) { return; }
-  let packedI = packedPositions[i];
-  let xi = packedI.xyz;
-  let vi = packedVelocities[i].xyz;
-  let rhoI = 1.0 / packedI.w;
-  let pI = pressureOf(rhoI);
-  let me = Particle(xi, vi, rhoI, 0.5 * pI);
-  var sums = PairSums(vec3f(0.0), vec3f(0.0), vec3f(0.0));
-  forEachNeighbour(&sums, me, i);
-  var pressureSum = sums.pressure;
-  let viscositySum = sums.viscosity;
-  let artificialSum = sums.artificial;
+  let terms = accelerationsOf(i);
+  // Summed in the order the reference sums them.
+  var a = terms.pressure + params.gravity;
+  if (ARTIFICIAL_VISCOSITY) { a += terms.artificial; }
+  if (VISCOSITY) { a += terms.viscosity; }
+  if (INTERACTION) { a += terms.push; }
   let dt = state.dt;
-  var xMin = params.domainMin.x;
-  if (PISTON) { xMin = pistonPosition(state.pistonTime); }
-  if (GHOST_WALLS && PRESSURE) {
-    // Mirror ghosts (ρ_j = ρ_i, p_j = p_i): −Σ m (2 p_i)/(2ρ_i) ∇W / ρ_i = −(m p_i/ρ_i²) F(d) n̂.
-    pressureSum -= (pI / rhoI) * ghostTerms(xi, xMin).force;
-  }
-  var a = (params.mass / rhoI) * pressureSum + params.gravity;
-  if (ARTIFICIAL_VISCOSITY) {
-    a += params.mass * artificialSum;
-  }
-  if (VISCOSITY) {
-    a += (params.mass / rhoI) * params.viscosity * viscositySum;
-  }
-  if (INTERACTION) {
-    let toPoint = length(xi - params.interactionPoint);
-    let falloff = max(1.0 - toPoint / params.interactionRadius, 0.0);
-    a += params.interactionStrength * falloff * falloff * (params.interactionVelocity - vi);
-  }
-  let v = vi + a * dt;
+  let v = terms.v + a * dt;
   if (!INTEGRATE) {
     velocitiesOut[i] = vec4f(v, length(a));
     return;
   }
-  let moved = wallContact(xi + v * dt, v, dt);
+  let moved = wallContact(terms.x + v * dt, v, dt);
   positionsOut[i] = vec4f(moved.x, 0.0);
   velocitiesOut[i] = vec4f(moved.v, length(a));
 }

@@ -14,6 +14,7 @@ import { CenterCard, Hint } from './card.ts';
 import { WebGpuUnavailableError } from '../gpu/device.ts';
 import { slowDeviceSuggestion } from './slow-device.ts';
 import { ColorLegend } from './color-legend.ts';
+import { InspectorPanel } from './inspector-panel.ts';
 import { neighbourCapacity } from '../sim/uniforms.ts';
 import { ELEMENT_CSS, NARROW_WIDTH } from './styles.ts';
 
@@ -51,6 +52,9 @@ export class SphFluidElement extends HTMLElement {
   private readonly messages: MessageList;
   private readonly stats: StatsOverlay;
   private readonly legend: ColorLegend;
+  private readonly inspector: InspectorPanel;
+  /** The next click picks a particle to inspect (the panel's "pick a particle"). */
+  private pickArmed = false;
   private readonly panelContainer: HTMLElement;
   private readonly card: CenterCard;
   private readonly hint: Hint;
@@ -72,12 +76,13 @@ export class SphFluidElement extends HTMLElement {
     this.messages = new MessageList(document);
     this.stats = new StatsOverlay(document);
     this.legend = new ColorLegend(document);
+    this.inspector = new InspectorPanel(document, () => this.app?.scene.params.restDensity ?? 1000, () => void this.setParams({ inspect: -1 }));
     this.panelContainer = document.createElement('div');
     this.panelContainer.className = 'sph-panel';
     this.stats.element.hidden = true; // until the simulation runs
     this.card = new CenterCard(document);
     this.hint = new Hint(document);
-    container.append(this.canvas, this.stats.element, this.legend.element, this.hint.element, this.card.element, this.panelContainer, this.messages.element);
+    container.append(this.canvas, this.stats.element, this.legend.element, this.hint.element, this.card.element, this.panelContainer, this.inspector.element, this.messages.element);
     this.root.append(style, container);
     this.resetReady();
   }
@@ -108,6 +113,11 @@ export class SphFluidElement extends HTMLElement {
   /** The text of the card over the canvas (compiling, or why it could not start), or null. */
   get cardText(): string | null {
     return this.card.text;
+  }
+
+  /** The inspector panel's text ('' while nothing is inspected). */
+  get inspectorText(): string {
+    return this.inspector.text;
   }
 
   /** The hint shown over the canvas now (e.g. how to zoom), or null. */
@@ -224,7 +234,12 @@ export class SphFluidElement extends HTMLElement {
       reset: () => void this.reset(),
       resetCamera: () => app.resetCamera(),
       copyLink: () => void this.copyLink(),
+      pick: () => {
+        this.pickArmed = true;
+        this.hint.show('click a particle to inspect it (or Alt+click at any time)');
+      },
     });
+    this.inspector.update(app.simulation.inspected, null);
     this.updateLegend(app);
     this.cleanups.push(
       app.events.on('stats', (s) => {
@@ -238,7 +253,9 @@ export class SphFluidElement extends HTMLElement {
         this.messages.clear('slow-device'); // measured at the previous count
       }),
       app.events.on('warning', (w) => this.showWarning(w)),
+      app.events.on('inspection', (i) => this.inspector.update(app.simulation.inspected, i)),
       app.events.on('change', (c) => {
+        if (c.keys.includes('inspect') || c.keys.includes('scene') || c.keys.includes('particles')) this.inspector.update(app.simulation.inspected, null);
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
         this.updateLegend(app);
@@ -249,7 +266,19 @@ export class SphFluidElement extends HTMLElement {
         this.messages.show(e.message);
         this.dispatch('sph-error', { message: e.message });
       }),
-      attachPointer(this.canvas, app, { hint: (text) => this.hint.show(text), focused: () => document.activeElement === this }),
+      attachPointer(this.canvas, app, {
+        hint: (text) => this.hint.show(text),
+        focused: () => document.activeElement === this,
+        takePick: () => {
+          const armed = this.pickArmed;
+          this.pickArmed = false;
+          return armed;
+        },
+        picked: (id) => {
+          if (id === null) this.hint.show('no particle there: click on the water');
+          this.syncPanel();
+        },
+      }),
       onDeviceLost((message) => {
         const values = this.app?.params;
         // Stop drawing into a dead device; the values are kept for the restart.

@@ -9,7 +9,9 @@ import { renderSettings } from './render-settings.ts';
 import { SCENES } from '../scenes/catalog.ts';
 import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
-import { Simulation } from '../sim/simulation.ts';
+import { Simulation, type Inspection } from '../sim/simulation.ts';
+import { pickParticle } from './pick.ts';
+import type { Ray } from './push-geometry.ts';
 import type { StepStateReadback } from '../sim/step-state.ts';
 import { solverOf } from '../physics/parameters.ts';
 import type { Solver } from '../physics/dfsph.ts';
@@ -57,7 +59,7 @@ export interface FrameStats {
 
 /** A warning that stays until the condition is gone (message null clears it). */
 export interface AppWarning {
-  readonly key: 'cfl' | 'unstable' | 'escaped' | 'dt-floor' | 'readback';
+  readonly key: 'cfl' | 'unstable' | 'escaped' | 'dt-floor' | 'readback' | 'inspect';
   readonly message: string | null;
 }
 
@@ -67,6 +69,8 @@ export interface FluidAppEvents {
   error: { message: string; error?: unknown };
   warning: AppWarning;
   reset: { particles: number };
+  /** The inspected particle's values of the last step (null: not found yet, e.g. before the first step). */
+  inspection: Inspection | null;
 }
 
 export { CFL_WARNING } from './cfl-warning.ts';
@@ -104,6 +108,8 @@ export class FluidApp {
   private readonly activeWarnings = new Map<AppWarning['key'], string>();
   private readonly live = new LiveValidation();
   private lastLiveError: LiveError | null = null;
+  /** A particle was picked or the state replaced: inspect it even if no step runs. */
+  private inspectionStale = false;
   /** Counts resets: a live-error readback from before the last one is of another scene or run. */
   private resetCount = 0;
   private queue: Promise<unknown> = Promise.resolve();
@@ -162,6 +168,7 @@ export class FluidApp {
     const app = new FluidApp(canvas, gpu, values, setup, simulation, renderer, context, format);
     // The statistics reduction also feeds the NaN guard and the dt estimate: always built.
     await simulation.enableStats();
+    await app.applyInspect(values.inspect);
     app.checkTimeStep();
     app.frameHandle = requestAnimationFrame((t) => app.frame(t));
     return app;
@@ -305,9 +312,35 @@ export class FluidApp {
       await this.simulation.setParameters(this.setup.params);
       this.dtEstimate = this.expectedDt();
     }
+    if (keys.includes('inspect') || effects.has('reset')) await this.applyInspect(next.inspect);
     await this.renderer.setSettings(renderSettings(next, this.setup));
     this.checkTimeStep();
     this.events.emit('change', { values: next, keys });
+  }
+
+  /**
+   * Picks the particle under a pointer ray (src/app/pick.ts) and inspects it; null when the ray
+   * passes by every particle. Reads the positions back once (a click, not every frame).
+   */
+  async pickAt(ray: Ray): Promise<number | null> {
+    const state = await this.simulation.readState();
+    const id = pickParticle(ray, state.positions, state.ids, this.renderer.current.particleRadius);
+    if (id !== null) await this.setParams({ inspect: id });
+    return id;
+  }
+
+  /** Inspects particle `id` (−1: none); an id past the particle count is refused, with a message. */
+  private async applyInspect(id: number): Promise<void> {
+    const count = this.simulation.particleCount;
+    if (id >= count) {
+      this.warn({
+        key: 'inspect',
+        message: `inspect=${id}: this scene has ${count.toLocaleString('en')} particles (ids 0 to ${(count - 1).toLocaleString('en')}), so nothing is inspected.`,
+      });
+      console.warn(`fluid: inspect=${id} is past the last particle id ${count - 1}; nothing is inspected`);
+    } else this.warn({ key: 'inspect', message: null });
+    await this.simulation.setInspected(id >= 0 && id < count ? id : null);
+    this.inspectionStale = true;
   }
 
   private afterReset(): void {
@@ -389,7 +422,10 @@ export class FluidApp {
     this.pendingSteps = 0;
     this.lastFrame = { steps, wallMs: frameMs };
     // Only the first step of a frame is timed: the profiler has a fixed number of slots per frame.
-    for (let s = 0; s < steps; s++) this.simulation.encodeStep(encoder, timed && s === 0 ? this.profiler : undefined);
+    for (let s = 0; s < steps; s++) this.simulation.encodeStep(encoder, timed && s === 0 ? this.profiler : undefined, s === steps - 1);
+    if (steps === 0 && this.inspectionStale) this.simulation.encodeInspection(encoder);
+    this.inspectionStale = false;
+    const inspection = this.simulation.encodeInspectionReadback(encoder);
     const statsEncoded = this.simulation.encodeStats(encoder);
     const slot = statsEncoded && steps > 0 ? this.guard.checkpointSlot(frame) : null;
     if (slot !== null) this.simulation.encodeCheckpoint(encoder, slot);
@@ -417,6 +453,12 @@ export class FluidApp {
       this.lastGpuDone = done;
     }).finally(() => this.framesInFlight--);
     this.report(frame, frameMs, steps, statsEncoded, timed).catch((e: unknown) => this.readbackFailed(e));
+    if (inspection)
+      inspection()
+        .then((values) => {
+          if (!this.destroyed && this.simulation.inspected !== null) this.events.emit('inspection', values);
+        })
+        .catch((e: unknown) => this.readbackFailed(e));
     const resetCount = this.resetCount;
     if (liveError)
       liveError()

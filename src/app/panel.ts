@@ -11,6 +11,8 @@ export interface PanelActions {
   reset(): void;
   resetCamera(): void;
   copyLink(): void;
+  /** Arms the next click on the canvas to pick a particle to inspect. */
+  pick(): void;
 }
 
 /**
@@ -26,12 +28,13 @@ export class ControlPanel {
 
   constructor(container: HTMLElement, values: ParamValues, private readonly actions: PanelActions) {
     this.gui = new GUI({ container, title: 'SPH fluid', injectStyles: false, width: 280 });
-    this.model = { ...values, playPause: () => actions.playPause(), step: () => actions.step(), reset: () => actions.reset(), resetCamera: () => actions.resetCamera(), copyLink: () => actions.copyLink() };
+    this.model = { ...values, playPause: () => actions.playPause(), step: () => actions.step(), reset: () => actions.reset(), resetCamera: () => actions.resetCamera(), copyLink: () => actions.copyLink(), pick: () => actions.pick() };
     this.playController = this.gui.add(this.model, 'playPause').name(values.paused ? 'play (space)' : 'pause (space)');
     this.gui.add(this.model, 'step').name('step (→)');
     this.gui.add(this.model, 'reset').name('reset (R)');
     this.gui.add(this.model, 'resetCamera').name('reset camera');
     this.gui.add(this.model, 'copyLink').name('copy link to this setup');
+    this.gui.add(this.model, 'pick').name('inspect a particle (Alt+click)');
     const folders = new Map<ParamGroup, GUI>();
     for (const key of PARAM_KEYS) {
       const spec: ParamSpec = PARAMS[key];

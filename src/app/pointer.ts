@@ -6,6 +6,10 @@ export interface PointerOptions {
   readonly hint?: (text: string) => void;
   /** Whether the embedding element has the keyboard focus (then the wheel zooms as after a click). */
   readonly focused?: () => boolean;
+  /** Whether this click picks a particle to inspect (asked, and disarmed, on each press; Alt always picks). */
+  readonly takePick?: () => boolean;
+  /** After a pick: the id inspected, or null when the click was on no particle. */
+  readonly picked?: (id: number | null) => void;
 }
 
 /** Cursor motion older than this does not count towards the push velocity [ms]. */
@@ -14,7 +18,8 @@ const VELOCITY_WINDOW_MS = 100;
 const HOLD_MS = 150;
 
 /**
- * Pointer input on the canvas: drag pushes the fluid (src/app/push-geometry.ts: around the fluid's
+ * Pointer input on the canvas: Alt+click (or a click after the panel's "inspect a particle")
+ * picks a particle to inspect; drag pushes the fluid (src/app/push-geometry.ts: around the fluid's
  * surface under the cursor, inside the tank, at the cursor's on-screen speed); right button,
  * Shift+drag or two fingers orbit; a pinch zooms, and so does the wheel with Ctrl/⌘ or once the
  * canvas was clicked or its element focused, as map embeds do: otherwise the wheel scrolls the page
@@ -22,7 +27,7 @@ const HOLD_MS = 150;
  */
 export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp, options: PointerOptions = {}): () => void {
   const pointers = new Map<number, { x: number; y: number }>();
-  let mode: 'push' | 'orbit' | null = null;
+  let mode: 'push' | 'orbit' | 'pick' | null = null;
   let pinch = 0;
   /** The grab plane's view depth, and the cursor's recent positions on it. */
   let grab: { depth: number; samples: PushSample[] } | null = null;
@@ -75,7 +80,8 @@ export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp, options:
     wheelActive = true;
     pointers.set(event.pointerId, { x: event.clientX, y: event.clientY });
     const orbit = event.button === 2 || event.shiftKey || pointers.size > 1 || !app.pushEnabled;
-    mode = orbit ? 'orbit' : 'push';
+    const pick = pointers.size === 1 && event.button === 0 && ((options.takePick?.() ?? false) || event.altKey);
+    mode = pick ? 'pick' : orbit ? 'orbit' : 'push';
     if (pointers.size > 1) {
       grab = null;
       app.setInteraction(null);
@@ -97,6 +103,13 @@ export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp, options:
     else if (mode === 'push') pushAt(event.clientX, event.clientY);
   };
   const up = (event: PointerEvent) => {
+    if (mode === 'pick' && pointers.has(event.pointerId)) {
+      const { ray } = rayAt(event.clientX, event.clientY);
+      app
+        .pickAt(ray)
+        .then((id) => options.picked?.(id))
+        .catch((e: unknown) => console.warn('fluid: picking a particle failed', e));
+    }
     pointers.delete(event.pointerId);
     if (pointers.size < 2) pinch = 0;
     if (pointers.size === 0) {

@@ -17,6 +17,7 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
     cullToFluid: v.cull,
     absorption: v.absorption,
     spray: v.spray,
+    inspect: v.inspect >= 0,
     colorRange: v.color === 'density' ? 0.05 : Math.sqrt(2 * Math.abs(v.gravity) * (setup.scene.domain.max[1] - setup.scene.domain.min[1])) || 1,
   };
 }

@@ -31,6 +31,15 @@ canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block
 .sph-legend[hidden] { display: none; }
 .sph-legend-bar { height: 8px; margin: 3px 0 2px; border-radius: 2px; }
 .sph-legend-scale { display: flex; justify-content: space-between; }
+.sph-inspector { position: absolute; right: 8px; bottom: 8px; width: 350px; box-sizing: border-box; max-width: calc(100% - 16px); max-height: calc(100% - 16px); overflow-y: auto;
+  padding: 4px 8px 6px; background: rgba(10, 14, 20, 0.78); border-radius: 4px; font: 11px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; }
+.sph-inspector[hidden] { display: none; }
+.sph-inspector-head { display: flex; justify-content: space-between; align-items: center; font-weight: 600; }
+.sph-inspector .sph-close { font: inherit; font-size: 15px; border: none; background: transparent; color: inherit; cursor: pointer; padding: 0 2px; }
+.sph-inspector table { border-collapse: collapse; margin-top: 3px; width: 100%; }
+.sph-inspector th { text-align: left; font-weight: normal; opacity: 0.7; }
+.sph-inspector td, .sph-inspector th { padding: 0 4px 0 0; white-space: nowrap; }
+.sph-swatch { display: inline-block; width: 8px; height: 8px; margin-right: 4px; border-radius: 2px; }
 .sph-panel { position: absolute; right: 0; top: 0; max-height: 100%; overflow: auto; }
 .sph-panel[hidden] { display: none; }
 .sph-messages { position: absolute; left: 8px; right: 8px; bottom: 8px; display: flex; flex-direction: column; gap: 4px; pointer-events: none; }

@@ -41,6 +41,7 @@ export interface ParamValues {
   smoothing: SmoothingMethod;
   color: ColorMode;
   view: ViewMode;
+  inspect: number;
   radius: number;
   scale: number;
   absorption: number;
@@ -179,6 +180,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   view: {
     kind: 'enum', options: ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'], default: 'final',
     label: 'view', help: 'Final image or one of the debug views.', group: 'render', effect: 'render',
+  },
+  inspect: {
+    kind: 'number', integer: true, unit: '', default: -1, min: -1, max: 4_194_303, step: 1, label: 'inspect particle',
+    help: 'Id of the particle to inspect (its index in the initial fill; −1: none), or Alt+click one: its neighbours, support sphere of radius h, voxel and searched voxels, and its accelerations as arrows, with their values in a panel.',
+    group: 'render', effect: 'render',
   },
   radius: { kind: 'number', unit: '× spacing', default: 0.9, min: 0.2, max: 3, step: 0.05, label: 'sphere radius', help: 'Rendered sphere radius.', group: 'render', effect: 'render' },
   scale: { kind: 'number', unit: '', default: 1, min: 0.25, max: 1, step: 0.05, label: 'resolution scale', help: 'Render resolution relative to the canvas.', group: 'render', effect: 'render' },

@@ -11,6 +11,7 @@ import { FluidRectPass } from './passes/fluid-rect.ts';
 import { NarrowRangePass } from './passes/narrow-range.ts';
 import { ShadePass, type ViewMode } from './passes/shade.ts';
 import { SpheresPass, type ColorMode } from './passes/spheres.ts';
+import { InspectorPass } from './passes/inspector.ts';
 import type { ParticleSource } from './types.ts';
 import { RENDER_PARAMS, type RenderParamValues } from './uniforms.ts';
 
@@ -37,6 +38,8 @@ export interface RenderSettings {
   showTank: boolean;
   /** Isolated and fast particles drawn white as spray (final view). */
   spray: boolean;
+  /** Draw the inspected particle's overlay (its neighbours, support sphere, voxels, accelerations). */
+  inspect: boolean;
   /**
    * Leave out the passes the settings do not need (default true): no shadow pass without
    * absorption, no curvature flow at 0 iterations or in views that do not show it. False encodes
@@ -66,6 +69,7 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   colorRange: 1,
   showTank: true,
   spray: true,
+  inspect: false,
   prune: true,
   flowRadiusPixels: 3,
 };
@@ -104,14 +108,15 @@ export function flowPlan(iterations: number, radiusPixels: number, target: numbe
  * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
  * the water, absorbed as the view's is, so it needs absorption too.
  */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean } {
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean; inspector: boolean } {
+  const inspector = s.inspect;
   const environment = s.view === 'final';
   const spray = environment && s.spray;
   const smoothedView = s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals';
   const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
   if (!s.prune) {
     const flow = !narrowRange;
-    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray };
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, inspector };
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
@@ -123,6 +128,7 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
     environment,
     shadow: environment && s.absorption > 0,
     spray,
+    inspector,
   };
 }
 
@@ -149,6 +155,8 @@ export class Renderer {
   private outputHeight = 0;
   private settings: RenderSettings;
   private smoothed?: GPUTexture;
+  /** The inspector's overlay, built the first time a particle is inspected. */
+  private inspector?: InspectorPass;
   /** The flow's grid and steps of the last frame (before the first: the G-buffer's grid). */
   private plan: FlowPlan = { scale: 1, iterations: 0 };
 
@@ -162,7 +170,8 @@ export class Renderer {
     private readonly environment: EnvironmentPass,
     private readonly shade: ShadePass,
     uniforms: GPUBuffer,
-    uniformLayout: GPUBindGroupLayout,
+    private readonly uniformLayout: GPUBindGroupLayout,
+    private readonly format: GPUTextureFormat,
     registry: BufferRegistry,
     settings: RenderSettings,
   ) {
@@ -196,7 +205,7 @@ export class Renderer {
       EnvironmentPass.create(device),
       ShadePass.create(device, format),
     ]);
-    const renderer = new Renderer(device, spheres, rect, flow, resample, narrowRange, environment, shade, uniforms, uniformLayout, registry, { ...DEFAULT_RENDER_SETTINGS, ...settings });
+    const renderer = new Renderer(device, spheres, rect, flow, resample, narrowRange, environment, shade, uniforms, uniformLayout, format, registry, { ...DEFAULT_RENDER_SETTINGS, ...settings });
     await renderer.setSettings(renderer.settings);
     return renderer;
   }
@@ -221,6 +230,7 @@ export class Renderer {
       ...(n.environment ? ['environment'] : []),
       'shade',
       ...(n.spray ? ['spray'] : []),
+      ...(n.inspector ? ['inspector'] : []),
     ];
   }
 
@@ -230,10 +240,14 @@ export class Renderer {
     if (!(next.smoothingIterations >= 0 && next.smoothingIterations <= 100 && Number.isInteger(next.smoothingIterations)))
       throw new RangeError(`smoothing iterations must be a whole number in 0-100, got ${next.smoothingIterations}`);
     if (!(next.resolutionScale > 0 && next.resolutionScale <= 1)) throw new RangeError(`resolution scale must be in (0, 1], got ${next.resolutionScale}`);
-    await Promise.all([this.spheres.prepare(next.colorMode), this.shade.prepare(next.view)]);
+    await Promise.all([this.spheres.prepare(next.colorMode), this.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined]);
     const rescale = next.resolutionScale !== this.settings.resolutionScale;
     this.settings = next;
     if (rescale && this.outputWidth > 0) this.resize(this.outputWidth, this.outputHeight);
+  }
+
+  private async prepareInspector(): Promise<void> {
+    this.inspector ??= await InspectorPass.create(this.device, this.format, this.uniformLayout);
   }
 
   /** Output size in pixels; the G-buffer follows at the resolution scale. */
@@ -294,6 +308,9 @@ export class Renderer {
       { tank: s.showTank, spray: n.spray ? frame.particles : undefined },
       profiler,
     );
+    const inspection = frame.particles.inspection;
+    if (n.inspector && this.inspector && inspection)
+      this.inspector.encode(encoder, output, this.uniformGroup, { inspection: inspection.buffer, neighbours: inspection.neighbours, capacity: inspection.capacity, positions: frame.particles.positions }, profiler);
   }
 
   /**

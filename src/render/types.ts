@@ -10,4 +10,6 @@ export interface ParticleSource {
   readonly neighbourList: GPUBuffer;
   readonly neighbourStride: number;
   readonly count: number;
+  /** While a particle is inspected: the inspection (shaders/inspect.wgsl), its neighbours' (slot, id), how many it holds. */
+  readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
 }

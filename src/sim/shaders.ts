@@ -13,6 +13,8 @@ import gridIndex from '../../shaders/grid-index.wgsl?raw';
 import reorder from '../../shaders/reorder.wgsl?raw';
 import density from '../../shaders/density.wgsl?raw';
 import forces from '../../shaders/forces.wgsl?raw';
+import forceTerms from '../../shaders/force-terms.wgsl?raw';
+import inspect from '../../shaders/inspect.wgsl?raw';
 import timestep from '../../shaders/timestep.wgsl?raw';
 import ghostWalls from '../../shaders/ghost-walls.wgsl?raw';
 import ghostWallsOff from '../../shaders/ghost-walls-off.wgsl?raw';
@@ -37,6 +39,7 @@ const PASS_SOURCES = {
   reorder,
   density,
   forces,
+  inspect,
   timestep,
   stats,
   'dfsph-factor': dfsphFactor,
@@ -49,7 +52,7 @@ const PASS_SOURCES = {
 export type SimShaderName = keyof typeof PASS_SOURCES;
 
 /** The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their stub. */
-type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'wall-contact' | 'dfsph-common';
+type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common';
 
 const NEIGHBOUR_LOOP: readonly Part[] = ['common', 'neighbour-rows', 'walls'];
 const DFSPH_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'dfsph-common', 'neighbour-visit'];
@@ -60,7 +63,8 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
   'prefix-sum': [],
   'bitonic-sort': [],
   density: NEIGHBOUR_LOOP,
-  forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'wall-contact'],
+  forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'wall-contact'],
+  inspect: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms'],
   'dfsph-factor': DFSPH_LOOP,
   'dfsph-error': DFSPH_LOOP,
   'dfsph-apply': DFSPH_LOOP,
@@ -74,6 +78,7 @@ export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boo
     'neighbour-rows': neighbourRows,
     walls: options.ghostWalls ? ghostWalls : ghostWallsOff,
     'neighbour-visit': neighbourVisit,
+    'force-terms': forceTerms,
     'wall-contact': wallContact,
     'dfsph-common': dfsphCommon,
   };

@@ -4,7 +4,7 @@ import { deriveConstants, type DerivedConstants, type SphParameters } from '../p
 import { checkCapacity } from './capacity.ts';
 import { CELLS_PER_H } from './constants.ts';
 import { gridForDomain, type GridSpec } from '../physics/grid.ts';
-import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourStride, packDfsphParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourCapacity, neighbourStride, packDfsphParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
 import { stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
@@ -21,6 +21,8 @@ import { DensityPass } from './passes/density.ts';
 import { ForcesPass } from './passes/forces.ts';
 import { TimestepPass } from './passes/timestep.ts';
 import { StatsPass, type FluidStats } from './passes/stats.ts';
+import { InspectPass, type Inspection } from './passes/inspect.ts';
+export type { Inspection };
 import { DfsphFactorPass } from './passes/dfsph-factor.ts';
 import { DfsphSolvePass } from './passes/dfsph-solve.ts';
 import { DfsphIntegratePass } from './passes/dfsph-integrate.ts';
@@ -72,6 +74,22 @@ export interface ParticleReadback {
   /** Density at the start of the last step. */
   readonly density: Float32Array;
   readonly step: StepStateReadback;
+}
+
+/**
+ * The buffers the renderer reads (never writes): current positions, velocities, density, and the
+ * last step's neighbour lists (in the same, sorted, order; `neighbourStride` u32 per particle, the
+ * count first, at most `neighbourStride − 2` listed); while a particle is inspected, the
+ * inspection (shaders/inspect.wgsl) and its neighbours' (slot, id).
+ */
+export interface SimulationState {
+  readonly positions: GPUBuffer;
+  readonly velocities: GPUBuffer;
+  readonly density: GPUBuffer;
+  readonly neighbourList: GPUBuffer;
+  readonly neighbourStride: number;
+  readonly count: number;
+  readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
 }
 
 /** Positions (xyzw), densities and the step state, read back without stalling (live validation). */
@@ -137,6 +155,9 @@ export class Simulation {
   private gpuGrid: GridSpec;
   private timestep?: TimestepPass;
   private statsPass?: StatsPass;
+  /** The inspector's pass, while a particle is inspected. */
+  private inspector?: InspectPass;
+  private inspectedId: number | null = null;
   /** GPU copies of the state (for the stability guard to restore), by slot. */
   private checkpoints = new Map<number, GPUBuffer[]>();
   private snapshotStaging?: GPUBuffer;
@@ -216,12 +237,8 @@ export class Simulation {
     return this.stepCount;
   }
 
-  /**
-   * The buffers the renderer reads (never writes): current positions, velocities, density, and
-   * the last step's neighbour lists (in the same, sorted, order; `neighbourStride` u32 per
-   * particle, the count first, at most `neighbourStride − 2` listed).
-   */
-  get state(): { readonly positions: GPUBuffer; readonly velocities: GPUBuffer; readonly density: GPUBuffer; readonly neighbourList: GPUBuffer; readonly neighbourStride: number; readonly count: number } {
+  /** The buffers the renderer reads (SimulationState). */
+  get state(): SimulationState {
     return {
       positions: this.particles.current.positions,
       velocities: this.particles.current.velocities,
@@ -229,12 +246,15 @@ export class Simulation {
       neighbourList: this.particles.neighbourList,
       neighbourStride: this.particles.neighbourStride,
       count: this.particles.count,
+      inspection: this.inspector ? { buffer: this.inspector.buffer, neighbours: this.inspector.neighbours, capacity: this.inspector.capacity } : undefined,
     };
   }
 
-  /** Names of the passes one step encodes, in order. */
+  /** Names of the passes a frame's last step encodes, in order (the others: without the inspector's). */
   get passLabels(): string[] {
-    return this.passes.map((p) => p.label);
+    const labels = this.passes.map((p) => p.label);
+    if (this.inspector) labels.splice(labels.length - 1, 0, this.inspector.label);
+    return labels;
   }
 
   /** The terms and passes the step is built with. */
@@ -244,9 +264,15 @@ export class Simulation {
     return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
   }
 
-  /** Encodes one step. With a recording profiler, each pass is timed under its label. */
-  encodeStep(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
-    for (const pass of this.passes) pass.encode(encoder, profiler);
+  /**
+   * Encodes one step. With a recording profiler, each pass is timed under its label. `last` marks
+   * a frame's last step: the inspector, if a particle is inspected, reads it before the clock moves.
+   */
+  encodeStep(encoder: GPUCommandEncoder, profiler?: GpuProfiler, last = false): void {
+    const passes = this.passes;
+    for (const pass of passes.slice(0, -1)) pass.encode(encoder, profiler);
+    if (last) this.inspector?.encode(encoder);
+    passes[passes.length - 1].encode(encoder, profiler);
     this.stepCount++;
   }
 
@@ -259,7 +285,7 @@ export class Simulation {
   /** Encodes and submits `count` steps. */
   step(count = 1, profiler?: GpuProfiler): void {
     const encoder = this.device.createCommandEncoder({ label: 'sph steps' });
-    for (let s = 0; s < count; s++) this.encodeStep(encoder, profiler);
+    for (let s = 0; s < count; s++) this.encodeStep(encoder, profiler, s === count - 1);
     profiler?.resolve(encoder);
     this.device.queue.submit([encoder.finish()]);
   }
@@ -296,6 +322,8 @@ export class Simulation {
     this.writeTimeStep();
     await this.stagesFor(this.sort);
     await this.prepareFeatures();
+    // A new list capacity: the inspector's neighbour buffer follows it.
+    if (this.inspectedId !== null && this.inspector?.capacity !== neighbourCapacity(this.particles.neighbourStride)) await this.setInspected(this.inspectedId);
   }
 
   /** Compiles the user's push into the step (or out of it). */
@@ -341,6 +369,59 @@ export class Simulation {
     }
     this.uploadParticles(positions, velocities);
     this.stepCount = 0;
+    // The inspected particle is found again after the first step (or dropped if it is gone).
+    if (this.inspectedId !== null) {
+      if (this.inspectedId < count) this.inspector?.select(this.inspectedId);
+      else this.dropInspector();
+    }
+  }
+
+  /**
+   * Inspects particle `id` (its index in the initial fill, which follows it through every sort),
+   * or stops inspecting (null): the inspect pass exists only in between. Its values come from
+   * the last step of each frame (encodeStep's `last`), or from encodeInspection after a pick.
+   */
+  async setInspected(id: number | null): Promise<void> {
+    if (id === null) {
+      this.dropInspector();
+      return;
+    }
+    const count = this.particles.count;
+    if (!Number.isInteger(id) || id < 0 || id >= count)
+      throw new RangeError(`there is no particle ${id} to inspect: the ids run from 0 to ${(count - 1).toLocaleString('en')}`);
+    const capacity = neighbourCapacity(this.particles.neighbourStride);
+    if (this.inspector?.capacity !== capacity) {
+      const pass = await InspectPass.create(this.device, this.buffers, this.features, capacity, this.cellsPerH);
+      this.inspector?.destroy();
+      this.inspector = pass;
+      pass.bind(this.resources);
+    }
+    this.inspector.select(id);
+    this.inspectedId = id;
+  }
+
+  /** The particle inspected now, or null. */
+  get inspected(): number | null {
+    return this.inspectedId;
+  }
+
+  /**
+   * Encodes the inspect pass on its own (after a pick while no step runs): the last step's values,
+   * from what that step read. Nothing before the first step (the sorted buffers hold no step yet).
+   */
+  encodeInspection(encoder: GPUCommandEncoder): void {
+    if (this.stepCount > 0) this.inspector?.encode(encoder);
+  }
+
+  /** The inspection's readback (see InspectPass.encodeReadback); null when nothing is inspected or one is pending. */
+  encodeInspectionReadback(encoder: GPUCommandEncoder): (() => Promise<Inspection | null>) | null {
+    return this.inspector?.encodeReadback(encoder) ?? null;
+  }
+
+  private dropInspector(): void {
+    this.inspector?.destroy();
+    this.inspector = undefined;
+    this.inspectedId = null;
   }
 
   /** Builds the statistics reduction (only simulations whose stats are shown need it). */
@@ -496,6 +577,7 @@ export class Simulation {
   }
 
   destroy(): void {
+    this.dropInspector();
     this.timestep?.destroy();
     for (const set of this.stageSets.values()) set.destroy();
     this.stageSets.clear();
@@ -515,7 +597,7 @@ export class Simulation {
     const f = this.features;
     const passes = [...this.stageSets.values()].flatMap((set) => set.passes);
     this.applyBudget();
-    await Promise.all([...passes.filter(isFeatured).map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f)]);
+    await Promise.all([...passes.filter(isFeatured).map((p) => p.setFeatures(f)), this.timestep?.setFeatures(f), this.inspector?.setFeatures(f)]);
   }
 
   private async stagesFor(sort: SortMethod): Promise<StageSet> {
@@ -585,6 +667,7 @@ export class Simulation {
     for (const set of this.stageSets.values()) for (const pass of set.passes) pass.bind(r);
     this.timestep?.bind(r);
     this.statsPass?.bind(r);
+    this.inspector?.bind(r);
   }
 
   /** u32s per particle of the neighbour list: a count, the slots, one spare; no slots without the list. */

@@ -64,6 +64,33 @@ export const STEP_STATE = structLayout('StepState', [
   ['densityUnconverged', 'u32'],
 ]);
 
+/**
+ * Host layout of `struct Inspection` in shaders/inspect.wgsl: one particle's values from the last
+ * step, written by the inspect pass (the host writes `id` and reads the rest back).
+ */
+export const INSPECTION = structLayout('Inspection', [
+  ['id', 'u32'],
+  ['slot', 'u32'],
+  ['listed', 'u32'],
+  ['recorded', 'u32'],
+  ['voxel', 'vec3i'],
+  ['searchRadius', 'i32'],
+  ['gridOrigin', 'vec3f'],
+  ['cellSize', 'f32'],
+  ['position', 'vec3f'],
+  ['h', 'f32'],
+  ['velocity', 'vec3f'],
+  ['density', 'f32'],
+  ['pressureAcceleration', 'vec3f'],
+  ['pressure', 'f32'],
+  ['viscosityAcceleration', 'vec3f'],
+  ['dt', 'f32'],
+  ['artificialAcceleration', 'vec3f'],
+  ['solver', 'u32'],
+  ['gravity', 'vec3f'],
+  ['pushAcceleration', 'vec3f'],
+]);
+
 /** Host layout of `struct DfsphParams` in shaders/dfsph-common.wgsl (DFSPH scenes only). */
 export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['workgroups', 'vec2u'],
@@ -234,7 +261,7 @@ export function packDfsphParams(
   });
 }
 
-/** Every uniform struct of the simulation with the shader file that declares it (checked by tests). */
+/** Every struct the host packs or decodes, with the shader file that declares it (checked by tests, as uniforms). */
 export const SIM_UNIFORM_STRUCTS = [
   { layout: SIM_PARAMS, shader: 'common.wgsl' },
   { layout: SCAN_LEVEL, shader: 'prefix-sum.wgsl' },
@@ -242,4 +269,5 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: STEP_STATE, shader: 'common.wgsl' },
   { layout: WALL_TABLE, shader: 'ghost-walls.wgsl' },
   { layout: DFSPH_PARAMS, shader: 'dfsph-common.wgsl' },
+  { layout: INSPECTION, shader: 'inspect.wgsl' },
 ] as const;

@@ -1,0 +1,82 @@
+// The inspector: one particle's view of the last step, for a student to read off (src/sim/passes/
+// inspect.ts). Run after the step, on what the step read — the sorted, packed state of its start —
+// through the force pass's own formulas (force-terms.wgsl), so the values are the step's, not a
+// second estimate. One thread per sorted slot; the one holding the inspected id writes:
+// its slot, voxel, density, pressure, each term's acceleration, and its neighbours within h (the
+// slots the density pass listed, and their ids).
+//
+// DFSPH: its pressure acceleration is not a pair sum of the state but what the density solve did
+// to the velocity, (v_end − v*)/dt − the non-pressure terms, with v* = v + a_non-pressure dt.
+
+@group(0) @binding(4) var<storage, read> currentVelocities: array<vec4f>;  // after the step, sorted
+@group(0) @binding(5) var<storage, read> sortedIds: array<u32>;
+@group(0) @binding(8) var<storage, read_write> inspection: Inspection;
+@group(0) @binding(9) var<storage, read_write> inspectedNeighbours: array<vec2u>;  // (slot, id)
+
+// Host layout: INSPECTION in src/sim/uniforms.ts.
+struct Inspection {
+  id: u32,                      // written by the host: the particle to inspect
+  slot: u32,                    // its index after the sort (NOT_FOUND until the pass finds it)
+  listed: u32,                  // neighbours within h the density pass found (> capacity: the list overflowed)
+  recorded: u32,                // of those, how many inspectedNeighbours holds
+  voxel: vec3i,                 // the grid voxel it was sorted into
+  searchRadius: i32,            // voxels searched on each side
+  gridOrigin: vec3f,
+  cellSize: f32,
+  position: vec3f,              // at the step's start [m]
+  h: f32,
+  velocity: vec3f,              // at the step's start [m/s]
+  density: f32,                 // [kg/m³]
+  pressureAcceleration: vec3f,  // [m/s²]
+  pressure: f32,                // the equation of state's p [Pa] (WCSPH)
+  viscosityAcceleration: vec3f,
+  dt: f32,                      // the next step's dt [s]
+  artificialAcceleration: vec3f,
+  solver: u32,                  // 0 WCSPH, 1 DFSPH
+  gravity: vec3f,
+  pushAcceleration: vec3f,
+}
+
+const NOT_FOUND: u32 = 0xffffffffu;
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let i = threadIndex(gid, workgroups);
+  if (i >= params.particleCount || sortedIds[i] != inspection.id) { return; }
+  let terms = accelerationsOf(i);
+  let dt = state.dt;
+  var out: Inspection;
+  out.id = inspection.id;
+  out.slot = i;
+  out.voxel = cellCoords(terms.x);
+  out.searchRadius = SEARCH_RADIUS;
+  out.gridOrigin = params.gridOrigin;
+  out.cellSize = params.cellSize;
+  out.position = terms.x;
+  out.h = params.h;
+  out.velocity = terms.v;
+  out.density = terms.rho;
+  out.pressure = terms.p;
+  out.pressureAcceleration = terms.pressure;
+  out.viscosityAcceleration = terms.viscosity;
+  out.artificialAcceleration = terms.artificial;
+  out.gravity = params.gravity;
+  out.pushAcceleration = terms.push;
+  out.dt = dt;
+  out.solver = select(1u, 0u, PRESSURE);
+  if (!PRESSURE) {
+    let nonPressure = params.gravity + terms.viscosity + terms.artificial + terms.push;
+    out.pressureAcceleration = (currentVelocities[i].xyz - terms.v) / dt - nonPressure;
+  }
+  // The list holds the slots within h (itself left out); past its capacity it overflowed and the
+  // loops walked the grid instead: the inspector then shows the count, not the set.
+  let base = i * params.neighbourStride;
+  let capacity = params.neighbourStride - 2u;
+  out.listed = neighbourList[base];
+  out.recorded = min(out.listed, capacity);
+  for (var k = 0u; k < out.recorded; k++) {
+    let j = neighbourList[base + 1u + k];
+    inspectedNeighbours[k] = vec2u(j, sortedIds[j]);
+  }
+  inspection = out;
+}

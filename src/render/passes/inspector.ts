@@ -1,0 +1,93 @@
+import { createRenderPipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { renderShaderSource } from '../shaders.ts';
+import { INSPECTOR_TERMS } from '../inspector-terms.ts';
+
+/** Segments of each of the support sphere's three great circles. */
+const CIRCLE_SEGMENTS = 48;
+/** Line-list vertices: three circles, two boxes of 12 edges, three segments per arrow. */
+const LINE_VERTICES = 2 * (3 * CIRCLE_SEGMENTS + 24 + 3 * INSPECTOR_TERMS.length);
+
+/** What the overlay reads: the simulation's inspection, its neighbours, the current positions. */
+export interface InspectionSource {
+  readonly inspection: GPUBuffer;
+  readonly neighbours: GPUBuffer;
+  /** Neighbours the inspection can hold (markers drawn: one more, the particle). */
+  readonly capacity: number;
+  readonly positions: GPUBuffer;
+}
+
+const ALPHA_BLEND: GPUBlendState = {
+  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
+  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
+};
+
+/**
+ * The inspector's overlay over the finished image (shaders/inspector.wgsl): markers on the
+ * inspected particle and its neighbours, its support sphere, voxel and searched voxels, and its
+ * accelerations as arrows — all placed on the GPU from the inspection buffer, so the overlay is
+ * never a frame behind the particles. Built the first time a particle is inspected.
+ */
+export class InspectorPass {
+  private group?: { key: readonly GPUBuffer[]; group: GPUBindGroup };
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly dataLayout: GPUBindGroupLayout,
+    private readonly markers: GPURenderPipeline,
+    private readonly lines: GPURenderPipeline,
+  ) {}
+
+  static async create(device: GPUDevice, format: GPUTextureFormat, uniformLayout: GPUBindGroupLayout): Promise<InspectorPass> {
+    const storage = (binding: number): GPUBindGroupLayoutEntry => ({ binding, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } });
+    const dataLayout = device.createBindGroupLayout({ label: 'inspector', entries: [storage(0), storage(1), storage(2)] });
+    const layout = device.createPipelineLayout({ label: 'inspector', bindGroupLayouts: [uniformLayout, dataLayout] });
+    const code = renderShaderSource('inspector');
+    const constants = { CIRCLE_SEGMENTS, ARROWS: INSPECTOR_TERMS.length };
+    const target: GPUColorTargetState = { format, blend: ALPHA_BLEND };
+    const [markers, lines] = await Promise.all([
+      createRenderPipeline(device, 'inspector markers', code, (module) => ({
+        layout,
+        vertex: { module, entryPoint: 'vsMarker', constants },
+        fragment: { module, entryPoint: 'fsMarker', targets: [target], constants },
+        primitive: { topology: 'triangle-strip' },
+      })),
+      createRenderPipeline(device, 'inspector lines', code, (module) => ({
+        layout,
+        vertex: { module, entryPoint: 'vsLines', constants },
+        fragment: { module, entryPoint: 'fsLines', targets: [target], constants },
+        primitive: { topology: 'line-list' },
+      })),
+    ]);
+    return new InspectorPass(device, dataLayout, markers, lines);
+  }
+
+  encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, source: InspectionSource, profiler?: GpuProfiler): void {
+    const pass = encoder.beginRenderPass({
+      label: 'inspector',
+      colorAttachments: [{ view: output, loadOp: 'load', storeOp: 'store' }],
+      timestampWrites: profiler?.passTimestamps('inspector'),
+    });
+    pass.setBindGroup(0, uniforms);
+    pass.setBindGroup(1, this.dataGroup(source));
+    pass.setPipeline(this.lines);
+    pass.draw(LINE_VERTICES);
+    pass.setPipeline(this.markers);
+    pass.draw(4, source.capacity + 1);
+    pass.end();
+  }
+
+  /** The bind group, made again only when the simulation replaced one of its buffers. */
+  private dataGroup(s: InspectionSource): GPUBindGroup {
+    const key = [s.inspection, s.neighbours, s.positions] as const;
+    if (!this.group || this.group.key.some((b, k) => b !== key[k])) {
+      const group = this.device.createBindGroup({
+        label: 'inspector',
+        layout: this.dataLayout,
+        entries: key.map((buffer, binding) => ({ binding, resource: { buffer } })),
+      });
+      this.group = { key, group };
+    }
+    return this.group.group;
+  }
+}

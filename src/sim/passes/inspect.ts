@@ -1,0 +1,187 @@
+import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import type { StepFeatures } from '../features.ts';
+import { INSPECTION } from '../uniforms.ts';
+import { KernelVariants } from '../variants.ts';
+import { computePass, type SimResources, type SimStage } from '../stage.ts';
+
+type TermFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean; PRESSURE: boolean };
+
+const NOT_FOUND = 0xffffffff;
+type Vec3 = [number, number, number];
+
+/** One particle's values in the last step (shaders/inspect.wgsl's Inspection), read back. */
+export interface Inspection {
+  readonly id: number;
+  /** Its index after the sort: the slot the passes gave it. */
+  readonly slot: number;
+  /** The grid voxel it was sorted into, and the voxels searched on each side of it. */
+  readonly voxel: Vec3;
+  readonly searchRadius: number;
+  readonly gridOrigin: Vec3;
+  /** Edge of the grid's voxels [m]. */
+  readonly cellSize: number;
+  /** Smoothing radius h [m]. */
+  readonly h: number;
+  /** At the step's start [m], [m/s]. */
+  readonly position: Vec3;
+  readonly velocity: Vec3;
+  /** [kg/m³] */
+  readonly density: number;
+  /** The equation of state's p [Pa] (WCSPH; null with DFSPH, whose pressure is the solves'). */
+  readonly pressure: number | null;
+  /** Each term's acceleration [m/s²]; DFSPH's pressure is what its density solve did. */
+  readonly accelerations: { readonly pressure: Vec3; readonly viscosity: Vec3; readonly artificial: Vec3; readonly gravity: Vec3; readonly push: Vec3 };
+  /** Neighbours within h the density pass found; more than `neighbours` holds where the list overflowed. */
+  readonly neighbourCount: number;
+  /** The neighbours' ids (and their slots), as listed; empty where the list overflowed. */
+  readonly neighbours: readonly number[];
+  readonly neighbourSlots: readonly number[];
+  readonly solver: 'wcsph' | 'dfsph';
+}
+
+/** Decodes the inspection buffer and its neighbour list; null when the particle was not found. */
+export function decodeInspection(header: ArrayBuffer, neighbours: Uint32Array): Inspection | null {
+  const view = new DataView(header);
+  const field = INSPECTION.byName;
+  const u = (name: keyof typeof field) => view.getUint32(field[name].offset, true);
+  const f = (name: keyof typeof field) => view.getFloat32(field[name].offset, true);
+  const v3 = (name: keyof typeof field, int = false): Vec3 => {
+    const at = field[name].offset;
+    const read = (k: number) => (int ? view.getInt32(at + 4 * k, true) : view.getFloat32(at + 4 * k, true));
+    return [read(0), read(1), read(2)];
+  };
+  if (u('slot') === NOT_FOUND) return null;
+  const listed = u('listed');
+  const recorded = u('recorded');
+  const overflowed = listed > recorded;
+  const slots: number[] = [], ids: number[] = [];
+  if (!overflowed)
+    for (let k = 0; k < recorded; k++) {
+      slots.push(neighbours[2 * k]);
+      ids.push(neighbours[2 * k + 1]);
+    }
+  const solver = u('solver') === 0 ? 'wcsph' : 'dfsph';
+  return {
+    id: u('id'),
+    slot: u('slot'),
+    voxel: v3('voxel', true),
+    searchRadius: view.getInt32(field.searchRadius.offset, true),
+    gridOrigin: v3('gridOrigin'),
+    cellSize: f('cellSize'),
+    h: f('h'),
+    position: v3('position'),
+    velocity: v3('velocity'),
+    density: f('density'),
+    pressure: solver === 'wcsph' ? f('pressure') : null,
+    accelerations: {
+      pressure: v3('pressureAcceleration'),
+      viscosity: v3('viscosityAcceleration'),
+      artificial: v3('artificialAcceleration'),
+      gravity: v3('gravity'),
+      push: v3('pushAcceleration'),
+    },
+    neighbourCount: listed,
+    neighbours: ids,
+    neighbourSlots: slots,
+    solver,
+  };
+}
+
+/**
+ * The inspector's pass: after the last step of a frame (before the timestep pass, so the step's
+ * dt is still in the step state), the force terms of one particle, by id, through the force pass's
+ * own formulas (shaders/force-terms.wgsl), with its neighbour list. Built only while a particle is
+ * inspected; the inspection and its staging copy are read back without waiting for the GPU.
+ */
+export class InspectPass implements SimStage {
+  readonly label = 'inspect';
+  /** The Inspection struct, then (slot, id) of up to `capacity` neighbours. */
+  readonly buffer: GPUBuffer;
+  readonly neighbours: GPUBuffer;
+  private readonly staging: GPUBuffer;
+  private readonly kernels: KernelVariants<TermFlags>;
+  private resources?: SimResources;
+  private busy = false;
+
+  private constructor(
+    private readonly device: GPUDevice,
+    private readonly registry: BufferRegistry,
+    readonly capacity: number,
+    searchRadius: number,
+  ) {
+    this.kernels = new KernelVariants(device, {
+      label: 'inspect',
+      shader: 'inspect',
+      constants: { SEARCH_RADIUS: searchRadius },
+      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'read-only-storage', 'storage', 'storage'],
+    });
+    this.buffer = registry.create({ label: 'inspection', size: INSPECTION.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST });
+    this.neighbours = registry.create({ label: 'inspected neighbours', size: 8 * capacity, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
+    this.staging = registry.create({ label: 'inspection staging', size: INSPECTION.size + 8 * capacity, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+  }
+
+  /** capacity: the neighbour list's; searchRadius: voxels searched on each side. */
+  static async create(device: GPUDevice, registry: BufferRegistry, features: StepFeatures, capacity: number, searchRadius: number): Promise<InspectPass> {
+    const pass = new InspectPass(device, registry, capacity, searchRadius);
+    await pass.setFeatures(features);
+    return pass;
+  }
+
+  setFeatures(f: StepFeatures): Promise<void> {
+    return this.kernels.select({
+      VISCOSITY: f.viscosity,
+      INTERACTION: f.interaction,
+      PISTON: f.piston,
+      GHOST_WALLS: f.ghostWalls,
+      ARTIFICIAL_VISCOSITY: f.artificialViscosity,
+      PRESSURE: f.solver === 'wcsph',
+    });
+  }
+
+  /** Inspects particle `id` from the next encode on (nothing is found until then). */
+  select(id: number): void {
+    const header = new Uint32Array(INSPECTION.size / 4);
+    header[INSPECTION.byName.id.offset / 4] = id;
+    header[INSPECTION.byName.slot.offset / 4] = NOT_FOUND;
+    this.device.queue.writeBuffer(this.buffer, 0, header);
+  }
+
+  bind(r: SimResources): void {
+    this.resources = r;
+    const p = r.particles;
+    this.kernels.bind([r.params, p.packedPositions, p.packedVelocities, r.grid.cellStart, p.current.velocities, p.sorted.ids, r.stepState, p.neighbourList, this.buffer, this.neighbours]);
+    this.kernels.bindWalls(r.walls);
+  }
+
+  encode(encoder: GPUCommandEncoder): void {
+    const r = this.resources!;
+    computePass(encoder, this.label, undefined, (pass) => this.kernels.dispatch(pass, r.particles.count));
+  }
+
+  /**
+   * Encodes a copy of the inspection for a readback that does not stall the frame; submit, then
+   * await the returned function. Null while the previous readback is still being read.
+   */
+  encodeReadback(encoder: GPUCommandEncoder): (() => Promise<Inspection | null>) | null {
+    if (this.busy) return null;
+    this.busy = true;
+    encoder.copyBufferToBuffer(this.buffer, 0, this.staging, 0, INSPECTION.size);
+    encoder.copyBufferToBuffer(this.neighbours, 0, this.staging, INSPECTION.size, this.neighbours.size);
+    const staging = this.staging;
+    return async () => {
+      try {
+        await staging.mapAsync(GPUMapMode.READ);
+        const bytes = staging.getMappedRange().slice(0);
+        staging.unmap();
+        return decodeInspection(bytes.slice(0, INSPECTION.size), new Uint32Array(bytes, INSPECTION.size));
+      } finally {
+        this.busy = false;
+      }
+    };
+  }
+
+  destroy(): void {
+    // A readback still in flight fails with an AbortError, as the simulation's snapshots do.
+    for (const b of [this.buffer, this.neighbours, this.staging]) this.registry.destroy(b);
+  }
+}
