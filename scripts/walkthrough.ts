@@ -1,7 +1,8 @@
 /**
- * npm run walkthrough [-- --out docs] [--only push,overlay,no-webgpu,scene-change]: the screenshots of docs/walkthrough.md, taken headless
+ * npm run walkthrough [-- --out docs] [--only push,overlay,no-webgpu,scene-change,inspector]: the screenshots of docs/walkthrough.md, taken headless
  * (SwiftShader) from the app as a new user meets it: a push, the stats overlay, the compiling and
- * no-WebGPU cards, the wheel hint, a change of scene with the slow-device offer. The stills of
+ * no-WebGPU cards, the wheel hint, a change of scene with the slow-device offer; and the particle
+ * inspector of docs/architecture.md (docs/pipeline/inspector.png). The stills of
  * `npm run shot -- --time` are taken by that command (see docs/walkthrough.md).
  */
 import path from 'node:path';
@@ -19,6 +20,7 @@ const browser = await launchBrowser();
 
 const FIXTURE = '/tests/browser/fixtures/first-use.ts';
 const DEMO = '/tests/browser/fixtures/demo.ts';
+const INSPECTOR = '/tests/browser/fixtures/inspector.ts';
 const a = 0.05715;
 
 const call = <T>(page: Page, module: string, name: string, ...callArgs: unknown[]) =>
@@ -116,6 +118,23 @@ try {
       .then(() => true, () => false);
     if (!offered) console.log('walkthrough: no smaller count offered (the step fits a frame here)');
     await shot(page, 'scene-change');
+    await page.close();
+  }
+  // 6. The inspector: a particle inside the collapsing dam break at 0.1 s, close up.
+  if (want('inspector')) {
+    const page = await open('/index.html?scene=dam-break&particles=8000&realtime=0&substeps=50&controls=0&stats=0', 900, 560);
+    await call(page, DEMO, 'ready', '#fluid', 2);
+    while ((await call<{ com: number[]; time: number }>(page, DEMO, 'centreOfMass', '#fluid')).time < 0.1) await call(page, DEMO, 'advance', '#fluid', 100);
+    await call(page, DEMO, 'pause', '#fluid');
+    const depth = a / 2; // the dam break's tank (src/scenes/catalog.ts)
+    const id = await call<number>(page, INSPECTOR, 'particleNearest', '#fluid', [0.9 * a, 0.35 * a, depth / 2]);
+    await call(page, INSPECTOR, 'frameCamera', '#fluid', [0.95 * a, 0.35 * a, depth / 2], 0.16);
+    await call(page, DEMO, 'setParams', '#fluid', { inspect: id });
+    await page.waitForFunction(() => /density/.test((document.getElementById('fluid') as unknown as { inspectorText: string }).inspectorText), { timeout: 600_000 });
+    await call(page, DEMO, 'frames', '#fluid', 3);
+    const file = path.join(outDir, 'pipeline', 'inspector.png') as `${string}.png`;
+    await page.screenshot({ path: file });
+    console.log(`walkthrough: wrote ${file}`);
     await page.close();
   }
 } finally {

@@ -5,7 +5,7 @@
 //              rest degenerate;
 //   vsLines    a line list: three great circles of the support sphere (radius h), the particle's
 //              voxel and the block of voxels searched, and one arrow per acceleration term.
-// Drawn without depth: the particles inside the water are what it shows.
+// Drawn without depth, lines over markers: the particles inside the water are what it shows.
 
 // Host layout: INSPECTION in src/sim/uniforms.ts (declared in shaders/inspect.wgsl).
 struct Inspection {
@@ -55,11 +55,11 @@ fn vsMarker(@builtin(vertex_index) vertex: u32, @builtin(instance_index) instanc
   let particle = instance == arrayLength(&inspectedNeighbours);
   if (!particle && instance >= inspection.recorded) { return out; }
   var slot = inspection.slot;
-  var radius = 1.4 * render.particleRadius;
+  var radius = 0.8 * render.particleRadius;
   out.color = vec3f(1.0, 0.2, 0.15);
   if (!particle) {
     slot = inspectedNeighbours[instance].x;
-    radius = 0.8 * render.particleRadius;
+    radius = 0.45 * render.particleRadius;
     out.color = vec3f(1.0, 0.72, 0.1);
   }
   let center = (render.view * vec4f(positions[slot].xyz, 1.0)).xyz;
@@ -144,7 +144,7 @@ fn vsLines(@builtin(vertex_index) vertex: u32) -> LineOut {
     if (c == 1u) { offset = vec3f(u.x, 0.0, u.y); }
     if (c == 2u) { offset = vec3f(u.x, u.y, 0.0); }
     world = x + offset;
-    out.color = vec4f(0.9, 0.9, 1.0, 0.55);
+    out.color = vec4f(1.0, 1.0, 1.0, 0.85);
   } else if (segment < BOXES) {
     let e = segment - CIRCLES;
     let voxelLo = inspection.gridOrigin + vec3f(inspection.voxel) * inspection.cellSize;

@@ -31,7 +31,7 @@ canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block
 .sph-legend[hidden] { display: none; }
 .sph-legend-bar { height: 8px; margin: 3px 0 2px; border-radius: 2px; }
 .sph-legend-scale { display: flex; justify-content: space-between; }
-.sph-inspector { position: absolute; right: 8px; bottom: 8px; width: 350px; box-sizing: border-box; max-width: calc(100% - 16px); max-height: calc(100% - 16px); overflow-y: auto;
+.sph-inspector { position: absolute; right: 8px; bottom: 8px; width: 390px; box-sizing: border-box; max-width: calc(100% - 16px); max-height: calc(100% - 16px); overflow-y: auto;
   padding: 4px 8px 6px; background: rgba(10, 14, 20, 0.78); border-radius: 4px; font: 11px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; }
 .sph-inspector[hidden] { display: none; }
 .sph-inspector-head { display: flex; justify-content: space-between; align-items: center; font-weight: 600; }

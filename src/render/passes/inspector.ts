@@ -70,10 +70,10 @@ export class InspectorPass {
     });
     pass.setBindGroup(0, uniforms);
     pass.setBindGroup(1, this.dataGroup(source));
-    pass.setPipeline(this.lines);
-    pass.draw(LINE_VERTICES);
     pass.setPipeline(this.markers);
     pass.draw(4, source.capacity + 1);
+    pass.setPipeline(this.lines);
+    pass.draw(LINE_VERTICES);
     pass.end();
   }
 
