@@ -17,12 +17,14 @@ export interface FluidHandle {
   pause(): void;
   /** Advances exactly `count` steps in the next frame (also while paused). */
   step(count?: number): void;
+  /** Runs the next pass of the step in the next frame, pausing first (the 'pass' event names it). */
+  stepPass(): void;
   reset(): Promise<void>;
   /** Applies values; resolves to the rejected ones (each names the parameter and its range). */
   setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]>;
   readonly params: Readonly<ParamValues>;
   readonly isRunning: boolean;
-  /** Subscribes to 'stats', 'change', 'error' or 'reset'; returns an unsubscribe function. */
+  /** Subscribes to 'stats', 'change', 'error', 'reset', 'pass' or 'inspection'; returns an unsubscribe function. */
   on<K extends keyof FluidAppEvents>(event: K, listener: (payload: FluidAppEvents[K]) => void): () => void;
   /** Stops the frame loop and frees every GPU buffer and texture of this instance. */
   destroy(): void;
@@ -64,6 +66,7 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
     play: () => app.play(),
     pause: () => app.pause(),
     step: (count = 1) => app.step(count),
+    stepPass: () => app.stepPass(),
     reset: () => app.reset(),
     setParams: (changes) => app.setParams(changes),
     get params() {

@@ -15,6 +15,8 @@ import { WebGpuUnavailableError } from '../gpu/device.ts';
 import { slowDeviceSuggestion } from './slow-device.ts';
 import { ColorLegend } from './color-legend.ts';
 import { InspectorPanel } from './inspector-panel.ts';
+import { PipelinePanel } from './pipeline-panel.ts';
+import { PASS_GUIDE } from './pipeline-guide.ts';
 import { neighbourCapacity } from '../sim/uniforms.ts';
 import { ELEMENT_CSS, NARROW_WIDTH } from './styles.ts';
 
@@ -53,6 +55,7 @@ export class SphFluidElement extends HTMLElement {
   private readonly stats: StatsOverlay;
   private readonly legend: ColorLegend;
   private readonly inspector: InspectorPanel;
+  private readonly pipeline: PipelinePanel;
   /** The next click picks a particle to inspect (the panel's "pick a particle"). */
   private pickArmed = false;
   private readonly panelContainer: HTMLElement;
@@ -76,13 +79,14 @@ export class SphFluidElement extends HTMLElement {
     this.messages = new MessageList(document);
     this.stats = new StatsOverlay(document);
     this.legend = new ColorLegend(document);
+    this.pipeline = new PipelinePanel(document);
     this.inspector = new InspectorPanel(document, () => this.app?.scene.params.restDensity ?? 1000, () => void this.setParams({ inspect: -1 }));
     this.panelContainer = document.createElement('div');
     this.panelContainer.className = 'sph-panel';
     this.stats.element.hidden = true; // until the simulation runs
     this.card = new CenterCard(document);
     this.hint = new Hint(document);
-    container.append(this.canvas, this.stats.element, this.legend.element, this.hint.element, this.card.element, this.panelContainer, this.inspector.element, this.messages.element);
+    container.append(this.canvas, this.stats.element, this.legend.element, this.hint.element, this.card.element, this.panelContainer, this.pipeline.element, this.inspector.element, this.messages.element);
     this.root.append(style, container);
     this.resetReady();
   }
@@ -115,6 +119,11 @@ export class SphFluidElement extends HTMLElement {
     return this.card.text;
   }
 
+  /** The pipeline panel's text ('' outside the pipeline mode). */
+  get pipelineText(): string {
+    return this.pipeline.textContent;
+  }
+
   /** The inspector panel's text ('' while nothing is inspected). */
   get inspectorText(): string {
     return this.inspector.text;
@@ -133,8 +142,14 @@ export class SphFluidElement extends HTMLElement {
     this.app?.pause();
     this.syncPanel();
   }
+  /** Advances `count` steps, or in the pipeline mode `count` passes. */
   step(count = 1): void {
-    this.app?.step(count);
+    if (!this.app?.params.pipeline) {
+      this.app?.step(count);
+      return;
+    }
+    for (let k = 0; k < count; k++) this.app.stepPass();
+    this.syncPanel();
   }
   reset(): Promise<void> {
     return this.app ? this.app.reset() : Promise.resolve();
@@ -240,10 +255,12 @@ export class SphFluidElement extends HTMLElement {
       },
     });
     this.inspector.update(app.simulation.inspected, null);
+    this.showPipeline(app);
     this.updateLegend(app);
     this.cleanups.push(
       app.events.on('stats', (s) => {
         this.stats.update(s);
+        this.pipeline.noteTimes(s.passes);
         this.offerFewerParticles(s);
         this.dispatch('sph-stats', s);
       }),
@@ -254,8 +271,18 @@ export class SphFluidElement extends HTMLElement {
       }),
       app.events.on('warning', (w) => this.showWarning(w)),
       app.events.on('inspection', (i) => this.inspector.update(app.simulation.inspected, i)),
+      app.events.on('pass', (p) => {
+        this.pipeline.passRan(p.label, p.index, p.labels);
+        if (PASS_GUIDE[p.label]?.offsets)
+          app.simulation
+            .readGrid()
+            .then((grid) => this.pipeline.showOffsets(grid))
+            .catch(() => undefined); // a rebuilt simulation: the next pass shows them again
+        this.updateLegend(app);
+      }),
       app.events.on('change', (c) => {
         if (c.keys.includes('inspect') || c.keys.includes('scene') || c.keys.includes('particles')) this.inspector.update(app.simulation.inspected, null);
+        this.showPipeline(app);
         this.stats.element.hidden = !c.values.stats;
         this.panelContainer.hidden = !c.values.controls;
         this.updateLegend(app);
@@ -304,6 +331,13 @@ export class SphFluidElement extends HTMLElement {
    * On a device too slow for the count (the median step of a few frames over the budget), offers
    * once per scene and count a smaller count that fits, as a message with a one-click action.
    */
+  /** The pipeline panel, in the pipeline mode. */
+  private showPipeline(app: FluidApp): void {
+    const labels = app.simulation.passLabels.filter((l) => l !== 'inspect');
+    if (!app.params.pipeline) this.pipeline.reset();
+    this.pipeline.show(app.params.pipeline, labels, app.simulation.passesDone);
+  }
+
   /** The legend of the colour mode, with what the pipeline modes label: the voxel edge, the count, the lists' capacity. */
   private updateLegend(app: FluidApp): void {
     const sim = app.simulation;

@@ -11,6 +11,7 @@ import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type Scene
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { Simulation, type Inspection } from '../sim/simulation.ts';
 import { pickParticle } from './pick.ts';
+import { PASS_GUIDE } from './pipeline-guide.ts';
 import type { Ray } from './push-geometry.ts';
 import type { StepStateReadback } from '../sim/step-state.ts';
 import { solverOf } from '../physics/parameters.ts';
@@ -69,6 +70,8 @@ export interface FluidAppEvents {
   error: { message: string; error?: unknown };
   warning: AppWarning;
   reset: { particles: number };
+  /** A pass run by stepPass(): its label, its place in the step, and the step's passes. */
+  pass: { label: string; index: number; labels: readonly string[] };
   /** The inspected particle's values of the last step (null: not found yet, e.g. before the first step). */
   inspection: Inspection | null;
 }
@@ -92,6 +95,9 @@ export class FluidApp {
   private lastFrameTime = 0;
   private simTime = 0;
   private pendingSteps = 0;
+  private pendingPasses = 0;
+  /** The colour mode and view show what a pass wrote, not the user's (until the step is complete). */
+  private passColor = false;
   /** Timestamp queries only while the stats are shown (created on first use). */
   private profilerInstance?: GpuProfiler;
   private lastFluidStats: FluidStats | null = null;
@@ -143,7 +149,7 @@ export class FluidApp {
   ) {
     this.values = values;
     this.setup = setup;
-    this.running = !values.paused;
+    this.running = !values.paused && !values.pipeline;
     this.context = context;
     this.format = format;
     this.camera = new OrbitCamera(scenePose(setup));
@@ -207,6 +213,15 @@ export class FluidApp {
   step(count = 1): void {
     if (!Number.isInteger(count) || count < 1) throw new RangeError(`step count must be a whole number ≥ 1, got ${count}`);
     this.pendingSteps += count;
+  }
+
+  /**
+   * Runs the next pass of the step in the next frame (the pipeline mode's →), pausing first; the
+   * particles are then coloured by what it wrote (src/app/pipeline-guide.ts) until the step ends.
+   */
+  stepPass(): void {
+    this.running = false;
+    this.pendingPasses++;
   }
 
   /** Refills the scene's fluid at rest. */
@@ -294,6 +309,7 @@ export class FluidApp {
     const previous = this.values;
     this.values = next;
     if (keys.includes('paused')) this.running = !next.paused;
+    if (keys.includes('pipeline') && next.pipeline) this.running = false;
     if (keys.includes('sort')) await this.simulation.setSortMethod(next.sort);
     if (keys.includes('index')) await this.simulation.setIndexMethod(next.index);
     if (keys.includes('interaction') || keys.includes('scene')) await this.simulation.setInteractionEnabled(SCENES[next.scene].interaction && next.interaction);
@@ -423,6 +439,7 @@ export class FluidApp {
     this.lastFrame = { steps, wallMs: frameMs };
     // Only the first step of a frame is timed: the profiler has a fixed number of slots per frame.
     for (let s = 0; s < steps; s++) this.simulation.encodeStep(encoder, timed && s === 0 ? this.profiler : undefined, s === steps - 1);
+    const passes = this.encodePasses(encoder, timed);
     if (steps === 0 && this.inspectionStale) this.simulation.encodeInspection(encoder);
     this.inspectionStale = false;
     const inspection = this.simulation.encodeInspectionReadback(encoder);
@@ -453,6 +470,7 @@ export class FluidApp {
       this.lastGpuDone = done;
     }).finally(() => this.framesInFlight--);
     this.report(frame, frameMs, steps, statsEncoded, timed).catch((e: unknown) => this.readbackFailed(e));
+    for (const pass of passes) this.events.emit('pass', pass);
     if (inspection)
       inspection()
         .then((values) => {
@@ -466,6 +484,30 @@ export class FluidApp {
           if (!this.destroyed && resetCount === this.resetCount) this.lastLiveError = e;
         })
         .catch((e: unknown) => this.readbackFailed(e));
+  }
+
+  /**
+   * The passes stepPass() asked for, and the colour that shows what the last one wrote, on the
+   * particles as spheres (the user's own colour and view at a step's boundary). Takes effect in this frame when that colour's pipeline is
+   * built; the first time, from a later frame.
+   */
+  private encodePasses(encoder: GPUCommandEncoder, timed: boolean): { label: string; index: number; labels: readonly string[] }[] {
+    const done: { label: string; index: number; labels: readonly string[] }[] = [];
+    for (; this.pendingPasses > 0; this.pendingPasses--) {
+      const labels = this.simulation.passLabels.filter((l) => l !== 'inspect');
+      const index = this.simulation.passesDone;
+      done.push({ label: this.simulation.encodeNextPass(encoder, timed ? this.profiler : undefined), index, labels });
+    }
+    const last = done.at(-1);
+    const shown = last && this.simulation.passesDone > 0 ? (PASS_GUIDE[last.label]?.color ?? null) : null;
+    if (last || (this.passColor && this.simulation.passesDone === 0)) {
+      // Mid-step the particles as spheres in the pass's colour; after the step, the user's view.
+      const settings = shown ? { colorMode: shown, view: 'spheres' as const } : { colorMode: this.values.color, view: this.values.view };
+      this.passColor = shown !== null;
+      const now = this.renderer.current;
+      if (settings.colorMode !== now.colorMode || settings.view !== now.view) void this.serialise(() => this.renderer.setSettings(settings));
+    }
+    return done;
   }
 
   /**

@@ -37,6 +37,7 @@ export interface ParamValues {
   sort: SortMethod;
   index: IndexMethod;
   paused: boolean;
+  pipeline: boolean;
   iterations: number;
   smoothing: SmoothingMethod;
   color: ColorMode;
@@ -168,6 +169,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     group: 'time', effect: 'sort',
   },
   paused: { kind: 'boolean', default: false, label: 'paused', help: 'Start paused.', group: 'time', effect: 'page' },
+  pipeline: {
+    kind: 'boolean', default: false, label: 'step pass by pass',
+    help: 'Pauses, and → (or "step") runs the next pass of the step — grid insert, sort, index, density, forces, time step — with what it does beside it and the particles coloured by what it wrote.',
+    group: 'time', effect: 'page',
+  },
   iterations: {
     kind: 'number', integer: true, unit: '', default: 30, min: 0, max: 100, step: 1,
     label: 'curvature-flow iterations', help: 'Smoothing steps of the depth (van der Laan et al. 2009) at a particle radius of 3 pixels on the grid the flow runs on; 0 shows the spheres.', group: 'render', effect: 'render',

@@ -175,6 +175,8 @@ export class Simulation {
   /** The bitonic path's index pass, once built. */
   private gridIndex?: GridIndexPass;
   private stepCount = 0;
+  /** The next pass encodeNextPass runs (0: none of the step yet). */
+  private passCursor = 0;
 
   private constructor(
     private readonly device: GPUDevice,
@@ -239,14 +241,20 @@ export class Simulation {
 
   /** The buffers the renderer reads (SimulationState). */
   get state(): SimulationState {
+    // Between the reorder and the solver's last pass, the step's state is the sorted copy: the
+    // passes in between read and write it in the sorted order, and `current` is still the last step's.
+    const labels = this.passes.map((p) => p.label);
+    const reordered = this.passCursor > labels.indexOf('reorder') && this.passCursor < labels.length - 1;
+    const state = reordered ? this.particles.sorted : this.particles.current;
     return {
-      positions: this.particles.current.positions,
-      velocities: this.particles.current.velocities,
+      positions: state.positions,
+      velocities: state.velocities,
       density: this.particles.density,
       neighbourList: this.particles.neighbourList,
       neighbourStride: this.particles.neighbourStride,
       count: this.particles.count,
-      inspection: this.inspector ? { buffer: this.inspector.buffer, neighbours: this.inspector.neighbours, capacity: this.inspector.capacity } : undefined,
+      // Mid-step the inspection (of the last step, in its order) does not match the buffers.
+      inspection: this.inspector && this.passCursor === 0 ? { buffer: this.inspector.buffer, neighbours: this.inspector.neighbours, capacity: this.inspector.capacity } : undefined,
     };
   }
 
@@ -270,10 +278,39 @@ export class Simulation {
    */
   encodeStep(encoder: GPUCommandEncoder, profiler?: GpuProfiler, last = false): void {
     const passes = this.passes;
-    for (const pass of passes.slice(0, -1)) pass.encode(encoder, profiler);
+    // A step begun pass by pass is finished: its remaining passes are this step.
+    for (const pass of passes.slice(this.passCursor, -1)) pass.encode(encoder, profiler);
+    this.passCursor = 0;
     if (last) this.inspector?.encode(encoder);
     passes[passes.length - 1].encode(encoder, profiler);
     this.stepCount++;
+  }
+
+  /**
+   * Encodes the next pass of the step (the slides' pipeline, one stage at a time); after the last
+   * one, the timestep pass, the step is complete and counted. Returns the pass's label. Running
+   * every pass of a step this way gives exactly the state one encodeStep gives.
+   */
+  encodeNextPass(encoder: GPUCommandEncoder, profiler?: GpuProfiler): string {
+    const passes = this.passes;
+    const pass = passes[this.passCursor];
+    pass.encode(encoder, profiler);
+    this.passCursor = (this.passCursor + 1) % passes.length;
+    if (this.passCursor === 0) this.stepCount++;
+    return pass.label;
+  }
+
+  /** Runs the rest of a step begun pass by pass (before anything that rebuilds the passes). */
+  private finishStep(): void {
+    if (this.passCursor === 0) return;
+    const encoder = this.device.createCommandEncoder({ label: 'finish the step' });
+    while (this.passCursor !== 0) this.encodeNextPass(encoder);
+    this.device.queue.submit([encoder.finish()]);
+  }
+
+  /** The passes of the step begun pass by pass that have run (0: at a step's boundary). */
+  get passesDone(): number {
+    return this.passCursor;
   }
 
   private get passes(): SimStage[] {
@@ -296,6 +333,7 @@ export class Simulation {
    * is switched on or off (e.g. viscosity 0 ↔ > 0), everything else is one uniform write.
    */
   async setParameters(params: SphParameters): Promise<void> {
+    this.finishStep();
     const constants = deriveConstants(params);
     const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
     checkCapacity(this.device.limits, this.particles.count, grid.cellCount, this.listStride(params));
@@ -341,6 +379,7 @@ export class Simulation {
   }
 
   async setSortMethod(sort: SortMethod): Promise<void> {
+    this.finishStep();
     await this.stagesFor(sort);
     this.sort = sort;
   }
@@ -369,6 +408,7 @@ export class Simulation {
     }
     this.uploadParticles(positions, velocities);
     this.stepCount = 0;
+    this.passCursor = 0;
     // The inspected particle is found again after the first step (or dropped if it is gone).
     if (this.inspectedId !== null) {
       if (this.inspectedId < count) this.inspector?.select(this.inspectedId);
@@ -718,7 +758,9 @@ export class Simulation {
     q.writeBuffer(this.particles.current.positions, 0, pos4);
     q.writeBuffer(this.particles.current.velocities, 0, vel4);
     q.writeBuffer(this.particles.current.ids, 0, ids);
-    q.writeBuffer(this.particles.density, 0, new Float32Array(n));
+    // Before the first step no density has been summed: ρ0 reads as "no deviation" (the density
+    // colour, the spray's isolation test), where zeros would read as every particle alone.
+    q.writeBuffer(this.particles.density, 0, new Float32Array(n).fill(this.params.restDensity));
     if (this.dfsph) q.writeBuffer(this.dfsph.warmStart, 0, new Float32Array(2 * n));
     q.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
     // The step state's solve counters start again from zero: so does what the budget learnt.
