@@ -14,6 +14,7 @@ export default defineConfig({
         index: resolve(root, 'index.html'),
         embed: resolve(root, 'embed.html'),
         course: resolve(root, 'course-example.html'),
+        coursePipeline: resolve(root, 'course-pipeline.html'),
         bench: resolve(root, 'bench.html'),
       },
     },

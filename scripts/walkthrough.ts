@@ -1,8 +1,8 @@
 /**
- * npm run walkthrough [-- --out docs] [--only push,overlay,no-webgpu,scene-change,inspector]: the screenshots of docs/walkthrough.md, taken headless
+ * npm run walkthrough [-- --out docs] [--only push,overlay,no-webgpu,scene-change,inspector,pipeline]: the screenshots of docs/walkthrough.md, taken headless
  * (SwiftShader) from the app as a new user meets it: a push, the stats overlay, the compiling and
  * no-WebGPU cards, the wheel hint, a change of scene with the slow-device offer; and the particle
- * inspector of docs/architecture.md (docs/pipeline/inspector.png). The stills of
+ * inspector and the pipeline mode's passes of docs/architecture.md (docs/pipeline/). The stills of
  * `npm run shot -- --time` are taken by that command (see docs/walkthrough.md).
  */
 import path from 'node:path';
@@ -21,6 +21,7 @@ const browser = await launchBrowser();
 const FIXTURE = '/tests/browser/fixtures/first-use.ts';
 const DEMO = '/tests/browser/fixtures/demo.ts';
 const INSPECTOR = '/tests/browser/fixtures/inspector.ts';
+const PIPELINE = '/tests/browser/fixtures/pipeline.ts';
 const a = 0.05715;
 
 const call = <T>(page: Page, module: string, name: string, ...callArgs: unknown[]) =>
@@ -135,6 +136,32 @@ try {
     const file = path.join(outDir, 'pipeline', 'inspector.png') as `${string}.png`;
     await page.screenshot({ path: file });
     console.log(`walkthrough: wrote ${file}`);
+    await page.close();
+  }
+  // 7. The pipeline mode: each pass of one step of the dam break at 0.15 s, with its panel.
+  if (want('pipeline')) {
+    const page = await open('/index.html?scene=dam-break&particles=2048&realtime=0&substeps=50&controls=0', 900, 560);
+    await call(page, DEMO, 'ready', '#fluid', 2);
+    while ((await call<{ com: number[]; time: number }>(page, DEMO, 'centreOfMass', '#fluid')).time < 0.15) await call(page, DEMO, 'advance', '#fluid', 100);
+    await call(page, DEMO, 'setParams', '#fluid', { pipeline: true });
+    await call(page, DEMO, 'frames', '#fluid', 2);
+    await page.focus('#fluid');
+    type View = { text: string; passesDone: number; lastPass: string; colorMode: string; view: string };
+    for (let k = 1; ; k++) {
+      const before = await call<View>(page, PIPELINE, 'pipelineView', '#fluid');
+      await page.keyboard.press('ArrowRight');
+      // Until the pass has run, its colour is drawn and its GPU time has come back.
+      let v = before;
+      while (v.passesDone === before.passesDone || !/GPU [\d.]+ ms/.test(v.text) || (v.passesDone > 0 && v.view !== 'spheres')) {
+        await new Promise((r) => setTimeout(r, 200));
+        v = await call<View>(page, PIPELINE, 'pipelineView', '#fluid');
+      }
+      await call(page, DEMO, 'frames', '#fluid', 3);
+      const file = path.join(outDir, 'pipeline', `pass-${k}-${v.lastPass.replace(/ /g, '-')}.png`) as `${string}.png`;
+      await page.screenshot({ path: file });
+      console.log(`walkthrough: wrote ${file}`);
+      if (v.passesDone === 0) break;
+    }
     await page.close();
   }
 } finally {

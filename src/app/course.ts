@@ -1,4 +1,4 @@
-/** course-example.html: registers <sph-fluid> for the page's two embedded simulations. */
+/** course-example.html and course-pipeline.html: register <sph-fluid> for the pages' embedded simulations. */
 import { defineSphFluid } from './element.ts';
 
 defineSphFluid();

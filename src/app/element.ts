@@ -278,8 +278,8 @@ export class SphFluidElement extends HTMLElement {
             .readGrid()
             .then((grid) => this.pipeline.showOffsets(grid))
             .catch(() => undefined); // a rebuilt simulation: the next pass shows them again
-        this.updateLegend(app);
       }),
+      app.events.on('render', () => this.updateLegend(app)),
       app.events.on('change', (c) => {
         if (c.keys.includes('inspect') || c.keys.includes('scene') || c.keys.includes('particles')) this.inspector.update(app.simulation.inspected, null);
         this.showPipeline(app);

@@ -4,8 +4,8 @@ import { PARAMS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { checkValues, type ParamError } from '../params/validate.ts';
 import { formatNumber } from '../params/format.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
-import { Renderer } from '../render/renderer.ts';
-import { renderSettings } from './render-settings.ts';
+import { Renderer, type RenderSettings } from '../render/renderer.ts';
+import { colorRange, renderSettings } from './render-settings.ts';
 import { SCENES } from '../scenes/catalog.ts';
 import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
@@ -70,6 +70,8 @@ export interface FluidAppEvents {
   error: { message: string; error?: unknown };
   warning: AppWarning;
   reset: { particles: number };
+  /** The renderer's settings changed without a parameter change (the pipeline mode's views). */
+  render: Readonly<RenderSettings>;
   /** A pass run by stepPass(): its label, its place in the step, and the step's passes. */
   pass: { label: string; index: number; labels: readonly string[] };
   /** The inspected particle's values of the last step (null: not found yet, e.g. before the first step). */
@@ -502,10 +504,15 @@ export class FluidApp {
     const shown = last && this.simulation.passesDone > 0 ? (PASS_GUIDE[last.label]?.color ?? null) : null;
     if (last || (this.passColor && this.simulation.passesDone === 0)) {
       // Mid-step the particles as spheres in the pass's colour; after the step, the user's view.
-      const settings = shown ? { colorMode: shown, view: 'spheres' as const } : { colorMode: this.values.color, view: this.values.view };
+      const colorMode = shown ?? this.values.color;
+      const settings = { colorMode, view: shown ? ('spheres' as const) : this.values.view, colorRange: colorRange(colorMode, this.values, this.setup) };
       this.passColor = shown !== null;
       const now = this.renderer.current;
-      if (settings.colorMode !== now.colorMode || settings.view !== now.view) void this.serialise(() => this.renderer.setSettings(settings));
+      if (settings.colorMode !== now.colorMode || settings.view !== now.view)
+        void this.serialise(async () => {
+          await this.renderer.setSettings(settings);
+          this.events.emit('render', this.renderer.current);
+        });
     }
     return done;
   }

@@ -1,5 +1,6 @@
 import type { ParamValues } from '../params/schema.ts';
 import type { RenderSettings } from '../render/renderer.ts';
+import type { ColorMode } from '../render/passes/spheres.ts';
 import type { SceneSetup } from '../scenes/setup.ts';
 
 /**
@@ -18,6 +19,11 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
     absorption: v.absorption,
     spray: v.spray,
     inspect: v.inspect >= 0,
-    colorRange: v.color === 'density' ? 0.05 : Math.sqrt(2 * Math.abs(v.gravity) * (setup.scene.domain.max[1] - setup.scene.domain.min[1])) || 1,
+    colorRange: colorRange(v.color, v, setup),
   };
+}
+
+/** The top of the colour map for a colour mode: 5 % density deviation, or the free-fall speed √(2gH). */
+export function colorRange(mode: ColorMode, v: ParamValues, setup: SceneSetup): number {
+  return mode === 'density' ? 0.05 : Math.sqrt(2 * Math.abs(v.gravity) * (setup.scene.domain.max[1] - setup.scene.domain.min[1])) || 1;
 }

@@ -4,6 +4,7 @@ import type { PassByPass } from './fixtures/pipeline.ts';
 import { decodePng, type Image } from './harness/png.ts';
 
 const FIXTURE = '/tests/browser/fixtures/pipeline.ts';
+type View = { text: string; colorMode: string; view: string; passesDone: number; steps: number; running: boolean };
 
 describe('stepping through the pipeline pass by pass', () => {
   const page = usePage();
@@ -31,7 +32,6 @@ describe('stepping through the pipeline pass by pass', () => {
 describe('the pipeline mode on the demo page', () => {
   const page = usePage('/index.html?particles=2048&pipeline=1&stats=0&controls=0');
   const DEMO = '/tests/browser/fixtures/demo.ts';
-  type View = { text: string; colorMode: string; view: string; passesDone: number; steps: number; running: boolean };
   const view = () => page().run<View>(FIXTURE, 'pipelineView', '#fluid');
   // The canvas alone: the panel and legend over it (hidden for the shot) change with each pass too.
   const shot = async () => {
@@ -94,6 +94,32 @@ describe('the pipeline mode on the demo page', () => {
     const end = await view();
     expect(end.steps).toBe(start.steps + 1);
     expect(end.passesDone).toBe(0);
+    expect(p.errors).toEqual([]);
+  });
+});
+
+describe('the course page built from the pipeline mode and the inspector', () => {
+  const page = usePage('/course-pipeline.html');
+  const DEMO = '/tests/browser/fixtures/demo.ts';
+
+  it('runs the slides\' pipeline pass by pass in one element and inspects a particle in the other, on one device', async () => {
+    const p = page();
+    await p.page.setViewport({ width: 860, height: 1400 });
+    for (const id of ['#passes', '#particle']) await p.run(DEMO, 'ready', id, 1);
+    await p.run(DEMO, 'pause', '#particle');
+    const passes = await p.run<View>(FIXTURE, 'pipelineView', '#passes');
+    expect(passes.running).toBe(false);
+    expect(passes.text).toContain('press → to run');
+    expect(passes.text).toContain('bitonic-sort');
+    expect(passes.text).toContain('grid-index');
+    const particle = await p.page.evaluate(async () => {
+      const el = document.getElementById('particle') as unknown as { inspectorText: string };
+      for (let k = 0; k < 600 && !/density/.test(el.inspectorText); k++) await new Promise((r) => setTimeout(r, 100));
+      return el.inspectorText;
+    });
+    expect(particle).toContain('particle 1100');
+    expect(particle).toMatch(/density [\d.]+ kg\/m³/);
+    expect(await p.run<boolean>(DEMO, 'sharesDevice', '#passes', '#particle')).toBe(true);
     expect(p.errors).toEqual([]);
   });
 });
