@@ -11,7 +11,7 @@ struct RenderParams {
   thicknessScale: f32,        // thickness splats are this many times the sphere radius
   absorption: f32,            // Beer-Lambert coefficient [1/m] of the thickness term
   neighbourStride: f32,       // u32 per particle of the neighbour lists (neighbour colour mode)
-  _pad2: f32,
+  stiffness: f32,            // k of the equation of state p = p0 + k(ρ − ρ0) (pressure colour mode)
   backgroundTop: vec3f,
   depthThreshold: f32,        // depth jump [m] treated as a silhouette by the curvature flow
   backgroundBottom: vec3f,
@@ -30,7 +30,7 @@ struct RenderParams {
   inverseView: mat4x4f,       // view → world (the eye at column 3)
   lightViewProjection: mat4x4f, // world → the light's orthographic view (the light-thickness map)
   worldLight: vec3f,          // world space, unit, towards the light (lightDirection in the world)
-  _pad4: f32,
+  restPressure: f32,          // p0 of the equation of state
 }
 
 // The screen rectangle (G-buffer pixels) that holds all fluid pixels, found on the GPU each frame.

@@ -52,6 +52,21 @@ fn vsDensity(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @
   return quad(vertex, position.xyz, colorMap(0.5 + 0.5 * (density / render.restDensity - 1.0) / render.colorRange));
 }
 
+// Pressure [Pa] on the colour map from 0 to colorRange (the hydrostatic pressure at the tank's
+// floor): WCSPH's equation of state p = p0 + k(ρ − ρ0) of the particle's density; DFSPH's the
+// pressure its density solve held, p = ρ² S/dt (S/dt the solve's accumulated stiffness,
+// src/sim/simulation.ts readDfsphPressure).
+@vertex
+fn vsPressure(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32) -> VertexOut {
+  let p = render.restPressure + render.stiffness * (density - render.restDensity);
+  return quad(vertex, position.xyz, colorMap(p / render.colorRange));
+}
+
+@vertex
+fn vsSolverPressure(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32, @location(2) stiffness: vec2f) -> VertexOut {
+  return quad(vertex, position.xyz, colorMap(density * density * stiffness.y / render.colorRange));
+}
+
 // Pipeline views: what the step's first stages did, on the particles.
 // Voxel: the voxel of the simulation's grid the particle is in (edge voxelSize from the domain's
 // corner, as the grid insert computes it, shaders/grid-insert.wgsl), each voxel its own colour from

@@ -14,6 +14,7 @@ import type { SceneId } from '../../src/scenes/types.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 import { median } from '../../src/validation/statistics.ts';
+import { frameInputs } from '../../src/app/frame-inputs.ts';
 
 export interface PruningPoint {
   scene: SceneId;
@@ -64,7 +65,7 @@ export async function runPruningBenchmark(config: { particles: number; width: nu
         profiler.begin();
         const encoder = device.createCommandEncoder();
         b.sim.encodeStep(encoder, profiler);
-        b.renderer.encode(encoder, target.createView(), { particles: b.sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity, voxelSize: b.sim.gridSpec.cellSize }, profiler);
+        b.renderer.encode(encoder, target.createView(), frameInputs(b.sim, setup.params, camera), profiler);
         profiler.resolve(encoder);
         device.queue.submit([encoder.finish()]);
         const timings = (await profiler.collect()) ?? [];

@@ -10,6 +10,7 @@ import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { Renderer, type SmoothingMethod } from '../../src/render/renderer.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 import { median } from '../../src/validation/statistics.ts';
+import { frameInputs } from '../../src/app/frame-inputs.ts';
 
 export interface RenderBenchConfig {
   counts: number[];
@@ -86,7 +87,7 @@ export async function measureRenderScene(config: Pick<RenderBenchConfig, 'width'
       for (let f = 0; f < config.frames; f++) {
         const encoder = device.createCommandEncoder();
         profiler.begin();
-        renderer.encode(encoder, target.createView(), { particles: sim.state, camera, domain: setup.params.domain, restDensity: setup.params.restDensity, voxelSize: sim.gridSpec.cellSize }, profiler);
+        renderer.encode(encoder, target.createView(), frameInputs(sim, setup.params, camera), profiler);
         profiler.resolve(encoder);
         device.queue.submit([encoder.finish()]);
         const timings = (await profiler.collect()) ?? [];

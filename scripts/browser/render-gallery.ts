@@ -11,6 +11,7 @@ import { renderSettings } from '../../src/app/render-settings.ts';
 import { buildScene, sceneDefaults, type SceneSetup } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
+import { frameInputs } from '../../src/app/frame-inputs.ts';
 
 let open: { gpu: Awaited<ReturnType<typeof acquireGpu>>; sim: Simulation; setup: SceneSetup; values: ParamValues } | undefined;
 
@@ -73,7 +74,7 @@ export async function renderGallery(request: { width: number; height: number; va
     await renderer.setSettings(renderSettings({ ...values, ...variant }, setup));
     renderer.resize(request.width, request.height);
     const encoder = device.createCommandEncoder();
-    renderer.encode(encoder, target.createView(), { particles: sim.state, camera: matrices, domain: setup.params.domain, restDensity: setup.params.restDensity, voxelSize: sim.gridSpec.cellSize });
+    renderer.encode(encoder, target.createView(), frameInputs(sim, setup.params, matrices));
     device.queue.submit([encoder.finish()]);
     images.push(toBase64(await readTexture(device, target, 4)));
   }

@@ -7,6 +7,7 @@ import { Renderer } from '../../src/render/renderer.ts';
 import { renderSettings } from '../../src/app/render-settings.ts';
 import { buildScene } from '../../src/scenes/setup.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
+import { frameInputs } from '../../src/app/frame-inputs.ts';
 
 export interface ShotRequest {
   values: ParamValues;
@@ -55,13 +56,7 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   const { domain } = setup.scene;
   const pose = { ...framingPose(domain.min, domain.max, setup.scene.camera.yaw, setup.scene.camera.pitch), ...request.camera };
   const encoder = device.createCommandEncoder();
-  renderer.encode(encoder, target.createView(), {
-    particles: sim.state,
-    camera: new OrbitCamera(pose).matrices(request.width / request.height),
-    domain: setup.params.domain,
-    restDensity: setup.params.restDensity,
-    voxelSize: sim.gridSpec.cellSize,
-  });
+  renderer.encode(encoder, target.createView(), frameInputs(sim, setup.params, new OrbitCamera(pose).matrices(request.width / request.height)));
   device.queue.submit([encoder.finish()]);
   const rgba = toBase64(await readTexture(device, target, 4));
   const result = { rgba, particles: sim.particleCount, simTime: clock.time, steps: sim.steps, adapter: adapterLabel(gpu.adapterDescription) };

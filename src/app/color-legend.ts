@@ -1,4 +1,5 @@
 import { colorMap } from '../render/color-map.ts';
+import { formatNumber } from '../params/format.ts';
 import type { RenderSettings } from '../render/renderer.ts';
 
 const STOPS = 11;
@@ -9,7 +10,7 @@ const VOXEL_STRIP = `linear-gradient(to right, ${['#d98c3f', '#4fb0c6', '#a3d65c
   .join(', ')})`;
 
 /**
- * The scale of the colour modes: for speed, density, sorted index and neighbour count the colour
+ * The scale of the colour modes: for speed, density, pressure, sorted index and neighbour count the colour
  * map as a bar with its ends and middle labelled in the mode's units; for voxels a strip of voxel
  * colours and the voxel's edge. Hidden in uniform colour and in views without colour.
  */
@@ -42,7 +43,7 @@ export class ColorLegend {
   }
 
   /**
-   * Shows the scale of the current mode (speed: 0 … range m/s; density: ρ/ρ0 − 1 in ± range;
+   * Shows the scale of the current mode (speed: 0 … range m/s; density: ρ/ρ0 − 1 in ± range; pressure: 0 … range Pa;
    * sorted: index 0 … N − 1; voxel: the grid's voxel edge; neighbours: 0 … the list's capacity).
    */
   update(settings: Pick<RenderSettings, 'colorMode' | 'colorRange' | 'view'>, grid: { voxelSize: number; particleCount: number; listCapacity: number }): void {
@@ -55,6 +56,7 @@ export class ColorLegend {
     const legend: Record<Exclude<typeof mode, 'uniform'>, { title: string; texts: string[] }> = {
       speed: { title: 'speed |v|', texts: ['0', `${(r / 2).toPrecision(2)}`, `≥ ${r.toPrecision(2)} m/s`] },
       density: { title: 'density ρ/ρ0 − 1', texts: [`≤ −${(100 * r).toPrecision(2)} %`, '0', `≥ +${(100 * r).toPrecision(2)} %`] },
+      pressure: { title: 'pressure p', texts: ['≤ 0', `${formatNumber(r / 2)}`, `≥ ${formatNumber(r)} Pa`] },
       sorted: { title: 'index after the sort', texts: ['0', `${Math.floor((n - 1) / 2).toLocaleString('en')}`, `${(n - 1).toLocaleString('en')}`] },
       voxel: { title: 'voxel of the grid (one colour each)', texts: ['', `edge ${(1000 * grid.voxelSize).toPrecision(3)} mm`, ''] },
       neighbours: { title: 'neighbours within h', texts: ['0', `${Math.round(grid.listCapacity / 2)}`, `≥ ${grid.listCapacity} (list full)`] },

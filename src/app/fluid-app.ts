@@ -6,6 +6,7 @@ import { formatNumber } from '../params/format.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer, type RenderSettings } from '../render/renderer.ts';
 import { colorRange, renderSettings } from './render-settings.ts';
+import { frameInputs } from './frame-inputs.ts';
 import { SCENES } from '../scenes/catalog.ts';
 import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
@@ -452,13 +453,7 @@ export class FluidApp {
     this.renderer.encode(
       encoder,
       this.context.getCurrentTexture().createView(),
-      {
-        particles: this.simulation.state,
-        camera: this.camera.matrices(this.canvas.width / this.canvas.height),
-        domain: this.setup.params.domain,
-        restDensity: this.setup.params.restDensity,
-        voxelSize: this.simulation.gridSpec.cellSize,
-      },
+      frameInputs(this.simulation, this.setup.params, this.camera.matrices(this.canvas.width / this.canvas.height)),
       timed ? this.profiler : undefined,
     );
     if (timed) this.profiler.resolve(encoder);

@@ -182,7 +182,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     kind: 'enum', options: ['curvature-flow', 'narrow-range'], default: 'curvature-flow', label: 'smoothing',
     help: 'Curvature flow of the depth (van der Laan et al. 2009), or the narrow-range filter (Truong & Yuksel 2018), both sized to the particles on screen.', group: 'render', effect: 'render',
   },
-  color: { kind: 'enum', options: ['uniform', 'speed', 'density', 'voxel', 'sorted', 'neighbours'], default: 'uniform', label: 'colour', help: 'Uniform water, or coloured by speed or density deviation; or by the pipeline: voxel (each voxel of the grid its own colour: the particles the grid insert gave one key), sorted (the index after the sort, 0 → N − 1: the order the passes visit) or neighbours (how many neighbours within h the density pass listed).', group: 'render', effect: 'render' },
+  color: { kind: 'enum', options: ['uniform', 'speed', 'density', 'pressure', 'voxel', 'sorted', 'neighbours'], default: 'uniform', label: 'colour', help: 'Uniform water, or coloured by speed, density deviation or pressure (0 to the hydrostatic pressure at the floor, ρ0 g H; DFSPH: its density solve\'s); or by the pipeline: voxel (each voxel of the grid its own colour: the particles the grid insert gave one key), sorted (the index after the sort, 0 → N − 1: the order the passes visit) or neighbours (how many neighbours within h the density pass listed).', group: 'render', effect: 'render' },
   view: {
     kind: 'enum', options: ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'], default: 'final',
     label: 'view', help: 'Final image or one of the debug views.', group: 'render', effect: 'render',

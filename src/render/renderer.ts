@@ -85,6 +85,9 @@ export interface FrameInputs {
   readonly restDensity: number;
   /** Edge of the simulation grid's voxels [m] (the voxel colour mode). */
   readonly voxelSize: number;
+  /** k [m²/s²] and p0 [Pa] of the equation of state (the pressure colour mode, WCSPH). */
+  readonly stiffness: number;
+  readonly restPressure: number;
 }
 
 /** How the curvature flow runs in a frame: its grid relative to the G-buffer (≤ 1) and its steps. */
@@ -393,7 +396,7 @@ export class Renderer {
         thicknessScale: 3,
         absorption: s.absorption,
         neighbourStride: frame.particles.neighbourStride,
-        _pad2: 0,
+        stiffness: frame.stiffness,
         backgroundTop: [0.86, 0.9, 0.95],
         depthThreshold: 4 * s.particleRadius,
         backgroundBottom: [0.32, 0.36, 0.42],
@@ -413,7 +416,7 @@ export class Renderer {
         inverseView,
         lightViewProjection: lightCamera.viewProjection,
         worldLight: WORLD_LIGHT,
-        _pad4: 0,
+        restPressure: frame.restPressure,
       };
     this.device.queue.writeBuffer(this.uniforms, 0, RENDER_PARAMS.pack(values));
     if (needs(s).shadow)

@@ -12,4 +12,6 @@ export interface ParticleSource {
   readonly count: number;
   /** While a particle is inspected: the inspection (shaders/inspect.wgsl), its neighbours' (slot, id), how many it holds. */
   readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
+  /** DFSPH's solve stiffness per particle, vec2f (divergence, density) S/dt, in the same order: p = ρ² · y. */
+  readonly solverPressure?: GPUBuffer;
 }

@@ -11,7 +11,7 @@ export const RENDER_PARAMS = structLayout('RenderParams', [
   ['thicknessScale', 'f32'],
   ['absorption', 'f32'],
   ['neighbourStride', 'f32'],
-  ['_pad2', 'f32'],
+  ['stiffness', 'f32'],
   ['backgroundTop', 'vec3f'],
   ['depthThreshold', 'f32'],
   ['backgroundBottom', 'vec3f'],
@@ -30,7 +30,7 @@ export const RENDER_PARAMS = structLayout('RenderParams', [
   ['inverseView', 'mat4x4f'],
   ['lightViewProjection', 'mat4x4f'],
   ['worldLight', 'vec3f'],
-  ['_pad4', 'f32'],
+  ['restPressure', 'f32'],
 ]);
 
 /** The values RENDER_PARAMS packs, one per field. */

@@ -30,7 +30,8 @@ export class DfsphBuffers {
     this.factors = registry.create({ label: 'dfsph factors', size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
     this.stiffness = registry.create({ label: 'dfsph stiffness', size: count * 4, usage: STORAGE });
     this.accumulated = registry.create({ label: 'dfsph accumulated stiffness', size: count * 8, usage: STORAGE });
-    this.warmStart = registry.create({ label: 'dfsph warm start', size: count * 8, usage: STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
+    // Also a vertex buffer: the pressure colour reads the density solve's stiffness from it.
+    this.warmStart = registry.create({ label: 'dfsph warm start', size: count * 8, usage: STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC | GPUBufferUsage.VERTEX });
     this.errors = registry.create({ label: 'dfsph errors', size: count * 4, usage: STORAGE });
     this.control = registry.create({ label: 'dfsph solve control', size: 2 * SOLVE_CONTROL_BYTES, usage: STORAGE | GPUBufferUsage.INDIRECT });
     this.params = registry.create({ label: 'dfsph params', size: DFSPH_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });

@@ -90,6 +90,8 @@ export interface SimulationState {
   readonly neighbourStride: number;
   readonly count: number;
   readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
+  /** DFSPH: the stiffness each solve held per particle, (divergence, density) S/dt; p = ρ² · density's. */
+  readonly solverPressure?: GPUBuffer;
 }
 
 /** Positions (xyzw), densities and the step state, read back without stalling (live validation). */
@@ -253,6 +255,7 @@ export class Simulation {
       neighbourList: this.particles.neighbourList,
       neighbourStride: this.particles.neighbourStride,
       count: this.particles.count,
+      solverPressure: this.dfsph?.warmStart,
       // Mid-step the inspection (of the last step, in its order) does not match the buffers.
       inspection: this.inspector && this.passCursor === 0 ? { buffer: this.inspector.buffer, neighbours: this.inspector.neighbours, capacity: this.inspector.capacity } : undefined,
     };

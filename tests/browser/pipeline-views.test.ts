@@ -51,4 +51,30 @@ describe('pipeline colour modes', () => {
       expect(changed).toBeGreaterThan(0.5 * pixels.length);
     }
   });
+
+  // The pool a/2 deep, settled (100 steps), seen from the side: the equation of state's pressure,
+  // on the map from 0 to 2 ρ0 g (a/2) (Müller's symmetrised force holds the water up at twice the
+  // hydrostatic pressure, docs/physics.md), rises from blue at the surface to red at the floor.
+  it('pressure colours the pool by its depth: the bottom third of the water redder than the top third', async () => {
+    const a = 0.05715;
+    const [result] = await render({ width: W, height: H, steps: 100, scene: 'pool', withDepth: true, settings: { view: 'spheres', showTank: false } }, [
+      { colorMode: 'pressure', colorRange: 2 * 1000 * 9.81 * (a / 2) },
+    ]);
+    const image = imageOf(result);
+    const depth = floatsOf(result.rawDepth!);
+    const rows = [...depth.keys()].filter((i) => depth[i] > 0).map((i) => Math.floor(i / W));
+    const top = Math.min(...rows), bottom = Math.max(...rows);
+    const redness = (from: number, to: number) => {
+      let sum = 0, n = 0;
+      for (const [i, d] of depth.entries()) {
+        const y = Math.floor(i / W);
+        if (d > 0 && y >= from && y < to) (sum += image.data[4 * i] - image.data[4 * i + 2]), n++;
+      }
+      return sum / n;
+    };
+    const third = (bottom - top) / 3;
+    const [upper, lower] = [redness(top, top + third), redness(bottom - third, bottom + 1)];
+    console.log(`pressure colour, red − blue: top third ${upper.toFixed(1)}, bottom third ${lower.toFixed(1)}`);
+    expect(lower - upper).toBeGreaterThan(60);
+  });
 });

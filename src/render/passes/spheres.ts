@@ -5,25 +5,32 @@ import { renderShaderSource } from '../shaders.ts';
 import type { ParticleSource } from '../types.ts';
 
 /**
- * What colours the particles: uniform water, speed, density deviation, or one of the pipeline's
- * data — the voxel each particle is in, its index after the sort, its neighbour count.
+ * What colours the particles: uniform water, speed, density deviation, pressure, or one of the
+ * pipeline's data — the voxel each particle is in, its index after the sort, its neighbour count.
  */
-export type ColorMode = 'uniform' | 'speed' | 'density' | 'voxel' | 'sorted' | 'neighbours';
+export type ColorMode = 'uniform' | 'speed' | 'density' | 'pressure' | 'voxel' | 'sorted' | 'neighbours';
 
 const POSITION: GPUVertexBufferLayout = {
   arrayStride: 16,
   stepMode: 'instance',
   attributes: [{ shaderLocation: 0, offset: 0, format: 'float32x4' }],
 };
+const DENSITY: GPUVertexBufferLayout = { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] };
+/** DFSPH's solve stiffness (divergence, density) per particle, for its pressure. */
+const SOLVER_STIFFNESS: GPUVertexBufferLayout = { arrayStride: 8, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 0, format: 'float32x2' }] };
 const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
   uniform: null,
   speed: { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] },
-  density: { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] },
+  density: DENSITY,
+  pressure: DENSITY,
   voxel: null,
   sorted: null,
   neighbours: null,
 };
-const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
+const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity', pressure: 'vsPressure', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
+
+/** A colour mode's pipeline; the pressure mode has a second for DFSPH, whose pressure is its solve's. */
+type PipelineKey = ColorMode | 'pressure-solver';
 
 /**
  * Impostor spheres: the G-buffer pass (linear depth, colour, hardware depth) and the additive
@@ -33,7 +40,7 @@ const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed
  * uniform, not part of the pipeline).
  */
 export class SpheresPass {
-  private readonly gbufferPipelines = new Map<ColorMode, GPURenderPipeline>();
+  private readonly gbufferPipelines = new Map<PipelineKey, GPURenderPipeline>();
   private readonly listsLayout: GPUBindGroupLayout;
   private readonly listsPipelineLayout: GPUPipelineLayout;
   private lists?: { buffer: GPUBuffer; group: GPUBindGroup };
@@ -66,13 +73,19 @@ export class SpheresPass {
     return new SpheresPass(device, layout, thickness, uniformLayout);
   }
 
-  /** Builds the colour mode's pipeline if it is not built yet. */
+  /** Builds the colour mode's pipeline(s) if they are not built yet. */
   async prepare(mode: ColorMode): Promise<void> {
-    if (this.gbufferPipelines.has(mode)) return;
+    const keys: PipelineKey[] = mode === 'pressure' ? ['pressure', 'pressure-solver'] : [mode];
+    await Promise.all(keys.filter((key) => !this.gbufferPipelines.has(key)).map((key) => this.build(key)));
+  }
+
+  private async build(key: PipelineKey): Promise<void> {
+    const mode: ColorMode = key === 'pressure-solver' ? 'pressure' : key;
     const second = SECOND_ATTRIBUTE[mode];
-    const pipeline = await createRenderPipeline(this.device, `spheres (${mode})`, renderShaderSource('spheres'), (module) => ({
+    const buffers = [POSITION, ...(second ? [second] : []), ...(key === 'pressure-solver' ? [SOLVER_STIFFNESS] : [])];
+    const pipeline = await createRenderPipeline(this.device, `spheres (${key})`, renderShaderSource('spheres'), (module) => ({
       layout: mode === 'neighbours' ? this.listsPipelineLayout : this.layout,
-      vertex: { module, entryPoint: ENTRY[mode], buffers: second ? [POSITION, second] : [POSITION] },
+      vertex: { module, entryPoint: key === 'pressure-solver' ? 'vsSolverPressure' : ENTRY[mode], buffers },
       fragment: {
         module,
         entryPoint: 'fsGBuffer',
@@ -81,11 +94,12 @@ export class SpheresPass {
       primitive: { topology: 'triangle-strip' },
       depthStencil: { format: GBuffer.HARDWARE_DEPTH_FORMAT, depthWriteEnabled: true, depthCompare: 'less' },
     }));
-    this.gbufferPipelines.set(mode, pipeline);
+    this.gbufferPipelines.set(key, pipeline);
   }
 
   encodeGBuffer(encoder: GPUCommandEncoder, g: GBuffer, particles: ParticleSource, mode: ColorMode, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
-    const pipeline = this.gbufferPipelines.get(mode);
+    const solverPressure = mode === 'pressure' ? particles.solverPressure : undefined;
+    const pipeline = this.gbufferPipelines.get(solverPressure ? 'pressure-solver' : mode);
     if (!pipeline) throw new Error(`colour mode ${mode} is not prepared`);
     const pass = encoder.beginRenderPass({
       label: 'spheres',
@@ -100,7 +114,8 @@ export class SpheresPass {
     pass.setBindGroup(0, uniforms);
     pass.setVertexBuffer(0, particles.positions);
     if (mode === 'speed') pass.setVertexBuffer(1, particles.velocities);
-    if (mode === 'density') pass.setVertexBuffer(1, particles.density);
+    if (mode === 'density' || mode === 'pressure') pass.setVertexBuffer(1, particles.density);
+    if (solverPressure) pass.setVertexBuffer(2, solverPressure);
     if (mode === 'neighbours') pass.setBindGroup(1, this.listsGroup(particles.neighbourList));
     pass.draw(4, particles.count);
     pass.end();
