@@ -87,19 +87,7 @@ struct LineOut {
   @location(0) @interpolate(flat) color: vec4f,
 }
 
-// Corner k (0-7) of the box [lo, hi] and the two corners of its edge e (0-11).
-fn boxCorner(lo: vec3f, hi: vec3f, k: u32) -> vec3f {
-  return select(lo, hi, vec3<bool>((k & 1u) != 0u, (k & 2u) != 0u, (k & 4u) != 0u));
-}
-
-fn boxEdge(lo: vec3f, hi: vec3f, e: u32, end: u32) -> vec3f {
-  // Four edges along each axis: the axis bit runs 0 → 1, the other two bits count the edge.
-  let axis = e / 4u;
-  let rest = e % 4u;
-  let low = (1u << axis) - 1u;
-  let k = (rest & low) | ((rest & ~low) << 1u) | (end << axis);
-  return boxCorner(lo, hi, k);
-}
+// boxEdge: render-common.wgsl.
 
 // Arrow a's acceleration, in the order of INSPECTOR_TERMS (src/render/passes/inspector.ts).
 fn arrowTerm(a: u32) -> vec3f {

@@ -119,3 +119,18 @@ fn environmentColor(origin: vec3f, dir: vec3f, footprint: f32) -> vec3f {
   if (t > 0.0) { return floorColor(origin + t * dir, t, footprint); }
   return skyColor(dir);
 }
+
+// Corner k (0-7) of the box [lo, hi], and end `end` (0, 1) of its edge e (0-11): the overlays'
+// wire boxes (inspector.wgsl, grid.wgsl).
+fn boxCorner(lo: vec3f, hi: vec3f, k: u32) -> vec3f {
+  return select(lo, hi, vec3<bool>((k & 1u) != 0u, (k & 2u) != 0u, (k & 4u) != 0u));
+}
+
+fn boxEdge(lo: vec3f, hi: vec3f, e: u32, end: u32) -> vec3f {
+  // Four edges along each axis: the axis bit runs 0 → 1, the other two bits count the edge.
+  let axis = e / 4u;
+  let rest = e % 4u;
+  let low = (1u << axis) - 1u;
+  let k = (rest & low) | ((rest & ~low) << 1u) | (end << axis);
+  return boxCorner(lo, hi, k);
+}

@@ -13,5 +13,6 @@ export function frameInputs(simulation: Simulation, params: SphParameters, camer
     voxelSize: simulation.gridSpec.cellSize,
     stiffness: params.stiffness,
     restPressure: params.restPressure,
+    grid: simulation.voxelOffsets,
   };
 }

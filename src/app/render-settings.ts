@@ -19,6 +19,7 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
     cullToFluid: v.cull,
     absorption: v.absorption,
     spray: v.spray,
+    grid: v.grid,
     inspect: v.inspect >= 0,
     colorRange: colorRange(v.color, v, setup),
   };

@@ -42,6 +42,7 @@ export interface ParamValues {
   smoothing: SmoothingMethod;
   color: ColorMode;
   view: ViewMode;
+  grid: boolean;
   inspect: number;
   radius: number;
   scale: number;
@@ -186,6 +187,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   view: {
     kind: 'enum', options: ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'], default: 'final',
     label: 'view', help: 'Final image or one of the debug views.', group: 'render', effect: 'render',
+  },
+  grid: {
+    kind: 'boolean', default: false, label: 'occupied voxels',
+    help: 'Draws the voxels of the grid (edge h/2) that hold particles, as the last step\'s voxel offsets give them, coloured by how many (1 blue … 4 or more red).',
+    group: 'render', effect: 'render',
   },
   inspect: {
     kind: 'number', integer: true, unit: '', default: -1, min: -1, max: 4_194_303, step: 1, label: 'inspect particle',

@@ -12,6 +12,7 @@ import { NarrowRangePass } from './passes/narrow-range.ts';
 import { ShadePass, type ViewMode } from './passes/shade.ts';
 import { SpheresPass, type ColorMode } from './passes/spheres.ts';
 import { InspectorPass } from './passes/inspector.ts';
+import { GridPass, type GridSource } from './passes/grid.ts';
 import type { ParticleSource } from './types.ts';
 import { RENDER_PARAMS, type RenderParamValues } from './uniforms.ts';
 
@@ -38,6 +39,8 @@ export interface RenderSettings {
   showTank: boolean;
   /** Isolated and fast particles drawn white as spray (final view). */
   spray: boolean;
+  /** Draw the occupied voxels of the simulation's grid over the view. */
+  grid: boolean;
   /** Draw the inspected particle's overlay (its neighbours, support sphere, voxels, accelerations). */
   inspect: boolean;
   /**
@@ -69,6 +72,7 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   colorRange: 1,
   showTank: true,
   spray: true,
+  grid: false,
   inspect: false,
   prune: true,
   flowRadiusPixels: 3,
@@ -88,6 +92,8 @@ export interface FrameInputs {
   /** k [m²/s²] and p0 [Pa] of the equation of state (the pressure colour mode, WCSPH). */
   readonly stiffness: number;
   readonly restPressure: number;
+  /** The grid's voxel offsets (the occupied-voxel overlay); undefined while they are incomplete. */
+  readonly grid?: GridSource;
 }
 
 /** How the curvature flow runs in a frame: its grid relative to the G-buffer (≤ 1) and its steps. */
@@ -111,15 +117,16 @@ export function flowPlan(iterations: number, radiusPixels: number, target: numbe
  * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
  * the water, absorbed as the view's is, so it needs absorption too.
  */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean; inspector: boolean } {
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean; grid: boolean; inspector: boolean } {
   const inspector = s.inspect;
+  const grid = s.grid;
   const environment = s.view === 'final';
   const spray = environment && s.spray;
   const smoothedView = s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals';
   const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
   if (!s.prune) {
     const flow = !narrowRange;
-    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, inspector };
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, grid, inspector };
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
@@ -131,6 +138,7 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
     environment,
     shadow: environment && s.absorption > 0,
     spray,
+    grid,
     inspector,
   };
 }
@@ -158,6 +166,8 @@ export class Renderer {
   private outputHeight = 0;
   private settings: RenderSettings;
   private smoothed?: GPUTexture;
+  /** The occupied-voxel overlay, built the first time it is shown. */
+  private gridPass?: GridPass;
   /** The inspector's overlay, built the first time a particle is inspected. */
   private inspector?: InspectorPass;
   /** The flow's grid and steps of the last frame (before the first: the G-buffer's grid). */
@@ -233,6 +243,7 @@ export class Renderer {
       ...(n.environment ? ['environment'] : []),
       'shade',
       ...(n.spray ? ['spray'] : []),
+      ...(n.grid ? ['grid'] : []),
       ...(n.inspector ? ['inspector'] : []),
     ];
   }
@@ -243,10 +254,14 @@ export class Renderer {
     if (!(next.smoothingIterations >= 0 && next.smoothingIterations <= 100 && Number.isInteger(next.smoothingIterations)))
       throw new RangeError(`smoothing iterations must be a whole number in 0-100, got ${next.smoothingIterations}`);
     if (!(next.resolutionScale > 0 && next.resolutionScale <= 1)) throw new RangeError(`resolution scale must be in (0, 1], got ${next.resolutionScale}`);
-    await Promise.all([this.spheres.prepare(next.colorMode), this.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined]);
+    await Promise.all([this.spheres.prepare(next.colorMode), this.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined, next.grid ? this.prepareGrid() : undefined]);
     const rescale = next.resolutionScale !== this.settings.resolutionScale;
     this.settings = next;
     if (rescale && this.outputWidth > 0) this.resize(this.outputWidth, this.outputHeight);
+  }
+
+  private async prepareGrid(): Promise<void> {
+    this.gridPass ??= await GridPass.create(this.device, this.buffers, this.format, this.uniformLayout);
   }
 
   private async prepareInspector(): Promise<void> {
@@ -311,6 +326,7 @@ export class Renderer {
       { tank: s.showTank, spray: n.spray ? frame.particles : undefined },
       profiler,
     );
+    if (n.grid && this.gridPass && frame.grid) this.gridPass.encode(encoder, output, this.uniformGroup, frame.grid, profiler);
     const inspection = frame.particles.inspection;
     if (n.inspector && this.inspector && inspection)
       this.inspector.encode(encoder, output, this.uniformGroup, { inspection: inspection.buffer, neighbours: inspection.neighbours, capacity: inspection.capacity, positions: frame.particles.positions }, profiler);

@@ -33,8 +33,19 @@ export const RENDER_PARAMS = structLayout('RenderParams', [
   ['restPressure', 'f32'],
 ]);
 
+/** Host layout of `struct GridView` in shaders/grid.wgsl (the occupied-voxel overlay). */
+export const GRID_VIEW = structLayout('GridView', [
+  ['origin', 'vec3f'],
+  ['cellSize', 'f32'],
+  ['dims', 'vec3u'],
+  ['fullCount', 'f32'],
+]);
+
 /** The values RENDER_PARAMS packs, one per field. */
 export type RenderParamValues = Parameters<typeof RENDER_PARAMS.pack>[0];
 
 /** Every uniform struct of the renderer with the shader file that declares it (checked by tests). */
-export const RENDER_UNIFORM_STRUCTS = [{ layout: RENDER_PARAMS, shader: 'render-common.wgsl' }] as const;
+export const RENDER_UNIFORM_STRUCTS = [
+  { layout: RENDER_PARAMS, shader: 'render-common.wgsl' },
+  { layout: GRID_VIEW, shader: 'grid.wgsl' },
+] as const;

@@ -443,6 +443,19 @@ export class Simulation {
     this.inspectedId = id;
   }
 
+  /**
+   * The grid's voxel offsets (cellCount + 1 u32, each voxel's first sorted slot) and where its
+   * voxels lie, for the occupied-voxel view; undefined in a step begun pass by pass until its
+   * offsets are complete (before them the buffer holds the counts, or the last step's offsets).
+   */
+  get voxelOffsets(): { readonly cellStart: GPUBuffer; readonly origin: readonly [number, number, number]; readonly cellSize: number; readonly dims: readonly [number, number, number]; readonly cellCount: number } | undefined {
+    const labels = this.passes.map((p) => p.label);
+    const complete = Math.max(labels.indexOf('prefix-sum'), labels.indexOf('grid-index')) + 1;
+    if (this.passCursor > 0 && this.passCursor < complete) return undefined;
+    const g = this.gpuGrid;
+    return { cellStart: this.grid.cellStart, origin: g.origin, cellSize: g.cellSize, dims: g.dims, cellCount: g.cellCount };
+  }
+
   /** The particle inspected now, or null. */
   get inspected(): number | null {
     return this.inspectedId;

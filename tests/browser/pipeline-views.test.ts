@@ -77,4 +77,15 @@ describe('pipeline colour modes', () => {
     console.log(`pressure colour, red − blue: top third ${upper.toFixed(1)}, bottom third ${lower.toFixed(1)}`);
     expect(lower - upper).toBeGreaterThan(60);
   });
+
+  it('the occupied-voxel overlay draws the voxels that hold particles, and only when asked for', async () => {
+    const [without, withGrid] = await render({ width: W, height: H, steps: 50, settings: { view: 'spheres', showTank: false } }, [{ grid: false }, { grid: true }]);
+    expect(without.passLabels).not.toContain('grid');
+    expect(withGrid.passLabels.at(-1)).toBe('grid');
+    const [a, b] = [imageOf(without), imageOf(withGrid)];
+    let changed = 0;
+    for (let i = 0; i < a.data.length; i += 4) if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 30) changed++;
+    console.log(`occupied voxels: ${changed} pixels changed`);
+    expect(changed).toBeGreaterThan(1000);
+  });
 });

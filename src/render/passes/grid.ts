@@ -1,0 +1,85 @@
+import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import { createRenderPipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { renderShaderSource } from '../shaders.ts';
+import { GRID_VIEW } from '../uniforms.ts';
+
+/** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */
+export interface GridSource {
+  /** cellCount + 1 u32: each voxel's first sorted slot, the last one N. */
+  readonly cellStart: GPUBuffer;
+  readonly origin: readonly [number, number, number];
+  readonly cellSize: number;
+  readonly dims: readonly [number, number, number];
+  readonly cellCount: number;
+}
+
+/** Particles in a voxel at the top of the overlay's colour map. */
+const FULL_COUNT = 4;
+
+const ALPHA_BLEND: GPUBlendState = {
+  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
+  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
+};
+
+/**
+ * The occupied voxels of the grid (shaders/grid.wgsl) over the finished image: one instanced wire
+ * box per voxel, drawn where the voxel offsets give it particles. Built the first time it is asked for.
+ */
+export class GridPass {
+  private readonly view: GPUBuffer;
+  private group?: { cellStart: GPUBuffer; group: GPUBindGroup };
+
+  private constructor(
+    private readonly device: GPUDevice,
+    registry: BufferRegistry,
+    private readonly dataLayout: GPUBindGroupLayout,
+    private readonly pipeline: GPURenderPipeline,
+  ) {
+    this.view = registry.create({ label: 'grid view', size: GRID_VIEW.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  }
+
+  static async create(device: GPUDevice, registry: BufferRegistry, format: GPUTextureFormat, uniformLayout: GPUBindGroupLayout): Promise<GridPass> {
+    const dataLayout = device.createBindGroupLayout({
+      label: 'grid overlay',
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } },
+      ],
+    });
+    const layout = device.createPipelineLayout({ label: 'grid overlay', bindGroupLayouts: [uniformLayout, dataLayout] });
+    const pipeline = await createRenderPipeline(device, 'grid overlay', renderShaderSource('grid'), (module) => ({
+      layout,
+      vertex: { module, entryPoint: 'vsVoxel' },
+      fragment: { module, entryPoint: 'fsVoxel', targets: [{ format, blend: ALPHA_BLEND }] },
+      primitive: { topology: 'line-list' },
+    }));
+    return new GridPass(device, registry, dataLayout, pipeline);
+  }
+
+  encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, grid: GridSource, profiler?: GpuProfiler): void {
+    this.device.queue.writeBuffer(this.view, 0, GRID_VIEW.pack({ origin: grid.origin, cellSize: grid.cellSize, dims: grid.dims, fullCount: FULL_COUNT }));
+    if (this.group?.cellStart !== grid.cellStart)
+      this.group = {
+        cellStart: grid.cellStart,
+        group: this.device.createBindGroup({
+          label: 'grid overlay',
+          layout: this.dataLayout,
+          entries: [
+            { binding: 0, resource: { buffer: this.view } },
+            { binding: 1, resource: { buffer: grid.cellStart } },
+          ],
+        }),
+      };
+    const pass = encoder.beginRenderPass({
+      label: 'grid',
+      colorAttachments: [{ view: output, loadOp: 'load', storeOp: 'store' }],
+      timestampWrites: profiler?.passTimestamps('grid'),
+    });
+    pass.setPipeline(this.pipeline);
+    pass.setBindGroup(0, uniforms);
+    pass.setBindGroup(1, this.group.group);
+    pass.draw(24, grid.cellCount);
+    pass.end();
+  }
+}
