@@ -103,13 +103,8 @@ fn pressureOf(rho: f32) -> f32 {
   return max(params.restPressure + params.stiffness * (rho - params.restDensity), params.minPressure);
 }
 
-// The cubic spline DFSPH sums density with and differentiates (src/physics/kernels.ts), in q = r/h:
-// W = cubicScaled · cubicShape(q).
-fn cubicShape(q: f32) -> f32 {
-  if (q <= 0.5) { return (6.0 * q - 6.0) * q * q + 1.0; }
-  let w = 1.0 - q;
-  return 2.0 * w * w * w;
-}
+// poly6Shape and cubicShape, the kernels' shapes in q = r/h: shaders/kernel-shapes.wgsl, compiled
+// after this file (and shared with the render's density slice).
 
 // ∇W_cubic(r⃗) = cubicGradScale() · cubicPairFactor(r2) · r⃗ for 0 < r2 < h²: the factor is
 // 6 · cubicScaled / h = 48/(π h⁴), the pair factor (3q² − 2q)/r for q ≤ 1/2, −(1 − q)²/r beyond.

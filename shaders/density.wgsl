@@ -59,8 +59,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
           if (CUBIC_KERNEL) {
             sum += cubicShape(sqrt(r2) * params.invH);
           } else {
-            let w = 1.0 - r2 * invH2;
-            sum += w * w * w;
+            sum += poly6Shape(r2 * invH2);
           }
           if (j != i) {
             neighbourList[base + 1u + min(found, capacity)] = j;

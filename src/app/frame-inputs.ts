@@ -2,9 +2,14 @@ import type { SphParameters } from '../physics/parameters.ts';
 import type { CameraMatrices } from '../render/camera.ts';
 import type { FrameInputs } from '../render/renderer.ts';
 import type { Simulation } from '../sim/simulation.ts';
+import { kernelsForGpu } from '../sim/uniforms.ts';
+import { solverOf } from '../physics/parameters.ts';
 
 /** What a frame draws of a simulation: its buffers, the tank, what the colour modes read of the parameters. */
 export function frameInputs(simulation: Simulation, params: SphParameters, camera: CameraMatrices): FrameInputs {
+  const grid = simulation.voxelOffsets;
+  const cubic = solverOf(params) === 'dfsph';
+  const kernels = kernelsForGpu(params.smoothingRadius);
   return {
     particles: simulation.state,
     camera,
@@ -13,6 +18,11 @@ export function frameInputs(simulation: Simulation, params: SphParameters, camer
     voxelSize: simulation.gridSpec.cellSize,
     stiffness: params.stiffness,
     restPressure: params.restPressure,
-    grid: simulation.voxelOffsets,
+    grid,
+    // The density slice sums the solver's own kernel: DFSPH's cubic spline, else poly6.
+    slice:
+      grid?.positions !== undefined
+        ? { grid, positions: grid.positions, h: params.smoothingRadius, kernelScale: simulation.derived.particleMass * (cubic ? kernels.cubicScaled : kernels.poly6Scaled), cubic, domain: params.domain }
+        : undefined,
   };
 }

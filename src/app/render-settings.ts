@@ -20,6 +20,7 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
     absorption: v.absorption,
     spray: v.spray,
     grid: v.grid,
+    slice: v.slice,
     inspect: v.inspect >= 0,
     colorRange: colorRange(v.color, v, setup),
   };

@@ -43,6 +43,7 @@ export interface ParamValues {
   color: ColorMode;
   view: ViewMode;
   grid: boolean;
+  slice: boolean;
   inspect: number;
   radius: number;
   scale: number;
@@ -191,6 +192,11 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   grid: {
     kind: 'boolean', default: false, label: 'occupied voxels',
     help: 'Draws the voxels of the grid (edge h/2) that hold particles, as the last step\'s voxel offsets give them, coloured by how many (1 blue … 4 or more red).',
+    group: 'render', effect: 'render',
+  },
+  slice: {
+    kind: 'boolean', default: false, label: 'density slice',
+    help: 'Draws the SPH density ρ(x) = Σ m W(|x − x_j|, h) on the vertical plane through the middle of the tank, as ρ/ρ0 − 1 in ±5 % (the density colour map), summed at every pixel from the grid.',
     group: 'render', effect: 'render',
   },
   inspect: {

@@ -13,6 +13,7 @@ import { ShadePass, type ViewMode } from './passes/shade.ts';
 import { SpheresPass, type ColorMode } from './passes/spheres.ts';
 import { InspectorPass } from './passes/inspector.ts';
 import { GridPass, type GridSource } from './passes/grid.ts';
+import { DensitySlicePass, type SliceSource } from './passes/density-slice.ts';
 import type { ParticleSource } from './types.ts';
 import { RENDER_PARAMS, type RenderParamValues } from './uniforms.ts';
 
@@ -41,6 +42,8 @@ export interface RenderSettings {
   spray: boolean;
   /** Draw the occupied voxels of the simulation's grid over the view. */
   grid: boolean;
+  /** Draw the SPH density on the plane through the middle of the tank over the view. */
+  slice: boolean;
   /** Draw the inspected particle's overlay (its neighbours, support sphere, voxels, accelerations). */
   inspect: boolean;
   /**
@@ -73,6 +76,7 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   showTank: true,
   spray: true,
   grid: false,
+  slice: false,
   inspect: false,
   prune: true,
   flowRadiusPixels: 3,
@@ -94,6 +98,8 @@ export interface FrameInputs {
   readonly restPressure: number;
   /** The grid's voxel offsets (the occupied-voxel overlay); undefined while they are incomplete. */
   readonly grid?: GridSource;
+  /** What the density slice sums; undefined while the positions are not in the offsets' order. */
+  readonly slice?: SliceSource;
 }
 
 /** How the curvature flow runs in a frame: its grid relative to the G-buffer (≤ 1) and its steps. */
@@ -117,16 +123,17 @@ export function flowPlan(iterations: number, radiusPixels: number, target: numbe
  * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
  * the water, absorbed as the view's is, so it needs absorption too.
  */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean; grid: boolean; inspector: boolean } {
+function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean; slice: boolean; grid: boolean; inspector: boolean } {
   const inspector = s.inspect;
   const grid = s.grid;
+  const slice = s.slice;
   const environment = s.view === 'final';
   const spray = environment && s.spray;
   const smoothedView = s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals';
   const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
   if (!s.prune) {
     const flow = !narrowRange;
-    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, grid, inspector };
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, slice, grid, inspector };
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
@@ -138,6 +145,7 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
     environment,
     shadow: environment && s.absorption > 0,
     spray,
+    slice,
     grid,
     inspector,
   };
@@ -166,6 +174,8 @@ export class Renderer {
   private outputHeight = 0;
   private settings: RenderSettings;
   private smoothed?: GPUTexture;
+  /** The density slice, built the first time it is shown. */
+  private slicePass?: DensitySlicePass;
   /** The occupied-voxel overlay, built the first time it is shown. */
   private gridPass?: GridPass;
   /** The inspector's overlay, built the first time a particle is inspected. */
@@ -243,6 +253,7 @@ export class Renderer {
       ...(n.environment ? ['environment'] : []),
       'shade',
       ...(n.spray ? ['spray'] : []),
+      ...(n.slice ? ['density slice'] : []),
       ...(n.grid ? ['grid'] : []),
       ...(n.inspector ? ['inspector'] : []),
     ];
@@ -254,10 +265,14 @@ export class Renderer {
     if (!(next.smoothingIterations >= 0 && next.smoothingIterations <= 100 && Number.isInteger(next.smoothingIterations)))
       throw new RangeError(`smoothing iterations must be a whole number in 0-100, got ${next.smoothingIterations}`);
     if (!(next.resolutionScale > 0 && next.resolutionScale <= 1)) throw new RangeError(`resolution scale must be in (0, 1], got ${next.resolutionScale}`);
-    await Promise.all([this.spheres.prepare(next.colorMode), this.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined, next.grid ? this.prepareGrid() : undefined]);
+    await Promise.all([this.spheres.prepare(next.colorMode), this.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined, next.grid ? this.prepareGrid() : undefined, next.slice ? this.prepareSlice() : undefined]);
     const rescale = next.resolutionScale !== this.settings.resolutionScale;
     this.settings = next;
     if (rescale && this.outputWidth > 0) this.resize(this.outputWidth, this.outputHeight);
+  }
+
+  private async prepareSlice(): Promise<void> {
+    this.slicePass ??= await DensitySlicePass.create(this.device, this.buffers, this.format, this.uniformLayout);
   }
 
   private async prepareGrid(): Promise<void> {
@@ -326,6 +341,7 @@ export class Renderer {
       { tank: s.showTank, spray: n.spray ? frame.particles : undefined },
       profiler,
     );
+    if (n.slice && this.slicePass && frame.slice) this.slicePass.encode(encoder, output, this.uniformGroup, frame.slice, profiler);
     if (n.grid && this.gridPass && frame.grid) this.gridPass.encode(encoder, output, this.uniformGroup, frame.grid, profiler);
     const inspection = frame.particles.inspection;
     if (n.inspector && this.inspector && inspection)

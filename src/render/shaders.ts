@@ -12,14 +12,22 @@ import narrowRange from '../../shaders/narrow-range.wgsl?raw';
 import spray from '../../shaders/spray.wgsl?raw';
 import inspector from '../../shaders/inspector.wgsl?raw';
 import grid from '../../shaders/grid.wgsl?raw';
+import densitySlice from '../../shaders/density-slice.wgsl?raw';
+import kernelShapes from '../../shaders/kernel-shapes.wgsl?raw';
 import { ARROW_COLOR_WGSL } from './inspector-terms.ts';
 
-const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange, spray, inspector, grid } as const;
+const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange, spray, inspector, grid, 'density-slice': densitySlice } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 
 /** Functions generated from TypeScript that a pass's WGSL calls. */
-const GENERATED: Partial<Record<RenderShaderName, string>> = { spheres: COLOR_MAP_WGSL, inspector: ARROW_COLOR_WGSL, grid: COLOR_MAP_WGSL };
+const GENERATED: Partial<Record<RenderShaderName, string>> = {
+  spheres: COLOR_MAP_WGSL,
+  inspector: ARROW_COLOR_WGSL,
+  grid: COLOR_MAP_WGSL,
+  // The slice sums the simulation's kernels (shaders/kernel-shapes.wgsl, shared with its passes).
+  'density-slice': `${COLOR_MAP_WGSL}${kernelShapes}`,
+};
 
 export function renderShaderSource(name: RenderShaderName): string {
   return `${renderCommon}\n${GENERATED[name] ?? ''}// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;

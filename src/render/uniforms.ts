@@ -41,6 +41,21 @@ export const GRID_VIEW = structLayout('GridView', [
   ['fullCount', 'f32'],
 ]);
 
+/** Host layout of `struct DensitySlice` in shaders/density-slice.wgsl. */
+export const DENSITY_SLICE = structLayout('DensitySlice', [
+  ['origin', 'vec3f'],
+  ['cellSize', 'f32'],
+  ['dims', 'vec3u'],
+  ['h', 'f32'],
+  ['lo', 'vec2f'],
+  ['hi', 'vec2f'],
+  ['z', 'f32'],
+  ['kernelScale', 'f32'],
+  ['cubic', 'u32'],
+  ['reach', 'i32'],
+  ['range', 'f32'],
+]);
+
 /** The values RENDER_PARAMS packs, one per field. */
 export type RenderParamValues = Parameters<typeof RENDER_PARAMS.pack>[0];
 
@@ -48,4 +63,5 @@ export type RenderParamValues = Parameters<typeof RENDER_PARAMS.pack>[0];
 export const RENDER_UNIFORM_STRUCTS = [
   { layout: RENDER_PARAMS, shader: 'render-common.wgsl' },
   { layout: GRID_VIEW, shader: 'grid.wgsl' },
+  { layout: DENSITY_SLICE, shader: 'density-slice.wgsl' },
 ] as const;

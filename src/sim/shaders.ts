@@ -4,6 +4,7 @@
  */
 import dispatch from '../../shaders/dispatch.wgsl?raw';
 import common from '../../shaders/common.wgsl?raw';
+import kernelShapes from '../../shaders/kernel-shapes.wgsl?raw';
 import gridInsert from '../../shaders/grid-insert.wgsl?raw';
 import bitonicKeys from '../../shaders/bitonic-keys.wgsl?raw';
 import prefixSum from '../../shaders/prefix-sum.wgsl?raw';
@@ -74,7 +75,7 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
 
 export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean } = {}): string {
   const sources: Record<Part, string> = {
-    common,
+    common: `${common}\n${kernelShapes}`,
     'neighbour-rows': neighbourRows,
     walls: options.ghostWalls ? ghostWalls : ghostWallsOff,
     'neighbour-visit': neighbourVisit,

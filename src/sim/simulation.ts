@@ -94,6 +94,16 @@ export interface SimulationState {
   readonly solverPressure?: GPUBuffer;
 }
 
+/** The grid's voxel offsets and geometry, with the positions in their order (Simulation.voxelOffsets). */
+export interface VoxelOffsets {
+  readonly cellStart: GPUBuffer;
+  readonly origin: readonly [number, number, number];
+  readonly cellSize: number;
+  readonly dims: readonly [number, number, number];
+  readonly cellCount: number;
+  readonly positions?: GPUBuffer;
+}
+
 /** Positions (xyzw), densities and the step state, read back without stalling (live validation). */
 export interface ParticleSnapshot {
   readonly count: number;
@@ -445,15 +455,20 @@ export class Simulation {
 
   /**
    * The grid's voxel offsets (cellCount + 1 u32, each voxel's first sorted slot) and where its
-   * voxels lie, for the occupied-voxel view; undefined in a step begun pass by pass until its
-   * offsets are complete (before them the buffer holds the counts, or the last step's offsets).
+   * voxels lie, for the occupied-voxel and density-slice views, with the positions in the offsets'
+   * order (undefined where none are: in a step begun pass by pass, between its offsets and the
+   * reorder); all undefined in such a step until its offsets are complete (before them the buffer
+   * holds the counts, or the last step's offsets).
    */
-  get voxelOffsets(): { readonly cellStart: GPUBuffer; readonly origin: readonly [number, number, number]; readonly cellSize: number; readonly dims: readonly [number, number, number]; readonly cellCount: number } | undefined {
+  get voxelOffsets(): VoxelOffsets | undefined {
     const labels = this.passes.map((p) => p.label);
     const complete = Math.max(labels.indexOf('prefix-sum'), labels.indexOf('grid-index')) + 1;
-    if (this.passCursor > 0 && this.passCursor < complete) return undefined;
+    const cursor = this.passCursor;
+    if (cursor > 0 && cursor < complete) return undefined;
     const g = this.gpuGrid;
-    return { cellStart: this.grid.cellStart, origin: g.origin, cellSize: g.cellSize, dims: g.dims, cellCount: g.cellCount };
+    const reordered = cursor > labels.indexOf('reorder');
+    const positions = cursor === 0 ? this.particles.current.positions : reordered ? this.state.positions : undefined;
+    return { cellStart: this.grid.cellStart, origin: g.origin, cellSize: g.cellSize, dims: g.dims, cellCount: g.cellCount, positions };
   }
 
   /** The particle inspected now, or null. */

@@ -78,14 +78,28 @@ describe('pipeline colour modes', () => {
     expect(lower - upper).toBeGreaterThan(60);
   });
 
-  it('the occupied-voxel overlay draws the voxels that hold particles, and only when asked for', async () => {
-    const [without, withGrid] = await render({ width: W, height: H, steps: 50, settings: { view: 'spheres', showTank: false } }, [{ grid: false }, { grid: true }]);
+  it('the occupied-voxel overlay and the density slice draw over the view, and only when asked for', async () => {
+    const [without, withGrid, withSlice] = await render({ width: W, height: H, steps: 50, settings: { view: 'spheres', showTank: false } }, [
+      { grid: false, slice: false },
+      { grid: true },
+      { grid: false, slice: true },
+    ]);
     expect(without.passLabels).not.toContain('grid');
+    expect(without.passLabels).not.toContain('density slice');
     expect(withGrid.passLabels.at(-1)).toBe('grid');
-    const [a, b] = [imageOf(without), imageOf(withGrid)];
-    let changed = 0;
-    for (let i = 0; i < a.data.length; i += 4) if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 30) changed++;
-    console.log(`occupied voxels: ${changed} pixels changed`);
-    expect(changed).toBeGreaterThan(1000);
+    expect(withSlice.passLabels.at(-1)).toBe('density slice');
+    const changed = (a: Image, b: Image) => {
+      let n = 0;
+      for (let i = 0; i < a.data.length; i += 4) if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 30) n++;
+      return n;
+    };
+    const [plain, grid, slice] = [without, withGrid, withSlice].map(imageOf);
+    // The slice's colours: the density varies over it (the free surface reads low), so several.
+    const slicePixels = [...Array(W * H).keys()].filter((i) => Math.abs(slice.data[4 * i] - plain.data[4 * i]) + Math.abs(slice.data[4 * i + 2] - plain.data[4 * i + 2]) > 30);
+    const counts = { grid: changed(plain, grid), slice: changed(plain, slice), sliceColours: chromaticities(slice, slicePixels) };
+    console.log('overlays:', JSON.stringify(counts));
+    expect(counts.grid).toBeGreaterThan(1000);
+    expect(counts.slice).toBeGreaterThan(1000);
+    expect(counts.sliceColours).toBeGreaterThan(4);
   });
 });

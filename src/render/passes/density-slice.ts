@@ -1,0 +1,111 @@
+import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import { createRenderPipeline } from '../../gpu/compute.ts';
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import type { Box } from '../../physics/vec.ts';
+import { renderShaderSource } from '../shaders.ts';
+import { DENSITY_SLICE } from '../uniforms.ts';
+import type { GridSource } from './grid.ts';
+
+/** What the slice sums: the particles in the grid's sorted order, and the kernel they were summed with. */
+export interface SliceSource {
+  readonly grid: GridSource;
+  /** vec4f per particle, in the order of the grid's offsets. */
+  readonly positions: GPUBuffer;
+  readonly h: number;
+  /** m · the kernel's scale (src/sim/uniforms.ts kernelsForGpu): ρ = kernelScale · Σ shape(q). */
+  readonly kernelScale: number;
+  /** DFSPH's cubic spline instead of poly6. */
+  readonly cubic: boolean;
+  readonly domain: Box;
+}
+
+/** ρ/ρ0 − 1 at the ends of the slice's colour map: the density colour mode's 5 %. */
+export const SLICE_RANGE = 0.05;
+
+const ALPHA_BLEND: GPUBlendState = {
+  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
+  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
+};
+
+/**
+ * A density slice through the middle of the tank (shaders/density-slice.wgsl), over the finished
+ * image: the SPH density evaluated at every pixel of the plane from the grid and the particles, on
+ * the density colour map. Built the first time it is asked for.
+ */
+export class DensitySlicePass {
+  private readonly uniform: GPUBuffer;
+  private group?: { key: readonly GPUBuffer[]; group: GPUBindGroup };
+
+  private constructor(
+    private readonly device: GPUDevice,
+    registry: BufferRegistry,
+    private readonly dataLayout: GPUBindGroupLayout,
+    private readonly pipeline: GPURenderPipeline,
+  ) {
+    this.uniform = registry.create({ label: 'density slice', size: DENSITY_SLICE.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  }
+
+  static async create(device: GPUDevice, registry: BufferRegistry, format: GPUTextureFormat, uniformLayout: GPUBindGroupLayout): Promise<DensitySlicePass> {
+    const dataLayout = device.createBindGroupLayout({
+      label: 'density slice',
+      entries: [
+        { binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
+        { binding: 1, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
+        { binding: 2, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
+      ],
+    });
+    const layout = device.createPipelineLayout({ label: 'density slice', bindGroupLayouts: [uniformLayout, dataLayout] });
+    const pipeline = await createRenderPipeline(device, 'density slice', renderShaderSource('density-slice'), (module) => ({
+      layout,
+      vertex: { module, entryPoint: 'vsSlice' },
+      fragment: { module, entryPoint: 'fsSlice', targets: [{ format, blend: ALPHA_BLEND }] },
+      primitive: { topology: 'triangle-strip' },
+    }));
+    return new DensitySlicePass(device, registry, dataLayout, pipeline);
+  }
+
+  encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, source: SliceSource, profiler?: GpuProfiler): void {
+    const { grid, domain } = source;
+    this.device.queue.writeBuffer(
+      this.uniform,
+      0,
+      DENSITY_SLICE.pack({
+        origin: grid.origin,
+        cellSize: grid.cellSize,
+        dims: grid.dims,
+        h: source.h,
+        lo: [domain.min[0], domain.min[1]],
+        hi: [domain.max[0], domain.max[1]],
+        z: (domain.min[2] + domain.max[2]) / 2,
+        kernelScale: source.kernelScale,
+        cubic: source.cubic ? 1 : 0,
+        reach: Math.ceil(source.h / grid.cellSize - 1e-6),
+        range: SLICE_RANGE,
+      }),
+    );
+    const key = [grid.cellStart, source.positions] as const;
+    if (!this.group || this.group.key.some((b, k) => b !== key[k]))
+      this.group = {
+        key,
+        group: this.device.createBindGroup({
+          label: 'density slice',
+          layout: this.dataLayout,
+          entries: [
+            { binding: 0, resource: { buffer: this.uniform } },
+            { binding: 1, resource: { buffer: grid.cellStart } },
+            { binding: 2, resource: { buffer: source.positions } },
+          ],
+        }),
+      };
+    const pass = encoder.beginRenderPass({
+      label: 'density slice',
+      colorAttachments: [{ view: output, loadOp: 'load', storeOp: 'store' }],
+      timestampWrites: profiler?.passTimestamps('density slice'),
+    });
+    pass.setPipeline(this.pipeline);
+    pass.setBindGroup(0, uniforms);
+    pass.setBindGroup(1, this.group.group);
+    pass.draw(4);
+    pass.end();
+  }
+}
