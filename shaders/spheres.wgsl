@@ -47,6 +47,13 @@ fn vsSpeed(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @lo
   return quad(vertex, position.xyz, colorMap(length(velocity.xyz) / render.colorRange));
 }
 
+// |a| of the last step, which the force pass leaves in velocity.w (WCSPH: every term; DFSPH: the
+// non-pressure terms, its pressure being the solves' velocity corrections).
+@vertex
+fn vsAcceleration(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) velocity: vec4f) -> VertexOut {
+  return quad(vertex, position.xyz, colorMap(velocity.w / render.colorRange));
+}
+
 @vertex
 fn vsDensity(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32) -> VertexOut {
   return quad(vertex, position.xyz, colorMap(0.5 + 0.5 * (density / render.restDensity - 1.0) / render.colorRange));

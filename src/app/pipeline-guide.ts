@@ -59,8 +59,8 @@ export const PASS_GUIDE: Readonly<Record<string, PassGuide>> = {
   },
   forces: {
     stage: '3.0 Force update',
-    text: 'a_i = −Σ_j m (p_i + p_j)/(2 ρ_i ρ_j) ∇W_spiky + μ Σ_j m (v_j − v_i)/(ρ_i ρ_j) ∇²W_visc + g; then v += a dt, x += v dt, and the walls. Colour: the speed.',
-    color: 'speed',
+    text: 'a_i = −Σ_j m (p_i + p_j)/(2 ρ_i ρ_j) ∇W_spiky + μ Σ_j m (v_j − v_i)/(ρ_i ρ_j) ∇²W_visc + g; then v += a dt, x += v dt, and the walls. Colour: |a|.',
+    color: 'acceleration',
   },
   timestep: {
     stage: 'Time step',
@@ -79,8 +79,8 @@ export const PASS_GUIDE: Readonly<Record<string, PassGuide>> = {
   },
   'non-pressure forces': {
     stage: 'DFSPH: non-pressure forces',
-    text: 'Viscosity, artificial viscosity, gravity and the push: the predicted velocity v* = v + a dt. Colour: the speed.',
-    color: 'speed',
+    text: 'Viscosity, artificial viscosity, gravity and the push: the predicted velocity v* = v + a dt. Colour: their |a|.',
+    color: 'acceleration',
   },
   'density solve': {
     stage: 'DFSPH: density solve',

@@ -30,12 +30,14 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
  * The top of the colour map for a colour mode: 5 % density deviation; the pressure that holds up a
  * tank full to the top at its floor [Pa] — ρ0 g H with DFSPH, twice that with WCSPH, whose
  * symmetrised force (p_i + p_j)/2 balances gravity at p = 2 ρ0 g (H − y) (docs/physics.md) —
- * without gravity that of 1 % compression; or the free-fall speed √(2gH) [m/s].
+ * without gravity that of 1 % compression; 5 g [m/s²] (without gravity 50); or the free-fall
+ * speed √(2gH) [m/s].
  */
 export function colorRange(mode: ColorMode, v: ParamValues, setup: SceneSetup): number {
   const height = setup.scene.domain.max[1] - setup.scene.domain.min[1];
   const g = Math.abs(v.gravity);
   if (mode === 'density') return 0.05;
+  if (mode === 'acceleration') return 5 * g || 50;
   if (mode === 'pressure') return (solverOf(setup.params) === 'wcsph' ? 2 : 1) * setup.params.restDensity * g * height || 0.01 * setup.params.stiffness * setup.params.restDensity;
   return Math.sqrt(2 * g * height) || 1;
 }

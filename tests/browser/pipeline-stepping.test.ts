@@ -62,7 +62,7 @@ describe('the pipeline mode on the demo page', () => {
       ['1.1 Grid sort (counting)', 'voxel'],
       ['Reorder', 'sorted'],
       ['2.0 Density', 'density'],
-      ['3.0 Force update', 'speed'],
+      ['3.0 Force update', 'acceleration'],
       ['Time step', 'uniform'],
     ];
     const images: Image[] = [];

@@ -15,7 +15,7 @@ export interface GridSource {
 }
 
 /** Particles in a voxel at the top of the overlay's colour map. */
-const FULL_COUNT = 4;
+export const GRID_FULL_COUNT = 4;
 
 const ALPHA_BLEND: GPUBlendState = {
   color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
@@ -58,7 +58,7 @@ export class GridPass {
   }
 
   encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, grid: GridSource, profiler?: GpuProfiler): void {
-    this.device.queue.writeBuffer(this.view, 0, GRID_VIEW.pack({ origin: grid.origin, cellSize: grid.cellSize, dims: grid.dims, fullCount: FULL_COUNT }));
+    this.device.queue.writeBuffer(this.view, 0, GRID_VIEW.pack({ origin: grid.origin, cellSize: grid.cellSize, dims: grid.dims, fullCount: GRID_FULL_COUNT }));
     if (this.group?.cellStart !== grid.cellStart)
       this.group = {
         cellStart: grid.cellStart,

@@ -5,10 +5,10 @@ import { renderShaderSource } from '../shaders.ts';
 import type { ParticleSource } from '../types.ts';
 
 /**
- * What colours the particles: uniform water, speed, density deviation, pressure, or one of the
+ * What colours the particles: uniform water, speed, acceleration, density deviation, pressure, or one of the
  * pipeline's data — the voxel each particle is in, its index after the sort, its neighbour count.
  */
-export type ColorMode = 'uniform' | 'speed' | 'density' | 'pressure' | 'voxel' | 'sorted' | 'neighbours';
+export type ColorMode = 'uniform' | 'speed' | 'acceleration' | 'density' | 'pressure' | 'voxel' | 'sorted' | 'neighbours';
 
 const POSITION: GPUVertexBufferLayout = {
   arrayStride: 16,
@@ -18,16 +18,18 @@ const POSITION: GPUVertexBufferLayout = {
 const DENSITY: GPUVertexBufferLayout = { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] };
 /** DFSPH's solve stiffness (divergence, density) per particle, for its pressure. */
 const SOLVER_STIFFNESS: GPUVertexBufferLayout = { arrayStride: 8, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 0, format: 'float32x2' }] };
+const VELOCITY: GPUVertexBufferLayout = { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] };
 const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
   uniform: null,
-  speed: { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] },
+  speed: VELOCITY,
+  acceleration: VELOCITY,
   density: DENSITY,
   pressure: DENSITY,
   voxel: null,
   sorted: null,
   neighbours: null,
 };
-const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', density: 'vsDensity', pressure: 'vsPressure', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
+const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', acceleration: 'vsAcceleration', density: 'vsDensity', pressure: 'vsPressure', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
 
 /** A colour mode's pipeline; the pressure mode has a second for DFSPH, whose pressure is its solve's. */
 type PipelineKey = ColorMode | 'pressure-solver';
@@ -113,7 +115,7 @@ export class SpheresPass {
     pass.setPipeline(pipeline);
     pass.setBindGroup(0, uniforms);
     pass.setVertexBuffer(0, particles.positions);
-    if (mode === 'speed') pass.setVertexBuffer(1, particles.velocities);
+    if (mode === 'speed' || mode === 'acceleration') pass.setVertexBuffer(1, particles.velocities);
     if (mode === 'density' || mode === 'pressure') pass.setVertexBuffer(1, particles.density);
     if (solverPressure) pass.setVertexBuffer(2, solverPressure);
     if (mode === 'neighbours') pass.setBindGroup(1, this.listsGroup(particles.neighbourList));
