@@ -5,9 +5,9 @@
 // same steps smooth the same fraction of a particle at any particle count, zoom or resolution.
 //   downsample: each flow pixel from its G-buffer footprint (up to 4 × 4 samples): the mean of the
 //               samples on the nearest surface, background where no sample has fluid
-//   upsample:   each G-buffer pixel with fluid from the 2 × 2 nearest flow pixels, bilinear weights
-//               times "same surface as this pixel's own depth" (edge-aware: the far side of a
-//               silhouette does not blend in); its own depth where no flow pixel qualifies
+//   upsample:   each G-buffer pixel with fluid from the 4 × 4 nearest flow pixels, cubic B-spline
+//               weights times "same surface as this pixel's own depth" (edge-aware: the far side
+//               of a silhouette does not blend in); its own depth where no flow pixel qualifies
 // Silhouettes therefore stay those of the full-resolution spheres.
 
 @group(0) @binding(1) var depthIn: texture_2d<f32>;
@@ -50,6 +50,14 @@ fn downsample(@builtin(global_invocation_id) gid: vec3u) {
   textureStore(depthOut, vec2i(q), vec4f(select(0.0, sum / count, count > 0.0)));
 }
 
+// The uniform cubic B-spline's four weights at fraction t of the way between the middle two taps.
+fn bSpline(t: f32) -> vec4f {
+  let t2 = t * t;
+  let t3 = t2 * t;
+  let u = 1.0 - t;
+  return vec4f(u * u * u, 3.0 * t3 - 6.0 * t2 + 4.0, -3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0, t3) / 6.0;
+}
+
 @compute @workgroup_size(8, 8)
 fn upsample(@builtin(global_invocation_id) gid: vec3u) {
   if (any(gid.xy >= rect.size)) { return; }
@@ -62,15 +70,22 @@ fn upsample(@builtin(global_invocation_id) gid: vec3u) {
   let q = (vec2f(p) + 0.5) * render.flowSize / render.gbufferSize - 0.5;
   let q0 = vec2i(floor(q));
   let t = q - floor(q);
+  // Cubic B-spline weights of the 4 × 4 flow pixels around q: the upsampled depth is C² across
+  // the flow pixels, so the normals taken from it are smooth. Bilinear weights give a depth whose
+  // slope jumps at every flow pixel: on a close-up, where one flow pixel spans many G-buffer
+  // pixels, the shading showed them as facets.
+  let wx = bSpline(t.x);
+  let wy = bSpline(t.y);
   var sum = 0.0;
   var weight = 0.0;
-  for (var k = 0u; k < 4u; k++) {
-    let o = vec2i(i32(k & 1u), i32(k >> 1u));
-    let z = loadIn(q0 + o, render.flowSize);
-    let w = select(1.0 - t.x, t.x, o.x == 1) * select(1.0 - t.y, t.y, o.y == 1);
-    if (z > 0.0 && abs(z - own) < render.depthThreshold) {
-      sum += w * z;
-      weight += w;
+  for (var j = 0; j < 4; j++) {
+    for (var i = 0; i < 4; i++) {
+      let z = loadIn(q0 + vec2i(i - 1, j - 1), render.flowSize);
+      let w = wx[i] * wy[j];
+      if (z > 0.0 && abs(z - own) < render.depthThreshold) {
+        sum += w * z;
+        weight += w;
+      }
     }
   }
   textureStore(depthOut, p, vec4f(select(own, sum / weight, weight > 1e-4)));
