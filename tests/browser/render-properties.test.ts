@@ -127,4 +127,32 @@ describe('screen-space rendering properties', () => {
     expect(at(0.5)).toBeLessThan(3);
     expect(at(0.99)).toBeLessThan(10);
   });
+
+  // A close-up, where a particle spans many G-buffer pixels and the flow runs on a grid several
+  // times coarser (src/render/renderer.ts flowPlan): the upsampled depth must be smooth across the
+  // coarse pixels. With bilinear weights its slope jumped at each of them and the shading showed
+  // flat facets; the sign is in the second differences of the smoothed depth, near zero inside a
+  // coarse pixel and spiking at its edges: their 99th percentile over their median.
+  it('a close-up shows no facets of the coarse flow grid', async () => {
+    const pose: OrbitPose = { target: [a, a / 2, a], distance: 0.05, yaw: 0.4, pitch: 0.9, fov: 0.8 };
+    const [result] = await render({ width: W, height: H, steps: 100, scene: 'pool', pose, withDepth: true, settings: { view: 'final', showTank: false } }, [{}]);
+    const depth = floatsOf(result.smoothDepth!);
+    const mask = interiorMask(floatsOf(result.rawDepth!), W, H, 3);
+    const second: number[] = [];
+    mask.forEach((inside, i) => {
+      if (inside) second.push(Math.abs(depth[i - 1] + depth[i + 1] - 2 * depth[i]), Math.abs(depth[i - W] + depth[i + W] - 2 * depth[i]));
+    });
+    second.sort((p, q) => p - q);
+    const at = (f: number) => second[Math.floor(f * (second.length - 1))];
+    const spikiness = at(0.99) / at(0.5);
+    console.log(`close-up: second differences 99th percentile / median = ${spikiness.toFixed(1)} over ${second.length / 2} pixels`);
+    expect(second.length).toBeGreaterThan(0.2 * W * H);
+    expect(spikiness).toBeLessThan(SPIKINESS_LIMIT);
+  });
 });
+
+/**
+ * See the close-up test. Measured (SwiftShader, 2026-12-17): the bilinear upsampling 1533, the
+ * cubic B-spline 38: the limit lies a factor of ~4 above the one and ~10 below the other.
+ */
+const SPIKINESS_LIMIT = 150;
