@@ -6,6 +6,11 @@ import type { ParamValues } from '../../src/params/schema.ts';
 
 const FIXTURE = '/tests/browser/fixtures/pruning.ts';
 const flag = (on: boolean) => (on ? 1 : 0);
+/**
+ * Whether a pipeline label (`forces[SEARCH_RADIUS=2,VISCOSITY=0,…]`) sets constant `name` to
+ * `value`: the whole name, so that VISCOSITY is not found inside ARTIFICIAL_VISCOSITY.
+ */
+const hasConstant = (label: string, name: string, value: number) => new RegExp(`[[,]${name}=${value}[,\\]]`).test(label);
 
 /** The frame builds exactly what the scene declares. */
 function checkAgainstDeclaration(r: FrameRecord): void {
@@ -14,13 +19,16 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   const forces = pipelines.filter((l) => l.startsWith('forces['));
   expect(forces.length).toBeGreaterThan(0);
   for (const label of forces) {
-    expect(label).toContain(`VISCOSITY=${flag(f.viscosity)}`);
-    expect(label).toContain(`ARTIFICIAL_VISCOSITY=${flag(f.artificialViscosity)}`);
-    expect(label).toContain(`PISTON=${flag(f.piston)}`);
-    expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
-    expect(label).toContain(`INTERACTION=${flag(f.interaction)}`);
-    expect(label).toContain(`PRESSURE=${flag(f.solver === 'wcsph')}`);
-    expect(label).toContain(`INTEGRATE=${flag(f.solver === 'wcsph')}`);
+    const expected: [string, boolean][] = [
+      ['VISCOSITY', f.viscosity],
+      ['ARTIFICIAL_VISCOSITY', f.artificialViscosity],
+      ['PISTON', f.piston],
+      ['GHOST_WALLS', f.ghostWalls],
+      ['INTERACTION', f.interaction],
+      ['PRESSURE', f.solver === 'wcsph'],
+      ['INTEGRATE', f.solver === 'wcsph'],
+    ];
+    for (const [name, on] of expected) expect(hasConstant(label, name, flag(on)), `${label}: ${name}=${flag(on)}`).toBe(true);
   }
   // One solver's passes and buffers only.
   const dfsph = f.solver === 'dfsph';
@@ -78,7 +86,8 @@ describe('each scene builds only what it declares', () => {
   it('the hydrostatic tank with μ = 0 compiles no viscosity term', async () => {
     const r = await page().run<FrameRecord>(FIXTURE, 'recordFrame', 'hydrostatic', { viscosity: 0 }, false);
     const forces = r.passes.flatMap((p) => p.pipelines).filter((l) => l.startsWith('forces['));
-    expect(forces.every((l) => l.includes('VISCOSITY=0'))).toBe(true);
+    expect(forces.length).toBeGreaterThan(0);
+    expect(forces.every((l) => hasConstant(l, 'VISCOSITY', 0))).toBe(true);
   });
 });
 
@@ -95,12 +104,12 @@ describe('leaving a feature out changes nothing but the cost', () => {
     );
     console.log(`pruned vs full after 60 steps: positions ${r.maxPositionDiff.toExponential(2)} m, velocities ${r.maxVelocityDiff.toExponential(2)} m/s (of ${r.scale.toFixed(3)} m/s)`);
     // Every pruned variant that has the flag has it off (the force pass carries both viscosities).
-    const flagged = (name: string) => r.pruned.filter((l) => new RegExp(`\\b${name}=`).test(l));
+    const flagged = (name: string) => r.pruned.filter((l) => hasConstant(l, name, 0) || hasConstant(l, name, 1));
     for (const name of ['VISCOSITY', 'ARTIFICIAL_VISCOSITY', 'GHOST_WALLS']) {
       expect(flagged(name).length, `pipelines with ${name}`).toBeGreaterThan(0);
-      expect(flagged(name).every((l) => new RegExp(`\\b${name}=0`).test(l)), `${name} compiled out`).toBe(true);
+      expect(flagged(name).every((l) => hasConstant(l, name, 0)), `${name} compiled out`).toBe(true);
     }
-    expect(r.full.some((l) => /\bVISCOSITY=1/.test(l))).toBe(true);
+    expect(r.full.some((l) => hasConstant(l, 'VISCOSITY', 1))).toBe(true);
     // Zero-strength terms add exact zeros; only a compiler's different contraction of the same sums
     // could differ, at float32 rounding (1e-7 relative), amplified a little over 60 steps.
     expect(r.maxPositionDiff).toBeLessThan(1e-7);
