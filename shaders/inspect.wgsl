@@ -5,13 +5,15 @@
 // its slot, voxel, density, pressure, each term's acceleration, and its neighbours within h (the
 // slots the density pass listed, and their ids).
 //
-// DFSPH: its pressure acceleration is not a pair sum of the state but what the density solve did
-// to the velocity, (v_end − v*)/dt − the non-pressure terms, with v* = v + a_non-pressure dt.
+// DFSPH: its pressure acceleration is not a pair sum of the state but what both solves did to the
+// velocity over the step: (v_end − v_start)/dt − the non-pressure terms (v_start as the reorder
+// copied it, before the divergence solve corrected it in the packed copy).
 
 @group(0) @binding(4) var<storage, read> currentVelocities: array<vec4f>;  // after the step, sorted
 @group(0) @binding(5) var<storage, read> sortedIds: array<u32>;
 @group(0) @binding(8) var<storage, read_write> inspection: Inspection;
 @group(0) @binding(9) var<storage, read_write> inspectedNeighbours: array<vec2u>;  // (slot, id)
+@group(0) @binding(10) var<storage, read> startVelocities: array<vec4f>;  // the step's start, sorted
 
 // Host layout: INSPECTION in src/sim/uniforms.ts.
 struct Inspection {
@@ -66,7 +68,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   out.solver = select(1u, 0u, PRESSURE);
   if (!PRESSURE) {
     let nonPressure = params.gravity + terms.viscosity + terms.artificial + terms.push;
-    out.pressureAcceleration = (currentVelocities[i].xyz - terms.v) / dt - nonPressure;
+    out.pressureAcceleration = (currentVelocities[i].xyz - startVelocities[i].xyz) / dt - nonPressure;
   }
   // The list holds the slots within h (itself left out); past its capacity it overflowed and the
   // loops walked the grid instead: the inspector then shows the count, not the set.

@@ -33,7 +33,9 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   const { device } = gpu;
   const v = request.values;
   const setup = buildScene(v.scene, v);
-  const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions, sort: v.sort });
+  const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions, sort: v.sort, index: v.index });
+  // --inspect: the inspect pass runs in each batch's last step, and the frame draws its overlay.
+  if (v.inspect >= 0) await sim.setInspected(v.inspect);
   const batch = 50;
   let clock = await sim.readStepState();
   for (let done = 0; done < request.steps; ) {

@@ -29,7 +29,7 @@ export interface Inspection {
   readonly density: number;
   /** The equation of state's p [Pa] (WCSPH; null with DFSPH, whose pressure is the solves'). */
   readonly pressure: number | null;
-  /** Each term's acceleration [m/s²]; DFSPH's pressure is what its density solve did. */
+  /** Each term's acceleration [m/s²]; DFSPH's pressure is what its two solves did over the step. */
   readonly accelerations: { readonly pressure: Vec3; readonly viscosity: Vec3; readonly artificial: Vec3; readonly gravity: Vec3; readonly push: Vec3 };
   /** Neighbours within h the density pass found; more than `neighbours` holds where the list overflowed. */
   readonly neighbourCount: number;
@@ -113,7 +113,7 @@ export class InspectPass implements SimStage {
       label: 'inspect',
       shader: 'inspect',
       constants: { SEARCH_RADIUS: searchRadius },
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'read-only-storage', 'storage', 'storage'],
+      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'read-only-storage', 'storage', 'storage', 'read-only-storage'],
     });
     this.buffer = registry.create({ label: 'inspection', size: INSPECTION.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST });
     this.neighbours = registry.create({ label: 'inspected neighbours', size: 8 * capacity, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
@@ -149,7 +149,7 @@ export class InspectPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const p = r.particles;
-    this.kernels.bind([r.params, p.packedPositions, p.packedVelocities, r.grid.cellStart, p.current.velocities, p.sorted.ids, r.stepState, p.neighbourList, this.buffer, this.neighbours]);
+    this.kernels.bind([r.params, p.packedPositions, p.packedVelocities, r.grid.cellStart, p.current.velocities, p.sorted.ids, r.stepState, p.neighbourList, this.buffer, this.neighbours, p.sorted.velocities]);
     this.kernels.bindWalls(r.walls);
   }
 
