@@ -12,7 +12,7 @@ import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type Scene
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { Simulation, type Inspection } from '../sim/simulation.ts';
 import { pickParticle } from './pick.ts';
-import { PASS_GUIDE } from './pipeline-guide.ts';
+import { PassStepper, type PassRun } from './pass-stepper.ts';
 import type { Ray } from './push-geometry.ts';
 import type { StepStateReadback } from '../sim/step-state.ts';
 import { solverOf } from '../physics/parameters.ts';
@@ -74,7 +74,7 @@ export interface FluidAppEvents {
   /** The renderer's settings changed without a parameter change (the pipeline mode's views). */
   render: Readonly<RenderSettings>;
   /** A pass run by stepPass(): its label, its place in the step, and the step's passes. */
-  pass: { label: string; index: number; labels: readonly string[] };
+  pass: PassRun;
   /** The inspected particle's values of the last step (null: not found yet, e.g. before the first step). */
   inspection: Inspection | null;
 }
@@ -98,9 +98,7 @@ export class FluidApp {
   private lastFrameTime = 0;
   private simTime = 0;
   private pendingSteps = 0;
-  private pendingPasses = 0;
-  /** The colour mode and view show what a pass wrote, not the user's (until the step is complete). */
-  private passColor = false;
+  private readonly passStepper = new PassStepper();
   /** Timestamp queries only while the stats are shown (created on first use). */
   private profilerInstance?: GpuProfiler;
   private lastFluidStats: FluidStats | null = null;
@@ -224,7 +222,7 @@ export class FluidApp {
    */
   stepPass(): void {
     this.running = false;
-    this.pendingPasses++;
+    this.passStepper.request();
   }
 
   /** Refills the scene's fluid at rest. */
@@ -484,32 +482,22 @@ export class FluidApp {
   }
 
   /**
-   * The passes stepPass() asked for, and the colour that shows what the last one wrote, on the
-   * particles as spheres (the user's own colour and view at a step's boundary). Takes effect in this frame when that colour's pipeline is
-   * built; the first time, from a later frame.
+   * The passes stepPass() asked for; mid-step the particles as spheres in the colour of what the
+   * last one wrote, after the step the user's view again. Takes effect when that colour's pipeline
+   * is built (the first time, a frame or more later).
    */
-  private encodePasses(encoder: GPUCommandEncoder, timed: boolean): { label: string; index: number; labels: readonly string[] }[] {
-    const done: { label: string; index: number; labels: readonly string[] }[] = [];
-    for (; this.pendingPasses > 0; this.pendingPasses--) {
-      const labels = this.simulation.passLabels.filter((l) => l !== 'inspect');
-      const index = this.simulation.passesDone;
-      done.push({ label: this.simulation.encodeNextPass(encoder, timed ? this.profiler : undefined), index, labels });
-    }
-    const last = done.at(-1);
-    const shown = last && this.simulation.passesDone > 0 ? (PASS_GUIDE[last.label]?.color ?? null) : null;
-    if (last || (this.passColor && this.simulation.passesDone === 0)) {
-      // Mid-step the particles as spheres in the pass's colour; after the step, the user's view.
-      const colorMode = shown ?? this.values.color;
-      const settings = { colorMode, view: shown ? ('spheres' as const) : this.values.view, colorRange: colorRange(colorMode, this.values, this.setup) };
-      this.passColor = shown !== null;
-      const now = this.renderer.current;
-      if (settings.colorMode !== now.colorMode || settings.view !== now.view)
-        void this.serialise(async () => {
-          await this.renderer.setSettings(settings);
-          this.events.emit('render', this.renderer.current);
-        });
-    }
-    return done;
+  private encodePasses(encoder: GPUCommandEncoder, timed: boolean): PassRun[] {
+    const { passes, show } = this.passStepper.encode(encoder, this.simulation, timed ? this.profiler : undefined);
+    if (show === undefined) return passes;
+    const colorMode = show ?? this.values.color;
+    const settings = { colorMode, view: show ? ('spheres' as const) : this.values.view, colorRange: colorRange(colorMode, this.values, this.setup) };
+    const now = this.renderer.current;
+    if (settings.colorMode !== now.colorMode || settings.view !== now.view)
+      void this.serialise(async () => {
+        await this.renderer.setSettings(settings);
+        this.events.emit('render', this.renderer.current);
+      });
+    return passes;
   }
 
   /**
