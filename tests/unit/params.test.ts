@@ -44,7 +44,7 @@ describe('URL parameters', () => {
     expect(byKey.viscosity).toMatch(/out of range.*0 … 1000 Pa·s/);
     expect(byKey.dt).toMatch(/out of range/);
     expect(byKey.frobnicate).toMatch(/unknown parameter "frobnicate"; known parameters: scene, particles/);
-    expect(byKey.color).toMatch(/one of uniform, speed, density/);
+    expect(byKey.color).toMatch(/one of uniform, speed, acceleration, density/);
     expect(byKey.iterations).toMatch(/not a whole number/);
     expect(errors).toHaveLength(6);
   });
