@@ -39,7 +39,7 @@ canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block
 .sph-inspector table { border-collapse: collapse; margin-top: 3px; width: 100%; }
 .sph-inspector th { text-align: left; font-weight: normal; opacity: 0.7; }
 .sph-inspector td, .sph-inspector th { padding: 0 4px 0 0; white-space: nowrap; }
-.sph-pipeline { position: absolute; left: 8px; bottom: 64px; width: 330px; box-sizing: border-box; max-width: calc(100% - 16px); max-height: calc(100% - 120px); overflow-y: auto;
+.sph-pipeline { position: absolute; left: 8px; bottom: 84px; width: 330px; box-sizing: border-box; max-width: calc(100% - 16px); max-height: calc(100% - 140px); overflow-y: auto;
   padding: 5px 8px 6px; background: rgba(10, 14, 20, 0.78); border-radius: 4px; font-size: 12px; line-height: 1.4; }
 .sph-pipeline[hidden] { display: none; }
 .sph-pipeline-list { display: flex; flex-wrap: wrap; gap: 2px 4px; margin-bottom: 4px; font: 10px/1.4 ui-monospace, SFMono-Regular, Menlo, monospace; }

@@ -3,7 +3,21 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type ForceFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean; PRESSURE: boolean; INTEGRATE: boolean };
+/** The override constants of shaders/force-terms.wgsl: which terms the features compile in. */
+export type ForceTermFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean; PRESSURE: boolean };
+type ForceFlags = ForceTermFlags & { INTEGRATE: boolean };
+
+/** The force terms a step with these features computes (the force pass's and the inspector's). */
+export function forceTermFlags(f: StepFeatures): ForceTermFlags {
+  return {
+    VISCOSITY: f.viscosity,
+    INTERACTION: f.interaction,
+    PISTON: f.piston,
+    GHOST_WALLS: f.ghostWalls,
+    ARTIFICIAL_VISCOSITY: f.artificialViscosity,
+    PRESSURE: f.solver === 'wcsph',
+  };
+}
 
 /**
  * 3.0 Forces (pressure, viscosity, gravity, ghost walls, the user's push), then integration and
@@ -36,15 +50,7 @@ export class ForcesPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({
-      VISCOSITY: f.viscosity,
-      INTERACTION: f.interaction,
-      PISTON: f.piston,
-      GHOST_WALLS: f.ghostWalls,
-      ARTIFICIAL_VISCOSITY: f.artificialViscosity,
-      PRESSURE: f.solver === 'wcsph',
-      INTEGRATE: f.solver === 'wcsph',
-    });
+    return this.kernels.select({ ...forceTermFlags(f), INTEGRATE: f.solver === 'wcsph' });
   }
 
   bind(r: SimResources): void {

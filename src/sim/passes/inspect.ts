@@ -2,9 +2,9 @@ import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import type { StepFeatures } from '../features.ts';
 import { INSPECTION } from '../uniforms.ts';
 import { KernelVariants } from '../variants.ts';
+import { forceTermFlags, type ForceTermFlags } from './forces.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type TermFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean; PRESSURE: boolean };
 
 const NOT_FOUND = 0xffffffff;
 type Vec3 = [number, number, number];
@@ -99,7 +99,7 @@ export class InspectPass implements SimStage {
   readonly buffer: GPUBuffer;
   readonly neighbours: GPUBuffer;
   private readonly staging: GPUBuffer;
-  private readonly kernels: KernelVariants<TermFlags>;
+  private readonly kernels: KernelVariants<ForceTermFlags>;
   private resources?: SimResources;
   private busy = false;
 
@@ -128,14 +128,7 @@ export class InspectPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({
-      VISCOSITY: f.viscosity,
-      INTERACTION: f.interaction,
-      PISTON: f.piston,
-      GHOST_WALLS: f.ghostWalls,
-      ARTIFICIAL_VISCOSITY: f.artificialViscosity,
-      PRESSURE: f.solver === 'wcsph',
-    });
+    return this.kernels.select(forceTermFlags(f));
   }
 
   /** Inspects particle `id` from the next encode on (nothing is found until then). */
