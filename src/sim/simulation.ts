@@ -255,8 +255,8 @@ export class Simulation {
   get state(): SimulationState {
     // Between the reorder and the solver's last pass, the step's state is the sorted copy: the
     // passes in between read and write it in the sorted order, and `current` is still the last step's.
-    const labels = this.passes.map((p) => p.label);
-    const reordered = this.passCursor > labels.indexOf('reorder') && this.passCursor < labels.length - 1;
+    const labels = this.midStepLabels;
+    const reordered = labels !== null && this.passCursor > labels.indexOf('reorder') && this.passCursor < labels.length - 1;
     const state = reordered ? this.particles.sorted : this.particles.current;
     return {
       positions: state.positions,
@@ -311,6 +311,14 @@ export class Simulation {
     this.passCursor = (this.passCursor + 1) % passes.length;
     if (this.passCursor === 0) this.stepCount++;
     return pass.label;
+  }
+
+  /**
+   * The step's pass labels while a step is begun pass by pass, else null: outside one nothing
+   * depends on them (and the frame loop may ask while a rebuild has no passes yet).
+   */
+  private get midStepLabels(): string[] | null {
+    return this.passCursor === 0 ? null : this.passes.map((p) => p.label);
   }
 
   /** Runs the rest of a step begun pass by pass (before anything that rebuilds the passes). */
@@ -461,13 +469,11 @@ export class Simulation {
    * holds the counts, or the last step's offsets).
    */
   get voxelOffsets(): VoxelOffsets | undefined {
-    const labels = this.passes.map((p) => p.label);
-    const complete = Math.max(labels.indexOf('prefix-sum'), labels.indexOf('grid-index')) + 1;
+    const labels = this.midStepLabels;
     const cursor = this.passCursor;
-    if (cursor > 0 && cursor < complete) return undefined;
+    if (labels && cursor < Math.max(labels.indexOf('prefix-sum'), labels.indexOf('grid-index')) + 1) return undefined;
     const g = this.gpuGrid;
-    const reordered = cursor > labels.indexOf('reorder');
-    const positions = cursor === 0 ? this.particles.current.positions : reordered ? this.state.positions : undefined;
+    const positions = !labels ? this.particles.current.positions : cursor > labels.indexOf('reorder') ? this.state.positions : undefined;
     return { cellStart: this.grid.cellStart, origin: g.origin, cellSize: g.cellSize, dims: g.dims, cellCount: g.cellCount, positions };
   }
 
