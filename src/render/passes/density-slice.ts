@@ -3,6 +3,7 @@ import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { Box } from '../../physics/vec.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { ALPHA_BLEND } from './environment.ts';
 import { DENSITY_SLICE } from '../uniforms.ts';
 import type { GridSource } from './grid.ts';
 
@@ -21,11 +22,6 @@ export interface SliceSource {
 
 /** ρ/ρ0 − 1 at the ends of the slice's colour map: the density colour mode's 5 %. */
 export const SLICE_RANGE = 0.05;
-
-const ALPHA_BLEND: GPUBlendState = {
-  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
-  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
-};
 
 /**
  * A density slice through the middle of the tank (shaders/density-slice.wgsl), over the finished

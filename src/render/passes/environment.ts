@@ -5,7 +5,7 @@ import { renderShaderSource } from '../shaders.ts';
 /** Format of the environment texture the water refracts. */
 export const ENVIRONMENT_FORMAT: GPUTextureFormat = 'rgba8unorm';
 
-/** Alpha blending over what is already drawn (the tank's glass). */
+/** Alpha blending over what is already drawn (the tank's glass, the spray, the overlays). */
 export const ALPHA_BLEND: GPUBlendState = {
   color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
   alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },

@@ -2,6 +2,7 @@ import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { ALPHA_BLEND } from './environment.ts';
 import { GRID_VIEW } from '../uniforms.ts';
 
 /** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */
@@ -16,11 +17,6 @@ export interface GridSource {
 
 /** Particles in a voxel at the top of the overlay's colour map. */
 export const GRID_FULL_COUNT = 4;
-
-const ALPHA_BLEND: GPUBlendState = {
-  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
-  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
-};
 
 /**
  * The occupied voxels of the grid (shaders/grid.wgsl) over the finished image: one instanced wire

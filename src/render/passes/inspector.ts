@@ -1,6 +1,7 @@
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
+import { ALPHA_BLEND } from './environment.ts';
 import { INSPECTOR_TERMS } from '../inspector-terms.ts';
 
 /** Segments of each of the support sphere's three great circles. */
@@ -16,11 +17,6 @@ export interface InspectionSource {
   readonly capacity: number;
   readonly positions: GPUBuffer;
 }
-
-const ALPHA_BLEND: GPUBlendState = {
-  color: { srcFactor: 'src-alpha', dstFactor: 'one-minus-src-alpha' },
-  alpha: { srcFactor: 'one', dstFactor: 'one-minus-src-alpha' },
-};
 
 /**
  * The inspector's overlay over the finished image (shaders/inspector.wgsl): markers on the
