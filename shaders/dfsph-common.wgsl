@@ -12,6 +12,8 @@ struct DfsphParams {
   relaxation: f32,          // ω of both solves' Jacobi steps
   warmStartDivergence: f32, // … and the divergence solve
   chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (chebyshevWeight)
+  neighbourBound: f32,      // n_max: above it α' is scaled by n_max/n_i (jacobiNeighbourBound)
+  decompression: f32,       // β ρ0 [kg/m³]: the most density the density solve takes back in a step
 }
 
 

@@ -3,11 +3,12 @@
 //   Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i,
 // its stiffness s_i (the velocity correction per unit gradient that cancels its own error with
 // the Jacobi diagonal α'_i of dfsph-factor.wgsl) and its error:
-//   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,
-//                                  s_i = max(S_i + ω_k ω (ρ*_i − ρ0)/dt · α'_i + (ω_k − 1) s_i', 0) − S_i
+//   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,  ρ_t = max(ρ0, ρ_i − β ρ0)
+//                                  (β ρ0 = dfsph.decompression: ρ_t = ρ0 unless the start is far denser),
+//                                  s_i = max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i', 0) − S_i
 //                                  with S_i the stiffness accumulated so far (a pressure, ≥ 0), s_i'
 //                                  the last correction and ω_k the Chebyshev weight of correction k,
-//                                  error |ρ*_i − ρ0|/ρ0 where S_i > 0, max(ρ*_i − ρ0, 0)/ρ0 where S_i = 0
+//                                  error |ρ*_i − ρ_t|/ρ0 where S_i > 0, max(ρ*_i − ρ_t, 0)/ρ0 where S_i = 0
 //   divergence solve:              s_i = ω Dρ_i/Dt · α'_i,  error |Dρ_i/Dt| dt/ρ0,
 //                                  compression only (Dρ/Dt > 0) at a free surface (ρ_i < surfaceDensity)
 // ω = dfsph.relaxation (src/physics/dfsph.ts says why; src/reference/dfsph.ts why the projection).
@@ -82,7 +83,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   var error = 0.0;
   let dt = state.dt;
   if (DENSITY_SOLVE) {
-    let excess = rho + dt * rate - params.restDensity;
+    let excess = rho + dt * rate - max(params.restDensity, rho - dfsph.decompression);
     let held = accumulated[i].y;
     // stiffness[i] still holds this particle's last correction (the first, ω_0 = 1, ignores it).
     let omega = chebyshevWeight(state.densityIterations);

@@ -1,7 +1,8 @@
 // DFSPH factor (Bender & Koschier 2017, eq. 11, per unit density): with the neighbours j and the
 // ghost walls' gradient sum G_i = Σ_ghosts ∇W_ib (shaders/ghost-walls.wgsl),
-//   α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²),
-// the Jacobi diagonal of both solves: a stiffness s_i that moves particle i by
+//   α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²) × min(1, n_max/n_i),
+// the Jacobi diagonal of both solves (the last factor, for n_i neighbours, only where a particle
+// has far more than at the rest spacing: src/physics/dfsph.ts, JACOBI_NEIGHBOUR_MARGIN): a stiffness s_i that moves particle i by
 // Δv_i = −s_i (Σ_j m ∇W_ij + m G_i) and its neighbours by Δv_j = m s_i ∇W_ij changes its density
 // rate by −s_i / α'_i. The ghosts are walls, which do not move, so they enter the first sum only.
 // Also starts both solves from the last step's stiffness (warm start): the sums each particle
@@ -28,6 +29,7 @@ struct Particle {
 struct PairSums {
   gradient: vec3f,  // Σ_j m ∇W_ij
   squares: f32,     // Σ_j |m ∇W_ij|²
+  count: f32,       // n_i
 }
 
 fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
@@ -37,6 +39,7 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   let g = (params.mass * cubicGradScale() * cubicPairFactor(r2)) * d;
   (*sums).gradient += g;
   (*sums).squares += dot(g, g);
+  (*sums).count += 1.0;
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -44,7 +47,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let i = threadIndex(gid, workgroups);
   if (i >= params.particleCount) { return; }
   let xi = packedPositions[i].xyz;
-  var sums = PairSums(vec3f(0.0), 0.0);
+  var sums = PairSums(vec3f(0.0), 0.0, 0.0);
   forEachNeighbour(&sums, Particle(xi), i);
   var xMin = params.domainMin.x;
   if (PISTON) { xMin = pistonPosition(state.pistonTime); }
@@ -52,7 +55,8 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let total = sums.gradient + params.mass * ghost;
   let denominator = dot(total, total) + sums.squares;
   // A particle with no neighbour and no wall within h has nothing to correct (α' = 0).
-  factors[i] = vec4f(ghost, select(0.0, 1.0 / denominator, denominator > 0.0));
+  let bound = min(1.0, dfsph.neighbourBound / max(sums.count, 1.0));
+  factors[i] = vec4f(ghost, select(0.0, bound / denominator, denominator > 0.0));
   // The density solve's stiffness is kept per unit dt (dfsph-integrate.wgsl): the pressure it
   // stands for needs a correction of its acceleration × this step's dt. Particles now at the free
   // surface start from none (src/physics/dfsph.ts, WARM_START_FRACTION).

@@ -1,5 +1,6 @@
 import { CFL_WARNING, type FrameStats } from './fluid-app.ts';
 import { RollingMedian } from './median.ts';
+import { DECOMPRESSION_PER_STEP } from '../physics/dfsph.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 
@@ -111,6 +112,8 @@ export class StatsOverlay {
     if (s.fluid) {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
       rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);
+      if (s.solver === 'dfsph' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
+        rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: DFSPH takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
     }
     if (s.escaped > 0) rows.push(`⚠ ${s.escaped} particles put back into the tank`);

@@ -77,6 +77,42 @@ export const JACOBI_RELAXATION = 0.6;
  */
 export const CHEBYSHEV_RHO = 0.95;
 
+/**
+ * A start far denser than ρ0 needs two safeguards; ordinary flows never reach either (the
+ * validation's dam break steps bit for bit as without them, its tank reads the same). Measured
+ * with the float64 reference and on the GPU (docs/solvers.md).
+ *
+ * The Jacobi diagonal α' bounds a particle's coupling to its neighbours only while it has about
+ * the rest number of them: the relaxed iteration's spectral radius grows with the neighbour count
+ * n_i (each of the n_i neighbours' stiffness moves particle i, and each of theirs moves its n_i
+ * neighbours), and at 8× the rest density the first density solve diverged (mean error 6·10³⁵
+ * after 100 corrections, 1,575 particles). So α'_i is scaled by min(1, n_max/n_i), with
+ * n_max = JACOBI_NEIGHBOUR_MARGIN × the neighbours a particle has at the rest spacing s,
+ * (4π/3)(h/s)³: the row's Gershgorin bound grows with its length, and this keeps it at the rest
+ * lattice's. At 8× ρ0 the solves then converge (10–75 corrections a step), where they diverged.
+ */
+export const JACOBI_NEIGHBOUR_MARGIN = 1.2;
+
+/** n_max of JACOBI_NEIGHBOUR_MARGIN: the neighbour count above which α' is scaled down. */
+export function jacobiNeighbourBound(smoothingRadius: number, particleSpacing: number): number {
+  return JACOBI_NEIGHBOUR_MARGIN * ((4 * Math.PI) / 3) * (smoothingRadius / particleSpacing) ** 3;
+}
+
+/**
+ * β: the density solve's target is ρ0, except that it takes back at most β ρ0 in one step,
+ * ρ_target,i = max(ρ0, ρ_i − β ρ0). Removing an 8× compression in one step needs a displacement
+ * of the order of the spacing; the CFL step then shrinks as 1/|v|, the next step needs |v| ∝ 1/dt
+ * again, and the speeds grew threefold per step until they overflowed. β ρ0 per step is a
+ * displacement of about β s/3, inside what the CFL step allows (0.4 h = 0.8 s), so a dense start
+ * relaxes over steps instead: 500 particles started in one voxel stay finite and come to rest
+ * with β = 0.2 and 0.05, and overflow with 0.5. (The fill at half the spacing still blows up,
+ * later: its particles pair up, denser than at the start, as the cubic spline's gradient
+ * vanishes at r → 0.) β = 0.2 is above what ordinary flows reach at the
+ * start of a step (the still tank's face particles: 9 %); 0.05 is not, and it doubled the tank's
+ * pressure-profile error (0.125 → 0.279). Where it acts, the overlay says so.
+ */
+export const DECOMPRESSION_PER_STEP = 0.2;
+
 export function chebyshevWeight(iteration: number, rho = CHEBYSHEV_RHO): number {
   if (iteration === 0 || rho <= 0) return 1;
   const theta = Math.acosh(1 / rho);

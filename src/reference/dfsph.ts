@@ -1,6 +1,6 @@
 import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
-import { chebyshevWeight, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { chebyshevWeight, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
 
@@ -14,14 +14,16 @@ import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPl
  * G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts):
  *   density rate  Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i
  *   factor        α'_i = 1 / (|Σ_j m ∇W_ij + m G_i|² + Σ_j |m ∇W_ij|²)      (eq. 11 over ρ_i)
+ *                 × min(1, n_max/n_i)  (n_i neighbours; jacobiNeighbourBound: dense starts only)
  *   correction    Δv_i = −Σ_j m (s_i + s_j) ∇W_ij − m s_i G_i              (eq. 9, s_i = dt κ_i/ρ_i)
  * With α' the Jacobi diagonal and ω = JACOBI_RELAXATION (src/physics/dfsph.ts), s_i is the
  * relaxed correction of particle i's own error:
  *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
- *   density solve     S_i ← max(S_i + ω_k ω (ρ*_i − ρ0)/dt · α'_i + (ω_k − 1) s_i, 0),  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),
+ *   density solve     S_i ← max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i, 0),  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),
+ *                     ρ_t = max(ρ0, ρ_i − β ρ0) (β = DECOMPRESSION_PER_STEP: ρ0 unless the start is far denser),
  *                     s_i the last correction, ω_k the Chebyshev weight of correction k (chebyshevWeight),
- *                     until the mean complementarity residual ≤ η: |ρ*_i − ρ0|/ρ0 where S_i > 0,
- *                     max(ρ*_i − ρ0, 0)/ρ0 where S_i = 0
+ *                     until the mean complementarity residual ≤ η: |ρ*_i − ρ_t|/ρ0 where S_i > 0,
+ *                     max(ρ*_i − ρ_t, 0)/ρ0 where S_i = 0
  * The density solve's accumulated stiffness S_i (a pressure: a liquid is not pulled together by
  * the air) stays ≥ 0, and where it is positive the particle is held at ρ0: a projected Jacobi
  * iteration of the complementarity problem 0 ≤ S ⊥ ρ0 − ρ* ≥ 0. The projection lets a solve
@@ -88,19 +90,22 @@ function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphPar
   const factor = new Float64Array(count);
   const ghost = new Float64Array(3 * count);
   const walls = c.walls ? wallPlanes(p, state.time) : [];
+  const neighbourBound = jacobiNeighbourBound(p.smoothingRadius, p.particleSpacing);
   for (let i = 0; i < count; i++) {
-    let gx = 0, gy = 0, gz = 0, squares = 0;
+    let gx = 0, gy = 0, gz = 0, squares = 0, n = 0;
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
       const j = neighbors.indices[s];
       const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
-      const f = m * c.kernels.gradient(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
+      const r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 > 0) n++;
+      const f = m * c.kernels.gradient(Math.sqrt(r2), c.kernel);
       gx += f * dx; gy += f * dy; gz += f * dz;
       squares += f * f * (dx * dx + dy * dy + dz * dz);
     }
     if (walls.length > 0) ghost.set(ghostTerms(c.walls!, wallDistances(walls, x, i)).force, 3 * i);
     const tx = gx + m * ghost[3 * i], ty = gy + m * ghost[3 * i + 1], tz = gz + m * ghost[3 * i + 2];
     const denominator = tx * tx + ty * ty + tz * tz + squares;
-    factor[i] = denominator > 0 ? 1 / denominator : 0;
+    factor[i] = denominator > 0 ? Math.min(1, neighbourBound / Math.max(n, 1)) / denominator : 0;
   }
   return { factor, ghost };
 }
@@ -167,7 +172,7 @@ function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Arra
       const rate = densityRate(ctx, v, i);
       if (kind === 'density') {
         // s still holds the last correction (zero before the first, whose ω is 1).
-        const excess = density[i] + dt * rate - rho0;
+        const excess = density[i] + dt * rate - Math.max(rho0, density[i] - DECOMPRESSION_PER_STEP * rho0);
         const held = Math.max(accumulated[i] + omega * JACOBI_RELAXATION * (excess / dt) * factor[i] + (omega - 1) * s[i], 0);
         s[i] = held - accumulated[i];
         errorSum += (accumulated[i] > 0 ? Math.abs(excess) : Math.max(excess, 0)) / rho0;

@@ -1,7 +1,7 @@
 import { structLayout } from '../gpu/struct-layout.ts';
 import { dfsphSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { soundSpeed } from '../physics/timestep.ts';
-import { CHEBYSHEV_RHO, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { CHEBYSHEV_RHO, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 import { artificialViscosityScale } from '../physics/state-equation.ts';
@@ -102,6 +102,8 @@ export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['relaxation', 'f32'],
   ['warmStartDivergence', 'f32'],
   ['chebyshevRho', 'f32'],
+  ['neighbourBound', 'f32'],
+  ['decompression', 'f32'],
 ]);
 
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
@@ -258,6 +260,8 @@ export function packDfsphParams(
     relaxation: JACOBI_RELAXATION,
     warmStartDivergence: WARM_START_FRACTION.divergence,
     chebyshevRho: CHEBYSHEV_RHO,
+    neighbourBound: jacobiNeighbourBound(p.smoothingRadius, p.particleSpacing),
+    decompression: DECOMPRESSION_PER_STEP * p.restDensity,
   });
 }
 

@@ -77,17 +77,21 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
  */
 const DFSPH = { solver: 'dfsph' } as const;
 /**
- * DFSPH is not stable on two cases of this matrix (docs/solvers.md): far denser than the rest
- * spacing (packed at half of it, all in one voxel) the relaxed Jacobi correction overshoots, each
- * step more, until the velocities are NaN. They run as expected failures: each still runs the
- * whole case and checks it, and turns red here the day it passes, so that it moves to the stable list.
+ * DFSPH is not stable on one case of this matrix (docs/solvers.md): packed at half the rest
+ * spacing, the particles pair up (the cubic spline's gradient vanishes as r → 0), denser than at
+ * the start, until the solves diverge and the velocities are NaN. It runs as an expected failure:
+ * it still runs the whole case and checks it, and turns red here the day it passes, so that it
+ * moves to the stable list (all in one voxel did, with the solves' dense-start safeguards).
  */
-const DFSPH_KNOWN_UNSTABLE = new Set([
-  'DFSPH: packed at half the rest spacing',
-  'DFSPH: all particles in one voxel',
-]);
+const DFSPH_KNOWN_UNSTABLE = new Set(['DFSPH: packed at half the rest spacing']);
+/**
+ * All in one voxel, each particle has the other 499 as neighbours (past the neighbour list: the
+ * loops walk the grid) and the solves take tens of corrections: a quarter of a second a step on SwiftShader.
+ * 50 steps are twice as many as the case took to overflow before the dense-start safeguards.
+ */
+const DFSPH_STEPS: Record<string, Pick<MatrixCase, 'maxSteps'>> = { 'all particles in one voxel': { maxSteps: 50 } };
 const DFSPH_CASES: MatrixCase[] = [
-  ...CASES.filter((c) => c.params?.stiffness === undefined).map((c) => ({ ...c, name: `DFSPH: ${c.name}`, params: { ...c.params, ...DFSPH } })),
+  ...CASES.filter((c) => c.params?.stiffness === undefined).map((c) => ({ ...c, ...DFSPH_STEPS[c.name], name: `DFSPH: ${c.name}`, params: { ...c.params, ...DFSPH } })),
   { name: 'DFSPH: density tolerance 0.01 %', params: { ...DFSPH, dfsph: { densityTolerance: 1e-4, divergenceTolerance: 1e-3, maxIterations: 100 } }, simTime: 0.08, maxSteps: 400 },
   { name: 'DFSPH: density tolerance 1 %', params: { ...DFSPH, dfsph: { densityTolerance: 1e-2, divergenceTolerance: 1e-2, maxIterations: 100 } }, simTime: 0.08, maxSteps: 400 },
   { name: 'DFSPH: every step at the maximum of 2 iterations', params: { ...DFSPH, dfsph: { densityTolerance: 0, divergenceTolerance: 0, maxIterations: 2 } }, simTime: 0.08, maxSteps: 400 },
