@@ -4,7 +4,7 @@
  */
 export { createFluid, type CreateFluidOptions, type FluidHandle } from './app/api.ts';
 export { SphFluidElement, defineSphFluid, ELEMENT_NAME, type SphFluidEventMap } from './app/element.ts';
-export type { FrameStats, FluidAppEvents } from './app/fluid-app.ts';
+export type { FrameStats, FluidAppEvents } from './app/app-events.ts';
 export { PARAMS, PARAM_KEYS, schemaDefaults, describeRange, type ParamKey, type ParamValues } from './params/schema.ts';
 export { parseParams, checkValue, toQueryString, type ParamError } from './params/validate.ts';
 export { SCENES } from './scenes/catalog.ts';

@@ -7,7 +7,7 @@ import { acquireGpu, adapterLabel } from '../../src/gpu/device.ts';
 import { GpuProfiler } from '../../src/gpu/profiler.ts';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { Renderer } from '../../src/render/renderer.ts';
-import { renderSettings } from '../../src/app/render-settings.ts';
+import { renderSettings } from '../../src/scenes/render-settings.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';

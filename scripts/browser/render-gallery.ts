@@ -7,7 +7,7 @@ import { readTexture, toBase64 } from '../../src/gpu/readback.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { Renderer } from '../../src/render/renderer.ts';
-import { renderSettings } from '../../src/app/render-settings.ts';
+import { renderSettings } from '../../src/scenes/render-settings.ts';
 import { buildScene, sceneDefaults, type SceneSetup } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
 import { Simulation } from '../../src/sim/simulation.ts';

@@ -4,7 +4,7 @@ import { readTexture, toBase64 } from '../../src/gpu/readback.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
 import { OrbitCamera, framingPose, type OrbitPose } from '../../src/render/camera.ts';
 import { Renderer } from '../../src/render/renderer.ts';
-import { renderSettings } from '../../src/app/render-settings.ts';
+import { renderSettings } from '../../src/scenes/render-settings.ts';
 import { buildScene } from '../../src/scenes/setup.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 import { frameInputs } from '../../src/app/frame-inputs.ts';

@@ -1,6 +1,7 @@
 import type { ParamKey, ParamValues } from '../params/schema.ts';
 import { parseParams, type ParamError } from '../params/validate.ts';
-import type { FluidApp, FluidAppEvents, FrameStats } from './fluid-app.ts';
+import type { FluidApp } from './fluid-app.ts';
+import type { FluidAppEvents, FrameStats } from './app-events.ts';
 import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
 import { attachPointer } from './pointer.ts';
 

@@ -1,4 +1,6 @@
-import { CFL_FACTOR } from '../physics/timestep.ts';
+import { formatNumber } from '../params/format.ts';
+import type { SphParameters } from '../physics/parameters.ts';
+import { CFL_FACTOR, cflNumber, soundSpeed } from '../physics/timestep.ts';
 
 /** CFL numbers above this are flagged (explicit SPH is stable for dt ≤ ~0.4 h/c). */
 export const CFL_WARNING = CFL_FACTOR;
@@ -18,4 +20,16 @@ export const ADAPTIVE_CFL_ROUNDING = 1e-4;
  */
 export function cflAboveBound(cfl: number, adaptive: boolean): boolean {
   return cfl > (adaptive ? CFL_WARNING * (1 + ADAPTIVE_CFL_ROUNDING) : CFL_WARNING);
+}
+
+/** The warning for a fixed dt above the acoustic CFL bound 0.4 h/c, given at once, before anything explodes; null when there is none. */
+export function fixedTimeStepWarning(p: SphParameters): string | null {
+  const cfl = cflNumber(p, p.timeStep);
+  if (p.timeStepping !== 'fixed' || cfl <= CFL_FACTOR) return null;
+  const bound = (CFL_FACTOR * p.smoothingRadius) / soundSpeed(p);
+  return (
+    `The fixed time step dt = ${formatNumber(p.timeStep)} s is above the stable limit 0.4 h/c = ${formatNumber(bound)} s ` +
+    `for k = ${formatNumber(p.stiffness)} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
+    'Lower dt or k, or turn on the adaptive time step.'
+  );
 }

@@ -1,7 +1,8 @@
 import { PARAM_KEYS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { parseParams, toQueryString, type ParamError } from '../params/validate.ts';
 import { sceneDefaults } from '../scenes/setup.ts';
-import type { AppWarning, FluidApp, FrameStats } from './fluid-app.ts';
+import type { FluidApp } from './fluid-app.ts';
+import type { AppWarning, FrameStats } from './app-events.ts';
 import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
 import { MessageList } from './messages.ts';
 import { ControlPanel } from './panel.ts';

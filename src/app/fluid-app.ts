@@ -2,13 +2,12 @@ import type { GpuContext } from '../gpu/device.ts';
 import { GpuProfiler, type PassTiming } from '../gpu/profiler.ts';
 import { PARAMS, type ParamKey, type ParamValues } from '../params/schema.ts';
 import { checkValues, type ParamError } from '../params/validate.ts';
-import { formatNumber } from '../params/format.ts';
 import { OrbitCamera, framingPose } from '../render/camera.ts';
 import { Renderer, type RenderSettings } from '../render/renderer.ts';
-import { colorRange, renderSettings } from './render-settings.ts';
+import { colorRange, renderSettings } from '../scenes/render-settings.ts';
 import { frameInputs } from './frame-inputs.ts';
 import { SCENES } from '../scenes/catalog.ts';
-import { SOLVER_DEFAULTS, buildScene, sceneDefaults, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
+import { buildScene, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { Simulation, type Inspection } from '../sim/simulation.ts';
 import { pickParticle } from './pick.ts';
@@ -18,73 +17,25 @@ import type { StepStateReadback } from '../sim/step-state.ts';
 import { solverOf } from '../physics/parameters.ts';
 import type { Solver } from '../physics/dfsph.ts';
 import type { Interaction } from '../sim/uniforms.ts';
-import { blowUpSpeed, CFL_FACTOR, cflNumber, initialTimeStep, soundSpeed, type TimeStepLimit } from '../physics/timestep.ts';
+import { cflNumber, initialTimeStep, type TimeStepLimit } from '../physics/timestep.ts';
 import { Emitter } from './emitter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 import { StepScheduler } from './step-scheduler.ts';
 import { LiveValidation, type LiveError } from './live-validation.ts';
-import { cflAboveBound } from './cfl-warning.ts';
+import { cflAboveBound, fixedTimeStepWarning } from './cfl-warning.ts';
+import type { AppWarning, FluidAppEvents } from './app-events.ts';
+import { blowUpMessage, blowUpReason, halvedTimeStep } from './blow-up.ts';
+import { changedKeys, valuesAfter } from './param-changes.ts';
+import { SpeedMeter } from './speed-meter.ts';
+import { FrameLoop } from './frame-loop.ts';
 import type { SimulationPace } from './push-geometry.ts';
 
-/** What the stats overlay shows, once per frame whose GPU results have come back. */
-export interface FrameStats {
-  readonly fps: number;
-  /** Wall time between frames [ms]. */
-  readonly frameMs: number;
-  /** GPU time of one simulation step [ms] (null without timestamp queries). */
-  readonly stepMs: number | null;
-  /** GPU time of the frame's rendering [ms]. */
-  readonly renderMs: number | null;
-  readonly passes: readonly PassTiming[];
-  readonly particles: number;
-  readonly stepsPerFrame: number;
-  /** Simulated time since the last reset [s] (the GPU's clock). */
-  readonly simTime: number;
-  /** The current dt [s] and, with adaptive stepping, which limit set it. */
-  readonly dt: number;
-  readonly limitedBy: TimeStepLimit | null;
-  /** The pressure solver, and with DFSPH its solves in the last step read back. */
-  readonly solver: Solver;
-  readonly solves: StepStateReadback['solves'] | null;
-  /** Simulated seconds per wall second over the last frames (1: real time). */
-  readonly speed: number;
-  /** Particles put back after getting more than h out of the box since the last reset. */
-  readonly escaped: number;
-  readonly fluid: FluidStats | null;
-  /** CFL number dt·(c + |v|max)/h of the current dt, c = √k. */
-  readonly cfl: number | null;
-  /** Whether that CFL number is flagged (a fixed dt above the bound, an adaptive one beyond it by more than rounding). */
-  readonly cflWarning: boolean;
-  /** The scene's error against its reference (dam break, hydrostatic tank), when it has one. */
-  readonly validation: LiveError | null;
-}
-
-/** A warning that stays until the condition is gone (message null clears it). */
-export interface AppWarning {
-  readonly key: 'cfl' | 'unstable' | 'escaped' | 'dt-floor' | 'readback' | 'inspect';
-  readonly message: string | null;
-}
-
-export interface FluidAppEvents {
-  stats: FrameStats;
-  change: { values: ParamValues; keys: ParamKey[] };
-  error: { message: string; error?: unknown };
-  warning: AppWarning;
-  reset: { particles: number };
-  /** The renderer's settings changed without a parameter change (the pipeline mode's views). */
-  render: Readonly<RenderSettings>;
-  /** A pass run by stepPass(): its label, its place in the step, and the step's passes. */
-  pass: PassRun;
-  /** The inspected particle's values of the last step (null: not found yet, e.g. before the first step). */
-  inspection: Inspection | null;
-}
-
-export { CFL_WARNING } from './cfl-warning.ts';
-
 /**
- * One simulation with its renderer in one canvas: owns the frame loop, applies parameter changes
- * (rebuilding only what each change needs), and reports statistics and errors. The page, the
- * custom element and the programmatic API are thin shells over it.
+ * One simulation with its renderer in one canvas: encodes each frame (src/app/frame-loop.ts calls
+ * it), applies parameter changes (rebuilding only what each change needs: src/app/param-changes.ts
+ * says what a change becomes, PARAMS[key].effect what it touches), handles a blow-up
+ * (src/app/blow-up.ts), and reports statistics and errors. The page, the custom element and the
+ * programmatic API are thin shells over it.
  */
 export class FluidApp {
   readonly events = new Emitter<FluidAppEvents>();
@@ -92,10 +43,8 @@ export class FluidApp {
   private values: ParamValues;
   private setup: SceneSetup;
   private running: boolean;
-  private visible = true;
   private destroyed = false;
-  private frameHandle = 0;
-  private lastFrameTime = 0;
+  private loop: FrameLoop | null = null;
   private simTime = 0;
   private pendingSteps = 0;
   private readonly passStepper = new PassStepper();
@@ -110,7 +59,7 @@ export class FluidApp {
   private dtEstimate: number;
   private readonly scheduler: StepScheduler;
   private readonly guard = new StabilityGuard();
-  private readonly speedWindow: { wall: number; sim: number }[] = [];
+  private readonly speed = new SpeedMeter();
   private escapedReported = 0;
   private readonly activeWarnings = new Map<AppWarning['key'], string>();
   private readonly live = new LiveValidation();
@@ -177,7 +126,11 @@ export class FluidApp {
     await simulation.enableStats();
     await app.applyInspect(values.inspect);
     app.checkTimeStep();
-    app.frameHandle = requestAnimationFrame((t) => app.frame(t));
+    app.loop = new FrameLoop(
+      (frameMs) => app.encodeFrame(frameMs),
+      () => app.framesInFlight >= app.scheduler.maxFramesInFlight,
+      (error) => app.events.emit('error', { message: `frame failed: ${error instanceof Error ? error.message : String(error)}`, error }),
+    );
     return app;
   }
 
@@ -228,10 +181,7 @@ export class FluidApp {
   /** Refills the scene's fluid at rest. */
   reset(): Promise<void> {
     return this.serialise(async () => {
-      this.setup = buildScene(this.values.scene, this.values);
-      await this.simulation.setParameters(this.setup.params);
-      this.simulation.setParticles(this.setup.positions);
-      this.afterReset();
+      await this.refill();
       this.pendingSteps = 0;
       await this.renderer.setSettings(renderSettings(this.values, this.setup));
       this.events.emit('reset', { particles: this.simulation.particleCount });
@@ -245,10 +195,7 @@ export class FluidApp {
 
   /** Pauses or resumes the frame loop (an instance scrolled out of view stops drawing). */
   setVisible(visible: boolean): void {
-    if (visible === this.visible || this.destroyed) return;
-    this.visible = visible;
-    cancelAnimationFrame(this.frameHandle);
-    if (visible) this.frameHandle = requestAnimationFrame((t) => this.frame(t));
+    this.loop?.setVisible(visible);
   }
 
   /** Where the user pushes, or null; ignored unless the scene offers it and the parameter is on. */
@@ -264,7 +211,7 @@ export class FluidApp {
   /** How fast simulated time runs now: measured over about the last second, else from the last frame. */
   get pace(): SimulationPace {
     const perFrame = this.lastFrame.steps * this.dtEstimate;
-    const measured = this.currentSpeed();
+    const measured = this.speed.speed;
     const estimated = this.lastFrame.wallMs > 0 ? perFrame / (this.lastFrame.wallMs / 1000) : 0;
     return { perWallSecond: this.running && measured > 0 ? measured : estimated, perFrame, dt: this.dtEstimate };
   }
@@ -282,13 +229,8 @@ export class FluidApp {
   setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]> {
     return this.serialise(async () => {
       const { values: accepted, errors } = checkValues(Object.entries(changes));
-      const next: ParamValues =
-        accepted.scene !== undefined && accepted.scene !== this.values.scene
-          ? { ...sceneDefaults(accepted.scene, accepted.solver), ...keepPageValues(this.values), ...accepted }
-          : accepted.solver !== undefined && accepted.solver !== this.values.solver
-            ? { ...this.values, ...SOLVER_DEFAULTS[accepted.solver], ...accepted }
-            : { ...this.values, ...accepted };
-      const keys = (Object.keys(next) as ParamKey[]).filter((k) => next[k] !== this.values[k]);
+      const next = valuesAfter(this.values, accepted);
+      const keys = changedKeys(this.values, next);
       if (keys.length > 0) await this.apply(next, keys);
       return errors;
     });
@@ -297,7 +239,7 @@ export class FluidApp {
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
-    cancelAnimationFrame(this.frameHandle);
+    this.loop?.stop();
     this.simulation.destroy();
     this.renderer.destroy();
     this.profilerInstance?.destroy();
@@ -318,17 +260,10 @@ export class FluidApp {
     if (keys.includes('substeps')) this.scheduler.setMaxSteps(next.substeps);
     if (effects.has('reset')) {
       this.scheduler.restart();
-      this.setup = buildScene(next.scene, next);
-      await this.simulation.setParameters(this.setup.params);
-      this.simulation.setParticles(this.setup.positions);
-      this.afterReset();
+      await this.refill();
       if (previous.scene !== next.scene) this.camera.pose = scenePose(this.setup);
       this.events.emit('reset', { particles: this.simulation.particleCount });
-    } else if (effects.has('physics')) {
-      this.setup = { ...this.setup, params: sceneParameters(next.scene, next) };
-      await this.simulation.setParameters(this.setup.params);
-      this.dtEstimate = this.expectedDt();
-    }
+    } else if (effects.has('physics')) await this.updateParameters();
     if (keys.includes('inspect') || effects.has('reset')) await this.applyInspect(next.inspect);
     await this.renderer.setSettings(renderSettings(next, this.setup));
     this.checkTimeStep();
@@ -360,6 +295,21 @@ export class FluidApp {
     this.inspectionStale = true;
   }
 
+  /** Fills the scene anew from the current values: new particles, new parameters, clocks and checkpoints reset. */
+  private async refill(): Promise<void> {
+    this.setup = buildScene(this.values.scene, this.values);
+    await this.simulation.setParameters(this.setup.params);
+    this.simulation.setParticles(this.setup.positions);
+    this.afterReset();
+  }
+
+  /** The current values' physical parameters for the particles as they are (no refill: only the parameters are computed). */
+  private async updateParameters(): Promise<void> {
+    this.setup = { ...this.setup, params: sceneParameters(this.values.scene, this.values) };
+    await this.simulation.setParameters(this.setup.params);
+    this.dtEstimate = this.expectedDt();
+  }
+
   private afterReset(): void {
     this.resetCount++;
     this.simTime = 0;
@@ -367,7 +317,7 @@ export class FluidApp {
     this.lastLiveError = null;
     this.live.reset();
     this.guard.clear();
-    this.speedWindow.length = 0;
+    this.speed.clear();
     this.escapedReported = 0;
     this.dtEstimate = this.expectedDt();
     this.warn({ key: 'unstable', message: null });
@@ -380,20 +330,9 @@ export class FluidApp {
     return p.timeStepping === 'fixed' ? p.timeStep : initialTimeStep(p);
   }
 
-  /** Flags a fixed dt above the acoustic CFL bound 0.4 h/c at once, before anything explodes. */
+  /** Flags a fixed dt above the acoustic CFL bound at once, before anything explodes. */
   private checkTimeStep(): void {
-    const p = this.setup.params;
-    const cfl = cflNumber(p, p.timeStep);
-    if (p.timeStepping === 'fixed' && cfl > CFL_FACTOR) {
-      const bound = (CFL_FACTOR * p.smoothingRadius) / soundSpeed(p);
-      this.warn({
-        key: 'cfl',
-        message:
-          `The fixed time step dt = ${formatNumber(p.timeStep)} s is above the stable limit 0.4 h/c = ${formatNumber(bound)} s ` +
-          `for k = ${formatNumber(p.stiffness)} m²/s² (CFL number ${cfl.toFixed(2)} > ${CFL_FACTOR}): the simulation will become unstable. ` +
-          'Lower dt or k, or turn on the adaptive time step.',
-      });
-    } else this.warn({ key: 'cfl', message: null });
+    this.warn({ key: 'cfl', message: fixedTimeStepWarning(this.setup.params) });
   }
 
   /** Runs parameter changes one after another, so a reset never races a rebuild. */
@@ -404,23 +343,6 @@ export class FluidApp {
       this.events.emit('error', { message: error instanceof Error ? error.message : String(error), error });
       throw error;
     });
-  }
-
-  private frame(now: number): void {
-    if (this.destroyed || !this.visible) return;
-    if (this.framesInFlight >= this.scheduler.maxFramesInFlight) {
-      this.frameHandle = requestAnimationFrame((t) => this.frame(t));
-      return;
-    }
-    const frameMs = this.lastFrameTime > 0 ? now - this.lastFrameTime : 0;
-    this.lastFrameTime = now;
-    try {
-      this.encodeFrame(frameMs);
-    } catch (error) {
-      this.events.emit('error', { message: `frame failed: ${error instanceof Error ? error.message : String(error)}`, error });
-      return;
-    }
-    this.frameHandle = requestAnimationFrame((t) => this.frame(t));
   }
 
   private encodeFrame(frameMs: number): void {
@@ -520,7 +442,7 @@ export class FluidApp {
       if (this.guardCheck(frame, fluid)) return;
       this.simTime = fluid.step.time;
       if (fluid.step.dt > 0) this.dtEstimate = fluid.step.dt;
-      this.noteSpeed(fluid.step.time);
+      this.speed.note(fluid.step.time);
       if (fluid.step.escaped > this.escapedReported) {
         this.escapedReported = fluid.step.escaped;
         this.warn({ key: 'escaped', message: `${fluid.step.escaped} particles got more than h out of the tank and were put back (a sign of an unstable step).` });
@@ -549,7 +471,7 @@ export class FluidApp {
       limitedBy: p.timeStepping === 'adaptive' ? (this.lastFluidStats?.step.limitedBy ?? null) : null,
       solver: solverOf(p),
       solves: solverOf(p) === 'dfsph' ? (this.lastFluidStats?.step.solves ?? null) : null,
-      speed: this.currentSpeed(),
+      speed: this.speed.speed,
       escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,
       cfl,
@@ -558,67 +480,27 @@ export class FluidApp {
     });
   }
 
-  /**
-   * A blown-up state — NaN/Inf, or particles faster than ten times the speed of sound plus the
-   * free-fall speed across the tank (an explicit step past its stability limit does this long
-   * before it overflows, since the walls keep every particle in the box) — is replaced by the last
-   * good checkpoint and the time step halved (the fixed dt, or the adaptive one's maximum), with a
-   * warning; with no good checkpoint yet, the scene starts over. Returns true when it intervened.
-   */
+  /** Checks a frame's statistics for a blow-up and handles it (src/app/blow-up.ts). Returns true when it intervened. */
   private guardCheck(frame: number, fluid: FluidStats): boolean {
-    const p = this.setup.params;
-    const speedLimit = blowUpSpeed(p);
-    const reason =
-      fluid.nonFinite > 0 || fluid.step.nonFinite > 0
-        ? 'NaN/Inf'
-        : fluid.maxSpeed > speedLimit
-          ? `particles at ${formatNumber(fluid.maxSpeed)} m/s, over ten times the speed of sound`
-          : null;
+    const reason = blowUpReason(fluid, this.setup.params);
     const restore = this.guard.report(frame, reason !== null);
-    if (restore === undefined) return false;
-    const dt = this.values.dt;
-    const smaller = Math.max(PARAMS.dt.min, dt / 2);
-    const at = formatNumber(fluid.step.time);
+    if (restore === undefined || reason === null) return false;
+    const dt = halvedTimeStep(this.values.dt);
+    const at = fluid.step.time;
     void this.serialise(async () => {
+      this.values = { ...this.values, dt };
       if (restore !== null && this.simulation.restoreCheckpoint(restore)) {
-        this.values = { ...this.values, dt: smaller };
-        this.setup = { ...this.setup, params: sceneParameters(this.values.scene, this.values) };
-        await this.simulation.setParameters(this.setup.params);
+        await this.updateParameters();
         this.guard.clear();
-        this.dtEstimate = this.expectedDt();
-        this.warn({
-          key: 'unstable',
-          message: `The simulation became unstable (${reason}) near t = ${at} s. The last good state was restored and dt halved to ${formatNumber(smaller)} s.`,
-        });
+        this.warn({ key: 'unstable', message: blowUpMessage(reason, at, dt, 'restored') });
       } else {
-        this.values = { ...this.values, dt: smaller };
-        this.setup = buildScene(this.values.scene, this.values);
-        await this.simulation.setParameters(this.setup.params);
-        this.simulation.setParticles(this.setup.positions);
-        this.afterReset();
-        this.warn({
-          key: 'unstable',
-          message: `The simulation became unstable (${reason}) near t = ${at} s before a good state was saved. It was restarted with dt halved to ${formatNumber(smaller)} s.`,
-        });
+        await this.refill();
+        this.warn({ key: 'unstable', message: blowUpMessage(reason, at, dt, 'restarted') });
       }
       this.checkTimeStep();
       this.events.emit('change', { values: this.values, keys: ['dt'] });
     });
     return true;
-  }
-
-  /** Simulated seconds per wall second over about the last second. */
-  private noteSpeed(simTime: number): void {
-    const now = performance.now();
-    this.speedWindow.push({ wall: now, sim: simTime });
-    while (this.speedWindow.length > 2 && now - this.speedWindow[0].wall > 1000) this.speedWindow.shift();
-  }
-
-  private currentSpeed(): number {
-    const w = this.speedWindow;
-    if (w.length < 2) return 0;
-    const a = w[0], b = w[w.length - 1];
-    return b.wall > a.wall ? (b.sim - a.sim) / ((b.wall - a.wall) / 1000) : 0;
   }
 
   private resizeToCanvas(): void {
@@ -638,9 +520,3 @@ function scenePose(setup: SceneSetup) {
   const { domain } = setup.scene;
   return framingPose(domain.min, domain.max, setup.scene.camera.yaw, setup.scene.camera.pitch);
 }
-
-/** Page-level values that survive a change of scene (the scene's physics defaults do not). */
-function keepPageValues(v: ParamValues): Partial<ParamValues> {
-  return { stats: v.stats, controls: v.controls, paused: v.paused, view: v.view, color: v.color, iterations: v.iterations, smoothing: v.smoothing, scale: v.scale, interaction: v.interaction };
-}
-

@@ -1,4 +1,5 @@
-import { CFL_WARNING, type FrameStats } from './fluid-app.ts';
+import { CFL_WARNING } from './cfl-warning.ts';
+import type { FrameStats } from './app-events.ts';
 import { RollingMedian } from './median.ts';
 import { DECOMPRESSION_PER_STEP } from '../physics/dfsph.ts';
 

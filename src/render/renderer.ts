@@ -10,7 +10,7 @@ import { FlowResamplePass } from './passes/flow-resample.ts';
 import { FluidRectPass } from './passes/fluid-rect.ts';
 import { NarrowRangePass } from './passes/narrow-range.ts';
 import { ShadePass, type ViewMode } from './passes/shade.ts';
-import { SpheresPass, type ColorMode } from './passes/spheres.ts';
+import { readsParticleAttribute, SpheresPass, type ColorMode } from './passes/spheres.ts';
 import { InspectorPass } from './passes/inspector.ts';
 import { GridPass, type GridSource } from './passes/grid.ts';
 import { DensitySlicePass, type SliceSource } from './passes/density-slice.ts';
@@ -118,12 +118,35 @@ export function flowPlan(iterations: number, radiusPixels: number, target: numbe
   return { scale: 1, iterations: Math.max(1, Math.round(iterations * (radiusPixels / target) ** 2)) };
 }
 
+/** What a frame of these settings draws: the passes it encodes (the others are left out), and the flow's iterations. */
+export interface RenderFeatures {
+  /** The thickness pass (the final view refracts by it even where nothing is absorbed). */
+  readonly thickness: boolean;
+  /** The curvature flow. */
+  readonly flow: boolean;
+  readonly iterations: number;
+  readonly narrowRange: boolean;
+  /** The world the final view refracts (sky, floor, glass walls). */
+  readonly environment: boolean;
+  /** The water's shadow on the floor (its thickness seen from the light). */
+  readonly shadow: boolean;
+  /** Isolated and fast particles drawn as spray. */
+  readonly spray: boolean;
+  readonly slice: boolean;
+  readonly grid: boolean;
+  readonly inspector: boolean;
+  /** The spheres read a per-particle attribute for their colour (a second vertex buffer). */
+  readonly perParticleColor: boolean;
+}
+
 /**
- * Passes each view needs (the others are not encoded), and the flow's iterations. The environment
- * (sky, floor, glass) is what the final view refracts; the floor's shadow is the light's path through
- * the water, absorbed as the view's is, so it needs absorption too.
+ * The one rule for what a frame draws (the renderer encodes by it, src/scenes/features.ts and the
+ * pass-list tests read it). The environment (sky, floor, glass) is what the final view refracts;
+ * the floor's shadow is the light's path through the water, absorbed as the view's is, so it
+ * needs absorption too.
  */
-function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iterations: number; narrowRange: boolean; environment: boolean; shadow: boolean; spray: boolean; slice: boolean; grid: boolean; inspector: boolean } {
+export function renderFeatures(s: RenderSettings): RenderFeatures {
+  const perParticleColor = readsParticleAttribute(s.colorMode);
   const inspector = s.inspect;
   const grid = s.grid;
   const slice = s.slice;
@@ -133,7 +156,7 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
   const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
   if (!s.prune) {
     const flow = !narrowRange;
-    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, slice, grid, inspector };
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, slice, grid, inspector, perParticleColor };
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
@@ -148,6 +171,7 @@ function needs(s: RenderSettings): { thickness: boolean; flow: boolean; iteratio
     slice,
     grid,
     inspector,
+    perParticleColor,
   };
 }
 
@@ -239,7 +263,7 @@ export class Renderer {
 
   /** Labels of the passes a frame encodes with the current settings, in order. */
   get passLabels(): string[] {
-    const n = needs(this.settings);
+    const n = renderFeatures(this.settings);
     const coarse = n.flow && this.plan.scale < 1;
     return [
       'fluid-rect',
@@ -315,7 +339,7 @@ export class Renderer {
     const g = this.gbuffer;
     if (!g) throw new Error('Renderer.resize() must be called before the first frame');
     const s = this.settings;
-    const n = needs(s);
+    const n = renderFeatures(s);
     // An unpruned frame's flow at zero strength stays on the G-buffer's grid (resampling is not zero strength).
     this.plan = s.smoothingIterations > 0 ? flowPlan(n.iterations, this.particleRadiusPixels(frame, g), s.flowRadiusPixels) : { scale: 1, iterations: n.iterations };
     this.writeUniforms(frame, g);
@@ -451,7 +475,7 @@ export class Renderer {
         restPressure: frame.restPressure,
       };
     this.device.queue.writeBuffer(this.uniforms, 0, RENDER_PARAMS.pack(values));
-    if (needs(s).shadow)
+    if (renderFeatures(s).shadow)
       this.device.queue.writeBuffer(this.lightUniforms, 0, RENDER_PARAMS.pack({ ...values, view: lightCamera.view, projection: lightCamera.projection, viewProjection: lightCamera.viewProjection }));
   }
 }

@@ -1,56 +1,32 @@
 import type { ParamValues } from '../params/schema.ts';
+import { DEFAULT_RENDER_SETTINGS, renderFeatures, type RenderFeatures } from '../render/renderer.ts';
+import { stepFeatures, type StepFeatures } from '../sim/features.ts';
+import { renderSettings } from './render-settings.ts';
+import { sceneParameters } from './setup.ts';
 import type { SceneDescriptor } from './types.ts';
-import type { Solver } from '../physics/dfsph.ts';
 
 /**
- * What a scene uses, from its descriptor and its parameter values: the simulation and the renderer
- * build only these (src/sim/features.ts and the renderer's pass list follow the same rules), and
- * the panel shows only the controls that act on them.
+ * What a scene uses, from its descriptor and its parameter values: the step's features by the
+ * simulation's own rule (src/sim/features.ts, stepFeatures, from the scene's parameters) and the
+ * frame's by the renderer's (src/render/renderer.ts, renderFeatures, from the render settings the
+ * app gives it). Nothing is decided here: it is the one place that puts both rules side by side
+ * for a scene, for the pass-list tests and anything else that asks what a scene builds.
  */
-export interface SceneFeatures {
-  // simulation
-  readonly solver: Solver;
-  readonly viscosity: boolean;
-  readonly artificialViscosity: boolean;
-  readonly ghostWalls: boolean;
-  readonly piston: boolean;
-  readonly interaction: boolean;
-  readonly adaptive: boolean;
-  // rendering
-  readonly rendering: boolean;
-  readonly perParticleColor: boolean;
-  readonly curvatureFlow: boolean;
-  readonly narrowRange: boolean;
-  /** The world the final view refracts (sky, floor, glass walls). */
-  readonly environment: boolean;
-  /** The water's shadow on the floor (its thickness seen from the light). */
-  readonly shadow: boolean;
-  /** Isolated and fast particles drawn as spray. */
-  readonly spray: boolean;
-  readonly thickness: boolean;
-  readonly timestamps: boolean;
-}
+export type SceneFeatures = StepFeatures &
+  RenderFeatures & {
+    /** Whether a frame is rendered at all (a headless run only steps). */
+    readonly rendering: boolean;
+    /** Timestamp queries (only while the stats are shown). */
+    readonly timestamps: boolean;
+  };
 
-const FLOW_VIEWS = new Set(['final', 'smoothed-depth', 'normals']);
+/** A frame that is not rendered draws nothing. */
+const NOTHING_DRAWN: RenderFeatures = { thickness: false, flow: false, iterations: 0, narrowRange: false, environment: false, shadow: false, spray: false, slice: false, grid: false, inspector: false, perParticleColor: false };
 
 export function sceneFeatures(scene: SceneDescriptor, v: ParamValues, options: { rendering?: boolean } = {}): SceneFeatures {
   const rendering = options.rendering ?? true;
-  return {
-    solver: v.solver,
-    viscosity: v.viscosity > 0,
-    artificialViscosity: v.av > 0,
-    ghostWalls: v.walls === 'ghost',
-    piston: scene.piston !== undefined && scene.piston.amplitude > 0,
-    interaction: scene.interaction && v.interaction,
-    adaptive: v.adaptive,
-    rendering,
-    perParticleColor: rendering && v.color !== 'uniform' && (v.view === 'final' || v.view === 'spheres'),
-    curvatureFlow: rendering && v.smoothing === 'curvature-flow' && v.iterations > 0 && FLOW_VIEWS.has(v.view),
-    narrowRange: rendering && v.smoothing === 'narrow-range' && FLOW_VIEWS.has(v.view),
-    thickness: rendering && (v.view === 'final' || v.view === 'thickness'),
-    environment: rendering && v.view === 'final',
-    shadow: rendering && v.view === 'final' && v.absorption > 0,
-    spray: rendering && v.view === 'final' && v.spray,
-    timestamps: v.stats,
-  };
+  const params = sceneParameters(scene.id, v);
+  const step = stepFeatures(params, scene.interaction && v.interaction);
+  const frame = rendering ? renderFeatures({ ...DEFAULT_RENDER_SETTINGS, ...renderSettings(v, { scene, params }) }) : NOTHING_DRAWN;
+  return { ...step, ...frame, rendering, timestamps: v.stats };
 }

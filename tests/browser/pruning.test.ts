@@ -44,9 +44,9 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   const render = r.passes.filter((p) => p.kind === 'render');
   expect(render.length > 0).toBe(f.rendering);
   const has = (label: string) => r.passes.some((p) => p.label === label);
-  expect(has('curvature-flow')).toBe(f.curvatureFlow);
+  expect(has('curvature-flow')).toBe(f.flow);
   // The flow's coarser grid only with the flow (whether it is used depends on the particles' size on screen).
-  if (!f.curvatureFlow) expect(has('flow-downsample') || has('flow-upsample')).toBe(false);
+  if (!f.flow) expect(has('flow-downsample') || has('flow-upsample')).toBe(false);
   expect(has('flow-downsample')).toBe(has('flow-upsample'));
   expect(has('narrow-range')).toBe(f.narrowRange);
   expect(has('thickness')).toBe(f.thickness);

@@ -1,7 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { StepScheduler } from '../../src/app/step-scheduler.ts';
 import { StabilityGuard } from '../../src/app/stability-guard.ts';
-import { CFL_WARNING, cflAboveBound } from '../../src/app/cfl-warning.ts';
+import { CFL_WARNING, cflAboveBound, fixedTimeStepWarning } from '../../src/app/cfl-warning.ts';
+import { blowUpMessage, blowUpReason, halvedTimeStep } from '../../src/app/blow-up.ts';
+import { changedKeys, valuesAfter } from '../../src/app/param-changes.ts';
+import { SpeedMeter } from '../../src/app/speed-meter.ts';
+import { PARAMS } from '../../src/params/schema.ts';
+import { sceneDefaults, SOLVER_DEFAULTS } from '../../src/scenes/setup.ts';
+import type { FluidStats } from '../../src/sim/passes/stats.ts';
+import { decodeStepState } from '../../src/sim/step-state.ts';
+import { STEP_STATE } from '../../src/sim/uniforms.ts';
 import { adaptiveTimeStep, blowUpSpeed, cflNumber, DFSPH_FORCE_FACTOR } from '../../src/physics/timestep.ts';
 import { damBreakSetup } from '../support/fluid.ts';
 
@@ -94,6 +102,14 @@ describe('CFL warning', () => {
     expect(cflAboveBound(CFL_WARNING * 1.01, true)).toBe(true);
   });
 
+  it('the page warns of a fixed dt above the bound at once, naming the bound; not of an adaptive one', () => {
+    const fixed = { ...params, stiffness: 200, timeStepping: 'fixed' as const };
+    const bound = (CFL_WARNING * fixed.smoothingRadius) / Math.sqrt(fixed.stiffness);
+    expect(fixedTimeStepWarning({ ...fixed, timeStep: bound * 0.999 })).toBeNull();
+    expect(fixedTimeStepWarning({ ...fixed, timeStep: bound * 2 })).toMatch(/above the stable limit 0\.4 h\/c = .*\(CFL number 0\.80 > 0\.4\)/);
+    expect(fixedTimeStepWarning({ ...adaptive, timeStep: bound * 2 })).toBeNull();
+  });
+
   it('a fixed dt is flagged as soon as it is above the bound, and not at or below it', () => {
     const fixed = { ...params, stiffness: 200 };
     const bound = (CFL_WARNING * fixed.smoothingRadius) / Math.sqrt(fixed.stiffness);
@@ -140,5 +156,63 @@ describe('stability guard', () => {
     const g = new StabilityGuard(10);
     expect(g.checkpointSlot(0)).toBe(0);
     expect(g.report(0, true)).toBeNull();
+  });
+});
+
+describe('blow-up policy', () => {
+  const { params } = damBreakSetup();
+  const p = { ...params, stiffness: 225 };
+  const stats = (over: Partial<FluidStats>): FluidStats => ({
+    maxSpeed: 1,
+    maxCompression: 0.01,
+    meanDeviation: 0.005,
+    nonFinite: 0,
+    step: decodeStepState(new ArrayBuffer(STEP_STATE.size)),
+    ...over,
+  });
+
+  it('a state is blown up when it holds NaN/Inf or a particle is faster than the blow-up speed, not otherwise', () => {
+    expect(blowUpReason(stats({}), p)).toBeNull();
+    expect(blowUpReason(stats({ maxSpeed: 0.99 * blowUpSpeed(p) }), p)).toBeNull();
+    expect(blowUpReason(stats({ nonFinite: 3 }), p)).toBe('NaN/Inf');
+    expect(blowUpReason(stats({ maxSpeed: 1.01 * blowUpSpeed(p) }), p)).toMatch(/over ten times the speed of sound/);
+  });
+
+  it('the run goes on at half the dt, never below the schema\'s least, and the warning says which way it was handled', () => {
+    expect(halvedTimeStep(1e-3)).toBe(5e-4);
+    expect(halvedTimeStep(PARAMS.dt.min)).toBe(PARAMS.dt.min);
+    expect(blowUpMessage('NaN/Inf', 0.25, 5e-4, 'restored')).toMatch(/\(NaN\/Inf\) near t = 0\.25 s\. The last good state was restored and dt halved to 0\.0005 s/);
+    expect(blowUpMessage('NaN/Inf', 0.25, 5e-4, 'restarted')).toMatch(/before a good state was saved\. It was restarted/);
+  });
+});
+
+describe('parameter changes', () => {
+  const start = { ...sceneDefaults('dam-break'), view: 'thickness' as const, stats: false, k: 300 };
+
+  it('a new scene starts from its own defaults, keeping the page\'s settings; values given with it win', () => {
+    const next = valuesAfter(start, { scene: 'drop', particles: 5000 });
+    expect(next).toEqual({ ...sceneDefaults('drop'), view: 'thickness', stats: false, controls: start.controls, paused: start.paused, color: start.color, iterations: start.iterations, smoothing: start.smoothing, scale: start.scale, interaction: start.interaction, particles: 5000 });
+    expect(next.k).toBe(sceneDefaults('drop').k);
+  });
+
+  it('a new solver brings its defaults; any other change keeps every other value', () => {
+    expect(valuesAfter(start, { solver: 'dfsph' })).toEqual({ ...start, ...SOLVER_DEFAULTS.dfsph, solver: 'dfsph' });
+    expect(valuesAfter(start, { solver: 'dfsph', dt: 0.002 }).dt).toBe(0.002);
+    expect(valuesAfter(start, { k: 100 })).toEqual({ ...start, k: 100 });
+    expect(changedKeys(start, valuesAfter(start, { k: 100, view: 'thickness' }))).toEqual(['k']);
+  });
+});
+
+describe('speed meter', () => {
+  it('reads simulated seconds per wall second over the last span, 0 until two readbacks', () => {
+    const m = new SpeedMeter(1000);
+    m.note(0, 0);
+    expect(m.speed).toBe(0);
+    m.note(0.01, 500);
+    expect(m.speed).toBeCloseTo(0.02, 12);
+    for (let t = 1000; t <= 3000; t += 500) m.note(0.01 + (t - 500) * 1e-6, t); // slower now: 1e-3 sim s per wall s
+    expect(m.speed).toBeCloseTo(1e-3, 12);
+    m.clear();
+    expect(m.speed).toBe(0);
   });
 });

@@ -29,6 +29,10 @@ const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
   sorted: null,
   neighbours: null,
 };
+/** Whether a colour mode reads a per-particle attribute (velocity or density) as a second vertex buffer. */
+export function readsParticleAttribute(mode: ColorMode): boolean {
+  return SECOND_ATTRIBUTE[mode] !== null;
+}
 const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', acceleration: 'vsAcceleration', density: 'vsDensity', pressure: 'vsPressure', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
 
 /** A colour mode's pipeline; the pressure mode has a second for DFSPH, whose pressure is its solve's. */

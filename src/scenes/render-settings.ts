@@ -1,14 +1,14 @@
 import type { ParamValues } from '../params/schema.ts';
 import type { RenderSettings } from '../render/renderer.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
-import type { SceneSetup } from '../scenes/setup.ts';
+import type { SceneSetup } from './setup.ts';
 import { solverOf } from '../physics/parameters.ts';
 
 /**
  * The renderer's settings from the parameter values: the sphere radius in multiples of the
  * spacing, and the colour map's top at the scene's free-fall speed √(2gH) (or 5 % density error).
  */
-export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<RenderSettings> {
+export function renderSettings(v: ParamValues, setup: Pick<SceneSetup, 'scene' | 'params'>): Partial<RenderSettings> {
   return {
     view: v.view,
     colorMode: v.color,
@@ -33,7 +33,7 @@ export function renderSettings(v: ParamValues, setup: SceneSetup): Partial<Rende
  * without gravity that of 1 % compression; 5 g [m/s²] (without gravity 50); or the free-fall
  * speed √(2gH) [m/s].
  */
-export function colorRange(mode: ColorMode, v: ParamValues, setup: SceneSetup): number {
+export function colorRange(mode: ColorMode, v: ParamValues, setup: Pick<SceneSetup, 'scene' | 'params'>): number {
   const height = setup.scene.domain.max[1] - setup.scene.domain.min[1];
   const g = Math.abs(v.gravity);
   if (mode === 'density') return 0.05;
