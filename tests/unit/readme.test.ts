@@ -12,3 +12,8 @@ it('the README opens with the demo and test commands', () => {
   expect(head).toContain('npm install && npm run dev');
   expect(head).toContain('npm install && npm test');
 });
+
+it('the README stays a short page for users (at most 200 lines; details go to docs/)', () => {
+  const lines = readFileSync(new URL('../../README.md', import.meta.url), 'utf8').trimEnd().split('\n').length;
+  expect(lines).toBeLessThanOrEqual(200);
+});
