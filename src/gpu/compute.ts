@@ -1,8 +1,10 @@
 import { GpuStageError } from './errors.ts';
+import { cachedBindGroupLayout, cachedPipeline, cachedShaderModule, descriptorKey } from './pipeline-cache.ts';
 
 /**
  * Compiles one compute pipeline and reports a failure with the name of the pass it belongs to and
- * the compiler's messages (line:column), so a broken shader says where it is broken.
+ * the compiler's messages (line:column), so a broken shader says where it is broken. The same
+ * descriptor on the same device gives the same pipeline (src/gpu/pipeline-cache.ts), compiled once.
  */
 export async function createComputePipeline(
   device: GPUDevice,
@@ -14,16 +16,19 @@ export async function createComputePipeline(
     constants?: Record<string, number>;
   },
 ): Promise<GPUComputePipeline> {
-  const module = device.createShaderModule({ label: options.label, code: options.code });
-  try {
-    return await device.createComputePipelineAsync({
-      label: `${options.label}:${options.entryPoint}`,
-      layout: options.layout,
-      compute: { module, entryPoint: options.entryPoint, constants: options.constants },
-    });
-  } catch (error) {
-    throw await compileFailure(options.label, module, error);
-  }
+  const module = cachedShaderModule(device, options.code, options.label);
+  const descriptor: GPUComputePipelineDescriptor = {
+    label: `${options.label}:${options.entryPoint}`,
+    layout: options.layout,
+    compute: { module, entryPoint: options.entryPoint, constants: options.constants },
+  };
+  return shared(device, 'compute', descriptor, async () => {
+    try {
+      return await device.createComputePipelineAsync(descriptor);
+    } catch (error) {
+      throw await compileFailure(options.label, module, error);
+    }
+  });
 }
 
 /** Render-pipeline counterpart of createComputePipeline: `build` gets the compiled module. */
@@ -33,12 +38,21 @@ export async function createRenderPipeline(
   code: string,
   build: (module: GPUShaderModule) => GPURenderPipelineDescriptor,
 ): Promise<GPURenderPipeline> {
-  const module = device.createShaderModule({ label, code });
-  try {
-    return await device.createRenderPipelineAsync({ label, ...build(module) });
-  } catch (error) {
-    throw await compileFailure(label, module, error);
-  }
+  const module = cachedShaderModule(device, code, label);
+  const descriptor: GPURenderPipelineDescriptor = { label, ...build(module) };
+  return shared(device, 'render', descriptor, async () => {
+    try {
+      return await device.createRenderPipelineAsync(descriptor);
+    } catch (error) {
+      throw await compileFailure(label, module, error);
+    }
+  });
+}
+
+/** A pipeline from the device's cache when its descriptor has a key, else built on its own. */
+function shared<T>(device: GPUDevice, kind: string, descriptor: object, build: () => Promise<T>): Promise<T> {
+  const key = descriptorKey(descriptor);
+  return key === null ? build() : cachedPipeline(device, `${kind}:${key}`, build);
 }
 
 async function compileFailure(label: string, module: GPUShaderModule, error: unknown): Promise<GpuStageError> {
@@ -55,7 +69,7 @@ export type BindingKind = 'uniform' | 'uniform-dynamic' | 'read-only-storage' | 
 
 /** A compute-stage bind group layout whose binding i has kind kinds[i]. */
 export function computeBindGroupLayout(device: GPUDevice, label: string, kinds: readonly BindingKind[]): GPUBindGroupLayout {
-  return device.createBindGroupLayout({
+  return cachedBindGroupLayout(device, {
     label,
     entries: kinds.map((kind, binding) => ({
       binding,

@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout } from '../gpu/pipeline-cache.ts';
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
@@ -239,7 +240,7 @@ export class Renderer {
   static async create(device: GPUDevice, format: GPUTextureFormat, settings: Partial<RenderSettings> = {}): Promise<Renderer> {
     const registry = new BufferRegistry(device);
     const uniforms = registry.create({ label: 'render params', size: RENDER_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
-    const uniformLayout = device.createBindGroupLayout({
+    const uniformLayout = cachedBindGroupLayout(device, {
       label: 'render params',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } }],
     });

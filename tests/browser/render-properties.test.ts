@@ -37,6 +37,13 @@ describe('screen-space rendering properties', () => {
   const page = usePage();
   const render = (request: RenderRequest, views: Partial<RenderSettings>[]) => page().run<RenderResult[]>(FIXTURE, 'renderViews', request, views);
 
+  it('a second renderer and simulation on the same device compile no pipeline of their own (shared by descriptor)', async () => {
+    const r = await page().run<{ first: number; second: number }>(FIXTURE, 'pipelinesOfASecondInstance', { view: 'final', colorMode: 'speed' });
+    console.log(`pipelines compiled: first instance ${r.first}, second ${r.second}`);
+    expect(r.first).toBeGreaterThan(10);
+    expect(r.second).toBe(0);
+  });
+
   it('curvature flow lowers the roughness of a flat slab of spheres monotonically', async () => {
     const pose: OrbitPose = { target: [a, 0.01, a], distance: 0.16, yaw: 0.3, pitch: 1.2, fov: 0.8 };
     const iterations = [0, 5, 10, 20, 40, 80];

@@ -1,3 +1,4 @@
+import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
@@ -27,7 +28,7 @@ export class CurvatureFlowPass {
       label: 'curvature-flow',
       code: renderShaderSource('curvature-flow'),
       entryPoint: 'main',
-      layout: device.createPipelineLayout({ label: 'curvature-flow', bindGroupLayouts: [layout] }),
+      layout: cachedPipelineLayout(device, { label: 'curvature-flow', bindGroupLayouts: [layout] }),
     });
     return new CurvatureFlowPass(device, layout, pipeline);
   }

@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
@@ -42,7 +43,7 @@ export class DensitySlicePass {
   }
 
   static async create(device: GPUDevice, registry: BufferRegistry, format: GPUTextureFormat, uniformLayout: GPUBindGroupLayout): Promise<DensitySlicePass> {
-    const dataLayout = device.createBindGroupLayout({
+    const dataLayout = cachedBindGroupLayout(device, {
       label: 'density slice',
       entries: [
         { binding: 0, visibility: GPUShaderStage.VERTEX | GPUShaderStage.FRAGMENT, buffer: { type: 'uniform' } },
@@ -50,7 +51,7 @@ export class DensitySlicePass {
         { binding: 2, visibility: GPUShaderStage.FRAGMENT, buffer: { type: 'read-only-storage' } },
       ],
     });
-    const layout = device.createPipelineLayout({ label: 'density slice', bindGroupLayouts: [uniformLayout, dataLayout] });
+    const layout = cachedPipelineLayout(device, { label: 'density slice', bindGroupLayouts: [uniformLayout, dataLayout] });
     const pipeline = await createRenderPipeline(device, 'density slice', renderShaderSource('density-slice'), (module) => ({
       layout,
       vertex: { module, entryPoint: 'vsSlice' },

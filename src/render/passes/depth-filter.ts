@@ -1,3 +1,5 @@
+import { cachedBindGroupLayout } from '../../gpu/pipeline-cache.ts';
+
 /**
  * The bindings every compute pass over a depth texture shares (curvature flow, its resampling,
  * the narrow-range filter): 0 render params, 1 depth in, 2 depth out (r32float storage), 3 the
@@ -5,7 +7,7 @@
  */
 export function depthFilterLayout(device: GPUDevice, label: string, withRawDepth = false): GPUBindGroupLayout {
   const C = GPUShaderStage.COMPUTE;
-  return device.createBindGroupLayout({
+  return cachedBindGroupLayout(device, {
     label,
     entries: [
       { binding: 0, visibility: C, buffer: { type: 'uniform' } },

@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
@@ -31,7 +32,7 @@ export class EnvironmentPass {
 
   static async create(device: GPUDevice): Promise<EnvironmentPass> {
     const F = GPUShaderStage.FRAGMENT;
-    const layout = device.createBindGroupLayout({
+    const layout = cachedBindGroupLayout(device, {
       label: 'environment',
       entries: [
         { binding: 0, visibility: GPUShaderStage.VERTEX | F, buffer: { type: 'uniform' } },
@@ -39,7 +40,7 @@ export class EnvironmentPass {
         { binding: 2, visibility: F, sampler: { type: 'filtering' } },
       ],
     });
-    const pipelineLayout = device.createPipelineLayout({ label: 'environment', bindGroupLayouts: [layout] });
+    const pipelineLayout = cachedPipelineLayout(device, { label: 'environment', bindGroupLayouts: [layout] });
     const code = renderShaderSource('environment');
     const world = (shadow: boolean) =>
       createRenderPipeline(device, `environment (shadow ${shadow ? 'on' : 'off'})`, code, (module) => ({

@@ -1,3 +1,4 @@
+import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
@@ -22,7 +23,7 @@ export class FlowResamplePass {
 
   static async create(device: GPUDevice): Promise<FlowResamplePass> {
     const layout = depthFilterLayout(device, 'flow-resample', true);
-    const pipelineLayout = device.createPipelineLayout({ label: 'flow-resample', bindGroupLayouts: [layout] });
+    const pipelineLayout = cachedPipelineLayout(device, { label: 'flow-resample', bindGroupLayouts: [layout] });
     const code = renderShaderSource('flow-resample');
     const [down, up] = await Promise.all(
       ['downsample', 'upsample'].map((entryPoint) => createComputePipeline(device, { label: 'flow-resample', code, entryPoint, layout: pipelineLayout })),

@@ -1,3 +1,4 @@
+import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { computeBindGroupLayout, createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
@@ -42,7 +43,7 @@ export class FluidRectPass {
 
   static async create(device: GPUDevice, registry: BufferRegistry, uniforms: GPUBuffer): Promise<FluidRectPass> {
     const layout = computeBindGroupLayout(device, 'fluid-rect', ['uniform', 'read-only-storage', 'storage', 'storage', 'storage']);
-    const pipelineLayout = device.createPipelineLayout({ label: 'fluid-rect', bindGroupLayouts: [layout] });
+    const pipelineLayout = cachedPipelineLayout(device, { label: 'fluid-rect', bindGroupLayouts: [layout] });
     const code = renderShaderSource('fluid-rect');
     const make = (entryPoint: string) =>
       createComputePipeline(device, { label: 'fluid-rect', code, entryPoint, layout: pipelineLayout, constants: { CHUNK, WORKGROUP_SIZE } });

@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
@@ -36,14 +37,14 @@ export class GridPass {
   }
 
   static async create(device: GPUDevice, registry: BufferRegistry, format: GPUTextureFormat, uniformLayout: GPUBindGroupLayout): Promise<GridPass> {
-    const dataLayout = device.createBindGroupLayout({
+    const dataLayout = cachedBindGroupLayout(device, {
       label: 'grid overlay',
       entries: [
         { binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'uniform' } },
         { binding: 1, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } },
       ],
     });
-    const layout = device.createPipelineLayout({ label: 'grid overlay', bindGroupLayouts: [uniformLayout, dataLayout] });
+    const layout = cachedPipelineLayout(device, { label: 'grid overlay', bindGroupLayouts: [uniformLayout, dataLayout] });
     const pipeline = await createRenderPipeline(device, 'grid overlay', renderShaderSource('grid'), (module) => ({
       layout,
       vertex: { module, entryPoint: 'vsVoxel' },

@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
@@ -36,8 +37,8 @@ export class InspectorPass {
 
   static async create(device: GPUDevice, format: GPUTextureFormat, uniformLayout: GPUBindGroupLayout): Promise<InspectorPass> {
     const storage = (binding: number): GPUBindGroupLayoutEntry => ({ binding, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } });
-    const dataLayout = device.createBindGroupLayout({ label: 'inspector', entries: [storage(0), storage(1), storage(2)] });
-    const layout = device.createPipelineLayout({ label: 'inspector', bindGroupLayouts: [uniformLayout, dataLayout] });
+    const dataLayout = cachedBindGroupLayout(device, { label: 'inspector', entries: [storage(0), storage(1), storage(2)] });
+    const layout = cachedPipelineLayout(device, { label: 'inspector', bindGroupLayouts: [uniformLayout, dataLayout] });
     const code = renderShaderSource('inspector');
     const constants = { CIRCLE_SEGMENTS, ARROWS: INSPECTOR_TERMS.length };
     const target: GPUColorTargetState = { format, blend: ALPHA_BLEND };

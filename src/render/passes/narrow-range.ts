@@ -1,3 +1,4 @@
+import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createComputePipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
@@ -21,7 +22,7 @@ export class NarrowRangePass {
 
   static async create(device: GPUDevice): Promise<NarrowRangePass> {
     const layout = depthFilterLayout(device, 'narrow-range');
-    const pipelineLayout = device.createPipelineLayout({ label: 'narrow-range', bindGroupLayouts: [layout] });
+    const pipelineLayout = cachedPipelineLayout(device, { label: 'narrow-range', bindGroupLayouts: [layout] });
     const code = renderShaderSource('narrow-range');
     const [horizontal, vertical] = await Promise.all(
       [1, 0].map((h) => createComputePipeline(device, { label: 'narrow-range', code, entryPoint: 'main', layout: pipelineLayout, constants: { HORIZONTAL: h } })),

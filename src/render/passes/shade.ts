@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
@@ -51,7 +52,7 @@ export class ShadePass {
       visibility: GPUShaderStage.FRAGMENT,
       texture: { sampleType },
     });
-    const layout = device.createBindGroupLayout({
+    const layout = cachedBindGroupLayout(device, {
       label: 'shade',
       entries: [
         { binding: 0, visibility: VF | GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
@@ -64,7 +65,7 @@ export class ShadePass {
         texture(7, 'float'),
       ],
     });
-    const pipelineLayout = device.createPipelineLayout({ label: 'shade', bindGroupLayouts: [layout] });
+    const pipelineLayout = cachedPipelineLayout(device, { label: 'shade', bindGroupLayouts: [layout] });
     const code = renderShaderSource('background');
     const environment = renderShaderSource('environment');
     const shadeCode = renderShaderSource('shade');

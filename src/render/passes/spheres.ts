@@ -1,3 +1,4 @@
+import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { GBuffer } from '../gbuffer.ts';
@@ -57,15 +58,15 @@ export class SpheresPass {
     private readonly thicknessPipeline: GPURenderPipeline,
     uniformLayout: GPUBindGroupLayout,
   ) {
-    this.listsLayout = device.createBindGroupLayout({
+    this.listsLayout = cachedBindGroupLayout(device, {
       label: 'spheres: neighbour lists',
       entries: [{ binding: 0, visibility: GPUShaderStage.VERTEX, buffer: { type: 'read-only-storage' } }],
     });
-    this.listsPipelineLayout = device.createPipelineLayout({ label: 'spheres (neighbours)', bindGroupLayouts: [uniformLayout, this.listsLayout] });
+    this.listsPipelineLayout = cachedPipelineLayout(device, { label: 'spheres (neighbours)', bindGroupLayouts: [uniformLayout, this.listsLayout] });
   }
 
   static async create(device: GPUDevice, uniformLayout: GPUBindGroupLayout): Promise<SpheresPass> {
-    const layout = device.createPipelineLayout({ label: 'spheres', bindGroupLayouts: [uniformLayout] });
+    const layout = cachedPipelineLayout(device, { label: 'spheres', bindGroupLayouts: [uniformLayout] });
     const thickness = await createRenderPipeline(device, 'thickness', renderShaderSource('spheres'), (module) => ({
       layout,
       vertex: { module, entryPoint: 'vsThickness', buffers: [POSITION] },
