@@ -1,12 +1,18 @@
 import { bindBuffers, computeBindGroupLayout, createComputePipeline, dispatchThreads, type BindingKind } from '../gpu/compute.ts';
+import { reflectBindings } from '../gpu/wgsl-bindings.ts';
 import { cachedPipeline } from '../gpu/pipeline-cache.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
 import { simShaderSource, type SimShaderName } from './shaders.ts';
 
+/** A buffer for one binding: the whole buffer, or a window of it (a dynamic uniform's). */
+export type BoundBuffer = GPUBuffer | { buffer: GPUBuffer; size: number };
+
 /**
  * One compute pipeline (a shader entry point with its own bind group layout) and the bind groups
  * made for it. The passes in src/sim/passes are built from these; nothing here is created per frame.
- * A kernel compiled with the ghost walls also has group 1: the wall table.
+ * The layout is the shader's own: group 0's bindings as the WGSL declares them
+ * (src/gpu/wgsl-bindings.ts), and buffers are bound by those names. A kernel compiled with the
+ * ghost walls also has group 1: the wall table.
  */
 export class ComputeKernel {
   private groups: GPUBindGroup[] = [];
@@ -17,6 +23,8 @@ export class ComputeKernel {
     readonly label: string,
     private readonly pipeline: GPUComputePipeline,
     private readonly layout: GPUBindGroupLayout,
+    /** Group 0's binding names, in binding order. */
+    private readonly bindingNames: readonly string[],
     private readonly wallsLayout: GPUBindGroupLayout | undefined,
   ) {}
 
@@ -26,7 +34,8 @@ export class ComputeKernel {
       label: string;
       shader: SimShaderName;
       entryPoint?: string;
-      bindings: readonly BindingKind[];
+      /** Uniform bindings bound with a dynamic offset (the WGSL cannot say so). */
+      dynamicOffsets?: readonly string[];
       constants?: Record<string, number>;
       /** Compile with the ghost-wall terms (shaders/ghost-walls.wgsl, bind group 1). */
       ghostWalls?: boolean;
@@ -42,9 +51,14 @@ export class ComputeKernel {
       .map(([k, v]) => `${k}=${v}`)
       .join(',');
     const label = variant ? `${options.label}[${variant}]` : options.label;
-    const key = JSON.stringify([label, entryPoint, constants, options.bindings, code]);
+    const bindings = reflectBindings(code, 0, options.shader);
+    const dynamic = new Set(options.dynamicOffsets ?? []);
+    for (const name of dynamic) if (!bindings.some((b) => b.name === name && b.kind === 'uniform')) throw new Error(`${options.label}: ${name} is not a uniform binding of ${options.shader}.wgsl`);
+    const kinds: BindingKind[] = bindings.map((b) => (dynamic.has(b.name) ? 'uniform-dynamic' : b.kind));
+    const names = bindings.map((b) => b.name);
+    const key = JSON.stringify([label, entryPoint, constants, kinds, code]);
     const { pipeline, layout, wallsLayout } = await cachedPipeline(device, key, async () => {
-      const layout = computeBindGroupLayout(device, options.label, options.bindings);
+      const layout = computeBindGroupLayout(device, options.label, kinds);
       const wallsLayout = ghostWalls ? computeBindGroupLayout(device, `${options.label} walls`, ['uniform']) : undefined;
       const pipeline = await createComputePipeline(device, {
         label,
@@ -55,12 +69,21 @@ export class ComputeKernel {
       });
       return { pipeline, layout, wallsLayout };
     });
-    return new ComputeKernel(device, label, pipeline, layout, wallsLayout);
+    return new ComputeKernel(device, label, pipeline, layout, names, wallsLayout);
   }
 
-  /** Replaces the kernel's bind groups (one per list of buffers), after buffers were (re)built. */
-  bind(...bufferLists: (GPUBuffer | { buffer: GPUBuffer; size: number })[][]): void {
-    this.groups = bufferLists.map((buffers, i) => bindBuffers(this.device, `${this.label} #${i}`, this.layout, buffers));
+  /**
+   * Replaces the kernel's bind groups (one per record of buffers by binding name), after buffers
+   * were (re)built. Every binding of the shader needs its buffer, and no other name is accepted.
+   */
+  bind(...groups: Readonly<Record<string, BoundBuffer>>[]): void {
+    this.groups = groups.map((group, i) => {
+      const unknown = Object.keys(group).filter((name) => !this.bindingNames.includes(name));
+      const missing = this.bindingNames.filter((name) => !(name in group));
+      if (unknown.length > 0 || missing.length > 0)
+        throw new Error(`${this.label}: ${[...missing.map((n) => `no buffer for binding ${n}`), ...unknown.map((n) => `${n} is not one of its bindings (${this.bindingNames.join(', ')})`)].join('; ')}`);
+      return bindBuffers(this.device, `${this.label} #${i}`, this.layout, this.bindingNames.map((name) => group[name]));
+    });
   }
 
   /** The wall table for a kernel compiled with the ghost walls (ignored otherwise). */

@@ -51,6 +51,8 @@ const PASS_SOURCES = {
 } as const;
 
 export type SimShaderName = keyof typeof PASS_SOURCES;
+/** Every simulation pass's shader. */
+export const SIM_SHADER_NAMES = Object.keys(PASS_SOURCES) as SimShaderName[];
 
 /** The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their stub. */
 type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common';

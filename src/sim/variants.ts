@@ -1,5 +1,4 @@
-import { ComputeKernel } from './kernel.ts';
-import type { BindingKind } from '../gpu/compute.ts';
+import { ComputeKernel, type BoundBuffer } from './kernel.ts';
 import type { SimShaderName } from './shaders.ts';
 
 /**
@@ -9,12 +8,12 @@ import type { SimShaderName } from './shaders.ts';
 export class KernelVariants<Flags extends Record<string, boolean>> {
   private readonly kernels = new Map<string, ComputeKernel>();
   private current?: ComputeKernel;
-  private buffers?: (GPUBuffer | { buffer: GPUBuffer; size: number })[][];
+  private buffers?: Readonly<Record<string, BoundBuffer>>[];
   private walls?: GPUBuffer;
 
   constructor(
     private readonly device: GPUDevice,
-    private readonly options: { label: string; shader: SimShaderName; entryPoint?: string; bindings: readonly BindingKind[]; constants?: Record<string, number> },
+    private readonly options: { label: string; shader: SimShaderName; entryPoint?: string; dynamicOffsets?: readonly string[]; constants?: Record<string, number> },
   ) {}
 
   /** Makes `flags`' variant the current one (compiling it if new). */
@@ -32,7 +31,8 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
     this.current = kernel;
   }
 
-  bind(...buffers: (GPUBuffer | { buffer: GPUBuffer; size: number })[][]): void {
+  /** Buffers by binding name (ComputeKernel.bind), one record per bind group. */
+  bind(...buffers: Readonly<Record<string, BoundBuffer>>[]): void {
     this.buffers = buffers;
     for (const kernel of this.kernels.values()) kernel.bind(...buffers);
   }

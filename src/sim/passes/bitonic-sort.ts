@@ -36,12 +36,12 @@ export class BitonicSortPass implements SimStage {
       ComputeKernel.create(device, {
         label: 'bitonic-keys',
         shader: 'bitonic-keys',
-        bindings: ['uniform', 'read-only-storage', 'storage', 'storage'],
       }),
       ComputeKernel.create(device, {
         label: 'bitonic-sort',
         shader: 'bitonic-sort',
-        bindings: ['uniform-dynamic', 'storage', 'storage'],
+        // One window of the stage uniforms per stage, chosen by the dispatch's offset.
+        dynamicOffsets: ['stage'],
       }),
     ]);
     return new BitonicSortPass(device, registry, writeKeys, sortStage);
@@ -56,8 +56,8 @@ export class BitonicSortPass implements SimStage {
     stages.forEach(({ j, k }, s) => data.set(new Uint8Array(BITONIC_STAGE.pack({ j, k, _pad0: 0, _pad1: 0 })), s * this.stride));
     this.registry.destroy(this.stageUniforms);
     this.stageUniforms = this.registry.createWithData('bitonic stages', data, GPUBufferUsage.UNIFORM);
-    this.writeKeys.bind([r.params, p.current.positions, p.sortedKeys, p.sortedSource]);
-    this.sortStage.bind([{ buffer: this.stageUniforms, size: BITONIC_STAGE.size }, p.sortedKeys, p.sortedSource]);
+    this.writeKeys.bind({ params: r.params, positions: p.current.positions, keys: p.sortedKeys, values: p.sortedSource });
+    this.sortStage.bind({ stage: { buffer: this.stageUniforms, size: BITONIC_STAGE.size }, keys: p.sortedKeys, values: p.sortedSource });
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -18,7 +18,6 @@ export class CountingScatterPass implements SimStage {
   static async create(device: GPUDevice): Promise<CountingScatterPass> {
     const options = {
       shader: 'counting-scatter',
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage'],
     } as const;
     const [scatter, stabilise] = await Promise.all([
       ComputeKernel.create(device, { ...options, label: 'counting-scatter', entryPoint: 'scatter' }),
@@ -30,7 +29,7 @@ export class CountingScatterPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const p = r.particles;
-    const buffers = [r.params, p.cellOfParticle, p.rankInCell, r.grid.cellStart, p.sortedKeys, p.sortedSource, p.scatteredSource];
+    const buffers = { params: r.params, cellOfParticle: p.cellOfParticle, rankInCell: p.rankInCell, cellStart: r.grid.cellStart, sortedKeys: p.sortedKeys, sortedSource: p.sortedSource, scatteredSource: p.scatteredSource };
     this.scatter.bind(buffers);
     this.stabilise.bind(buffers);
   }

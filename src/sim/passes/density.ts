@@ -16,7 +16,6 @@ export class DensityPass implements SimStage {
       label: 'density',
       shader: 'density',
       constants: { SEARCH_RADIUS: searchRadius },
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'read-only-storage', 'storage', 'storage', 'storage'],
     });
   }
 
@@ -34,7 +33,7 @@ export class DensityPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const p = r.particles;
-    this.kernels.bind([r.params, p.sorted.positions, r.grid.cellStart, p.density, r.stepState, p.sorted.velocities, p.packedPositions, p.packedVelocities, p.neighbourList]);
+    this.kernels.bind({ params: r.params, positions: p.sorted.positions, cellStart: r.grid.cellStart, density: p.density, state: r.stepState, velocities: p.sorted.velocities, packedPositions: p.packedPositions, packedVelocities: p.packedVelocities, neighbourList: p.neighbourList });
     this.kernels.bindWalls(r.walls);
   }
 

@@ -16,7 +16,6 @@ export class DfsphFactorPass implements SimStage {
       label: 'dfsph factor',
       shader: 'dfsph-factor',
       constants: { SEARCH_RADIUS: searchRadius },
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage', 'read-only-storage', 'read-only-storage', 'uniform'],
     });
   }
 
@@ -34,7 +33,7 @@ export class DfsphFactorPass implements SimStage {
     this.resources = r;
     const p = r.particles;
     const d = dfsphOf(r);
-    this.kernels.bind([r.params, p.packedPositions, r.grid.cellStart, p.neighbourList, r.stepState, d.factors, d.accumulated, d.warmStart, p.sortedSource, d.params]);
+    this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, cellStart: r.grid.cellStart, neighbourList: p.neighbourList, state: r.stepState, factors: d.factors, accumulated: d.accumulated, warmStart: d.warmStart, sortedSource: p.sortedSource, dfsph: d.params });
     this.kernels.bindWalls(r.walls);
   }
 

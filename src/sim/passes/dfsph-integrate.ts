@@ -15,7 +15,6 @@ export class DfsphIntegratePass implements SimStage {
     this.kernels = new KernelVariants(device, {
       label: 'dfsph integrate',
       shader: 'dfsph-integrate',
-      bindings: ['uniform', 'read-only-storage', 'storage', 'storage', 'storage', 'read-only-storage', 'storage'],
     });
   }
 
@@ -33,7 +32,7 @@ export class DfsphIntegratePass implements SimStage {
     this.resources = r;
     const p = r.particles;
     const d = dfsphOf(r);
-    this.kernels.bind([r.params, p.packedPositions, p.current.velocities, p.current.positions, r.stepState, d.accumulated, d.warmStart]);
+    this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, velocities: p.current.velocities, positionsOut: p.current.positions, state: r.stepState, accumulated: d.accumulated, warmStart: d.warmStart });
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -36,19 +36,16 @@ export class DfsphSolvePass implements SimStage {
   ) {
     this.label = `${solve} solve`;
     const density = solve === 'density' ? 1 : 0;
-    const loop = ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage'] as const;
     this.error = new KernelVariants(device, {
       label: `${solve} error`,
       shader: 'dfsph-error',
       constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density },
-      bindings: [...loop, 'storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'uniform', 'read-only-storage'],
     });
     const correction = (warm: number) =>
       new KernelVariants<Record<string, never>>(device, {
         label: warm ? `${solve} warm start` : `${solve} correction`,
         shader: 'dfsph-apply',
         constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density, WARM_START: warm },
-        bindings: [...loop, 'read-only-storage', 'read-only-storage', 'storage', 'storage'],
       });
     this.apply = correction(0);
     this.warm = correction(1);
@@ -56,7 +53,7 @@ export class DfsphSolvePass implements SimStage {
 
   static async create(device: GPUDevice, solve: 'divergence' | 'density', features: StepFeatures, searchRadius: number): Promise<DfsphSolvePass> {
     const constants = { DENSITY_SOLVE: solve === 'density' ? 1 : 0, MIN_ITERATIONS: solve === 'density' ? MIN_DENSITY_ITERATIONS : MIN_DIVERGENCE_ITERATIONS };
-    const options = { shader: 'dfsph-check', constants, bindings: ['uniform', 'uniform', 'read-only-storage', 'storage', 'storage'] } as const;
+    const options = { shader: 'dfsph-check', constants } as const;
     const [begin, check] = await Promise.all([
       ComputeKernel.create(device, { ...options, label: `${solve} begin`, entryPoint: 'begin' }),
       ComputeKernel.create(device, { ...options, label: `${solve} check`, entryPoint: 'check' }),
@@ -78,12 +75,13 @@ export class DfsphSolvePass implements SimStage {
     const p = r.particles;
     const d = dfsphOf(r);
     const velocities = this.solve === 'divergence' ? p.packedVelocities : p.current.velocities;
-    const loop = [r.params, p.packedPositions, r.grid.cellStart, p.neighbourList];
-    this.error.bind([...loop, r.stepState, d.factors, velocities, d.stiffness, d.errors, d.params, d.accumulated]);
+    const loop = { params: r.params, packedPositions: p.packedPositions, cellStart: r.grid.cellStart, neighbourList: p.neighbourList };
+    this.error.bind({ ...loop, state: r.stepState, factors: d.factors, velocities, stiffness: d.stiffness, errors: d.errors, dfsph: d.params, accumulated: d.accumulated });
     this.error.bindWalls(r.walls);
-    this.apply.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
-    this.warm.bind([...loop, d.factors, d.stiffness, velocities, d.accumulated]);
-    const control = [r.params, d.params, d.errors, d.control, r.stepState];
+    const correction = { ...loop, factors: d.factors, stiffness: d.stiffness, velocities, accumulated: d.accumulated };
+    this.apply.bind(correction);
+    this.warm.bind(correction);
+    const control = { params: r.params, dfsph: d.params, errors: d.errors, control: d.control, state: r.stepState };
     this.begin.bind(control);
     this.check.bind(control);
   }

@@ -38,7 +38,6 @@ export class ForcesPass implements SimStage {
       label: 'forces',
       shader: 'forces',
       constants: { SEARCH_RADIUS: searchRadius },
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage', 'read-only-storage'],
     });
   }
 
@@ -56,7 +55,7 @@ export class ForcesPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const { current, packedPositions, packedVelocities, neighbourList } = r.particles;
-    this.kernels.bind([r.params, packedPositions, packedVelocities, r.grid.cellStart, current.positions, current.velocities, r.stepState, neighbourList]);
+    this.kernels.bind({ params: r.params, packedPositions, packedVelocities, cellStart: r.grid.cellStart, positionsOut: current.positions, velocitiesOut: current.velocities, state: r.stepState, neighbourList });
     this.kernels.bindWalls(r.walls);
   }
 

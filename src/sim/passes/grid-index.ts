@@ -31,7 +31,6 @@ export class GridIndexPass implements SimStage {
         label: `grid-index (${method})`,
         shader: 'grid-index',
         entryPoint: method === 'slot-step' ? 'slotStep' : 'binarySearch',
-        bindings: ['uniform', 'read-only-storage', 'storage'],
       });
       if (this.resources) this.bindKernel(kernel, this.resources);
       this.kernels.set(method, kernel);
@@ -45,7 +44,7 @@ export class GridIndexPass implements SimStage {
   }
 
   private bindKernel(kernel: ComputeKernel, r: SimResources): void {
-    kernel.bind([r.params, r.particles.sortedKeys, r.grid.cellStart]);
+    kernel.bind({ params: r.params, sortedKeys: r.particles.sortedKeys, cellStart: r.grid.cellStart });
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

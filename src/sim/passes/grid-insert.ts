@@ -16,7 +16,6 @@ export class GridInsertPass implements SimStage {
         label: 'grid-insert',
         shader: 'grid-insert',
         entryPoint: 'countCells',
-        bindings: ['uniform', 'read-only-storage', 'storage', 'storage', 'storage', 'storage'],
         constants: { CHUNK: SCAN_CHUNK },
       }),
     );
@@ -24,7 +23,7 @@ export class GridInsertPass implements SimStage {
 
   bind(r: SimResources): void {
     this.resources = r;
-    this.kernel.bind([r.params, r.particles.current.positions, r.particles.cellOfParticle, r.particles.rankInCell, r.grid.cellStart, r.grid.scanTotals[0]]);
+    this.kernel.bind({ params: r.params, positions: r.particles.current.positions, cellOfParticle: r.particles.cellOfParticle, rankInCell: r.particles.rankInCell, cellCounts: r.grid.cellStart, chunkCounts: r.grid.scanTotals[0] });
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

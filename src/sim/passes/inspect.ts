@@ -113,7 +113,6 @@ export class InspectPass implements SimStage {
       label: 'inspect',
       shader: 'inspect',
       constants: { SEARCH_RADIUS: searchRadius },
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'read-only-storage', 'storage', 'storage', 'read-only-storage'],
     });
     this.buffer = registry.create({ label: 'inspection', size: INSPECTION.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST });
     this.neighbours = registry.create({ label: 'inspected neighbours', size: 8 * capacity, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC });
@@ -142,7 +141,7 @@ export class InspectPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const p = r.particles;
-    this.kernels.bind([r.params, p.packedPositions, p.packedVelocities, r.grid.cellStart, p.current.velocities, p.sorted.ids, r.stepState, p.neighbourList, this.buffer, this.neighbours, p.sorted.velocities]);
+    this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, packedVelocities: p.packedVelocities, cellStart: r.grid.cellStart, currentVelocities: p.current.velocities, sortedIds: p.sorted.ids, state: r.stepState, neighbourList: p.neighbourList, inspection: this.buffer, inspectedNeighbours: this.neighbours, startVelocities: p.sorted.velocities });
     this.kernels.bindWalls(r.walls);
   }
 

@@ -25,7 +25,7 @@ export class PrefixSumPass implements SimStage {
   ) {}
 
   static async create(device: GPUDevice, registry: BufferRegistry): Promise<PrefixSumPass> {
-    const options = { shader: 'prefix-sum', bindings: ['uniform', 'storage', 'storage'], constants: { CHUNK: SCAN_CHUNK } } as const;
+    const options = { shader: 'prefix-sum', constants: { CHUNK: SCAN_CHUNK } } as const;
     const [scan, addBack, scanFromOffsets] = await Promise.all([
       ComputeKernel.create(device, { ...options, label: 'prefix-sum scan', entryPoint: 'scanChunks' }),
       ComputeKernel.create(device, { ...options, label: 'prefix-sum add', entryPoint: 'addChunkOffsets' }),
@@ -40,11 +40,7 @@ export class PrefixSumPass implements SimStage {
     this.levelUniforms = this.sizes.map((count, l) =>
       this.registry.createWithData(`scan level ${l}`, SCAN_LEVEL.pack({ count, _pad0: 0, _pad1: 0, _pad2: 0 }), GPUBufferUsage.UNIFORM),
     );
-    const groups = this.sizes.map((_, l) => [
-      this.levelUniforms[l],
-      l === 0 ? r.grid.cellStart : r.grid.scanTotals[l - 1],
-      r.grid.scanTotals[l],
-    ]);
+    const groups = this.sizes.map((_, l) => ({ level: this.levelUniforms[l], data: l === 0 ? r.grid.cellStart : r.grid.scanTotals[l - 1], chunkTotals: r.grid.scanTotals[l] }));
     this.scan.bind(...groups);
     this.addBack.bind(...groups);
     this.scanFromOffsets.bind(...groups);

@@ -14,7 +14,6 @@ export class ReorderPass implements SimStage {
       await ComputeKernel.create(device, {
         label: 'reorder',
         shader: 'reorder',
-        bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage', 'storage'],
       }),
     );
   }
@@ -22,7 +21,7 @@ export class ReorderPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const { current, sorted, sortedSource } = r.particles;
-    this.kernel.bind([r.params, sortedSource, current.positions, current.velocities, current.ids, sorted.positions, sorted.velocities, sorted.ids]);
+    this.kernel.bind({ params: r.params, sortedSource, positionsIn: current.positions, velocitiesIn: current.velocities, idsIn: current.ids, positionsOut: sorted.positions, velocitiesOut: sorted.velocities, idsOut: sorted.ids });
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -46,7 +46,6 @@ export class StatsPass {
   static async create(device: GPUDevice, registry: BufferRegistry): Promise<StatsPass> {
     const options = {
       shader: 'stats',
-      bindings: ['uniform', 'read-only-storage', 'read-only-storage', 'read-only-storage', 'storage', 'storage'],
       constants: { CHUNK },
     } as const;
     const [partial, final] = await Promise.all([
@@ -60,7 +59,7 @@ export class StatsPass {
     this.resources = r;
     this.registry.destroy(this.partials);
     this.partials = this.registry.create({ label: 'stats partials', size: Math.ceil(r.particles.count / CHUNK) * 16, usage: GPUBufferUsage.STORAGE });
-    const buffers = [r.params, r.particles.current.positions, r.particles.current.velocities, r.particles.density, this.partials, this.result];
+    const buffers = { params: r.params, positions: r.particles.current.positions, velocities: r.particles.current.velocities, density: r.particles.density, partials: this.partials, stats: this.result };
     this.partial.bind(buffers);
     this.final.bind(buffers);
   }

@@ -24,7 +24,7 @@ export class TimestepPass implements SimStage {
     device: GPUDevice,
     private readonly registry: BufferRegistry,
   ) {
-    const options = { shader: 'timestep', bindings: ['uniform', 'read-only-storage', 'storage', 'storage'], constants: { CHUNK, CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, DFSPH_FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
+    const options = { shader: 'timestep', constants: { CHUNK, CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, DFSPH_FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
     this.reduce = new KernelVariants(device, { ...options, label: 'timestep reduce', entryPoint: 'reducePartials' });
     this.advance = new KernelVariants(device, { ...options, label: 'timestep advance', entryPoint: 'advance' });
   }
@@ -45,7 +45,7 @@ export class TimestepPass implements SimStage {
     this.resources = r;
     this.registry.destroy(this.partials);
     this.partials = this.registry.create({ label: 'timestep partials', size: Math.ceil(r.particles.count / CHUNK) * 16, usage: GPUBufferUsage.STORAGE });
-    const buffers = [r.params, r.particles.current.velocities, this.partials, r.stepState];
+    const buffers = { params: r.params, velocities: r.particles.current.velocities, partials: this.partials, state: r.stepState };
     this.reduce.bind(buffers);
     this.advance.bind(buffers);
   }
