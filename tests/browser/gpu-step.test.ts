@@ -50,6 +50,18 @@ describe('GPU step against the CPU reference', () => {
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
   });
 
+  // Filled at 0.7 of the rest spacing (2.9× ρ0), most particles have more neighbours than the
+  // density pass's list holds (1.5× the expected count plus 8), and their force loop walks the grid
+  // instead of the list. Same tolerances: the sums are the same, only gathered another way.
+  it('one step past the neighbour list (compressed fill: the loops walk the grid) matches the reference', async () => {
+    const e = await page().run<OneStepErrors>(FIXTURE, 'oneStepErrors', { initialSpeed: 0.1, packing: 0.7 });
+    console.log('one step, compressed past the neighbour list:', JSON.stringify(e));
+    expect(e.overflowed).toBeGreaterThan(e.count / 2);
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.accelerationMaxRel).toBeLessThan(1e-3);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
   for (const sort of ['counting', 'bitonic'] as const) {
     it(`200 steps (${sort} sort): centre of mass within 1 % of the box, kinetic energy within 5 %`, async () => {
       const r = await page().run<AggregateComparison>(FIXTURE, 'aggregateComparison', 200, sort);
