@@ -61,7 +61,7 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
   }
 
   it('the largest particle count of the benchmark (262,144) steps stably too', async () => {
-    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 25 });
+    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 25, energy: false });
     console.log(`large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)} s`);
     expect(r.particles).toBeGreaterThan(250_000);
     expect(r.finite).toBe(true);
@@ -106,7 +106,7 @@ describe('DFSPH stability on the same extreme cases (adaptive time step)', () =>
   }
 
   it('DFSPH: 262,144 particles step stably too', async () => {
-    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 5, params: DFSPH });
+    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 5, params: DFSPH, energy: false });
     console.log(`DFSPH large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
     expect(r.particles).toBeGreaterThan(250_000);
     expect(r.finite).toBe(true);
