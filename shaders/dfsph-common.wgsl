@@ -14,6 +14,8 @@ struct DfsphParams {
   chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (chebyshevWeight)
   neighbourBound: f32,      // n_max: above it α' is scaled by n_max/n_i (jacobiNeighbourBound)
   decompression: f32,       // β ρ0 [kg/m³]: the most density the density solve takes back in a step
+  _pad0: f32,
+  _pad1: f32,
 }
 
 

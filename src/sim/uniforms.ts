@@ -104,6 +104,8 @@ export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['chebyshevRho', 'f32'],
   ['neighbourBound', 'f32'],
   ['decompression', 'f32'],
+  ['_pad0', 'f32'],
+  ['_pad1', 'f32'],
 ]);
 
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
@@ -262,6 +264,8 @@ export function packDfsphParams(
     chebyshevRho: CHEBYSHEV_RHO,
     neighbourBound: jacobiNeighbourBound(p.smoothingRadius, p.particleSpacing),
     decompression: DECOMPRESSION_PER_STEP * p.restDensity,
+    _pad0: 0,
+    _pad1: 0,
   });
 }
 
