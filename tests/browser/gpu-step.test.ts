@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness/page.ts';
-import type { AggregateComparison, OneStepErrors } from './fixtures/gpu-step.ts';
+import type { AggregateComparison, OneStepErrors, PistonComparison } from './fixtures/gpu-step.ts';
 
 const FIXTURE = '/tests/browser/fixtures/gpu-step.ts';
 
@@ -60,6 +60,21 @@ describe('GPU step against the CPU reference', () => {
     expect(e.densityMaxRel).toBeLessThan(1e-4);
     expect(e.accelerationMaxRel).toBeLessThan(1e-3);
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
+  // The piston (A = 2 cm, T = 0.1 s, ghost walls) pushes the block for 50 steps (1.9 mm of travel).
+  // The fluid's mean x-velocity is the piston's doing and must agree as the one-step cases do: a
+  // piston half a step out of phase would move it by ~0.3 %. Particle by particle the run agrees to
+  // a few 1e-4 of the spacing in the median (without the piston: 3e-6); the largest differences
+  // (1e-2 of the spacing) are particles the moving wall puts back on its face each step, where the
+  // ghost-wall force switches on at d = s/2 and float32 and float64 fall on either side (docs/physics.md).
+  it('50 steps pushed by the piston (moving wall, its ghosts and its contact) agree with the reference', async () => {
+    const r = await page().run<PistonComparison>(FIXTURE, 'pistonComparison', 50);
+    console.log('50 steps with the piston:', JSON.stringify(r));
+    expect(r.pistonTravel).toBeGreaterThan(0.001);
+    expect(r.meanVxCpu).toBeGreaterThan(0.1);
+    expect(Math.abs(r.meanVxGpu - r.meanVxCpu) / r.meanVxCpu).toBeLessThan(1e-3);
+    expect(r.positionP50).toBeLessThan(1e-3);
   });
 
   for (const sort of ['counting', 'bitonic'] as const) {
