@@ -84,6 +84,12 @@ export function initialTimeStep(p: SphParameters): number {
   return adaptiveTimeStep(p, 0, Math.hypot(...p.gravity)).dt;
 }
 
+/** The free-fall speed across the tank's height H, √(2 |g| H) [m/s]: the fastest a still fluid gets by falling. */
+export function freeFallSpeed(p: SphParameters): number {
+  const height = p.domain.max[1] - p.domain.min[1];
+  return Math.sqrt(2 * Math.hypot(...p.gravity) * height);
+}
+
 /**
  * The speed above which a run has blown up: ten times the speed of sound plus the free-fall speed
  * across the tank, 10 (c + √(2 g H)). An explicit step past its stability limit reaches it long
@@ -91,6 +97,5 @@ export function initialTimeStep(p: SphParameters): number {
  * near it.
  */
 export function blowUpSpeed(p: SphParameters): number {
-  const height = p.domain.max[1] - p.domain.min[1];
-  return 10 * (soundSpeed(p) + Math.sqrt(2 * Math.hypot(...p.gravity) * height));
+  return 10 * (soundSpeed(p) + freeFallSpeed(p));
 }

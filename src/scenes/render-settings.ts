@@ -3,6 +3,7 @@ import type { RenderSettings } from '../render/renderer.ts';
 import type { ColorMode } from '../render/passes/spheres.ts';
 import type { SceneSetup } from './setup.ts';
 import { solverOf } from '../physics/parameters.ts';
+import { freeFallSpeed } from '../physics/timestep.ts';
 
 /**
  * The renderer's settings from the parameter values: the sphere radius in multiples of the
@@ -39,5 +40,5 @@ export function colorRange(mode: ColorMode, v: ParamValues, setup: Pick<SceneSet
   if (mode === 'density') return 0.05;
   if (mode === 'acceleration') return 5 * g || 50;
   if (mode === 'pressure') return (solverOf(setup.params) === 'wcsph' ? 2 : 1) * setup.params.restDensity * g * height || 0.01 * setup.params.stiffness * setup.params.restDensity;
-  return Math.sqrt(2 * g * height) || 1;
+  return freeFallSpeed(setup.params) || 1;
 }
