@@ -16,7 +16,7 @@ import { planSettings, type SweepPlan, type RunSetting } from '../src/validation
 import type { AdaptivePoint, MapPoint } from '../src/validation/stability-map.ts';
 import { curveDifference } from '../src/validation/metrics.ts';
 import { paretoFront, settingLabel, solverOfRun } from '../src/validation/plots.ts';
-import { SOLVERS } from '../src/physics/dfsph.ts';
+import { SOLVERS } from '../src/physics/solvers.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const quick = args.has('quick');

@@ -13,7 +13,7 @@ import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/hea
 import type { RunResult, RunSetting } from '../src/validation/sweep.ts';
 import type { SceneRun } from './browser/solvers.ts';
 import { SCENE_IDS } from '../src/params/schema.ts';
-import type { Solver } from '../src/physics/dfsph.ts';
+import type { Solver } from '../src/physics/solvers.ts';
 import { median } from '../src/validation/statistics.ts';
 
 const args = parseArgs(process.argv.slice(2));
@@ -29,6 +29,7 @@ const started = Date.now();
 const SOLVER_SETTINGS: Record<Solver, Partial<RunSetting>> = {
   wcsph: { k: 225, dt: 'adaptive', maxDt: 1 / 30 },
   dfsph: { k: 225, dt: 'adaptive', maxDt: 0.005, overrides: { solver: 'dfsph' } },
+  pbf: { k: 225, dt: 'adaptive', maxDt: 1 / 120, overrides: { solver: 'pbf' } },
 };
 const cases = (['dam-break', 'hydrostatic'] as const).filter((c) => only === undefined || only === c);
 const settings: { solver: Solver; setting: RunSetting }[] = [];

@@ -77,6 +77,14 @@ fn pistonVelocity(t: f32) -> f32 {
   return params.pistonAmplitude * 0.5 * params.pistonOmega * sin(params.pistonOmega * t);
 }
 
+// The user's push at a particle at x moving with v (src/reference/push.ts):
+// a = strength · (1 − r/R)² · (u − v) within R of the point, else 0.
+fn pushAcceleration(x: vec3f, v: vec3f) -> vec3f {
+  let toPoint = length(x - params.interactionPoint);
+  let falloff = max(1.0 - toPoint / params.interactionRadius, 0.0);
+  return params.interactionStrength * falloff * falloff * (params.interactionVelocity - v);
+}
+
 fn cellCoords(p: vec3f) -> vec3i {
   let c = vec3i(floor((p - params.gridOrigin) / params.cellSize));
   return clamp(c, vec3i(0), vec3i(params.gridDims) - vec3i(1));

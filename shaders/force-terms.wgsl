@@ -108,9 +108,7 @@ fn accelerationsOf(i: u32) -> Accelerations {
     out.viscosity = (params.mass / rhoI) * params.viscosity * sums.viscosity;
   }
   if (INTERACTION) {
-    let toPoint = length(xi - params.interactionPoint);
-    let falloff = max(1.0 - toPoint / params.interactionRadius, 0.0);
-    out.push = params.interactionStrength * falloff * falloff * (params.interactionVelocity - vi);
+    out.push = pushAcceleration(xi, vi);
   }
   return out;
 }

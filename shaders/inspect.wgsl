@@ -34,10 +34,13 @@ struct Inspection {
   viscosityAcceleration: vec3f,
   dt: f32,                      // the next step's dt [s]
   artificialAcceleration: vec3f,
-  solver: u32,                  // 0 WCSPH, 1 DFSPH
+  solver: u32,                  // 0 WCSPH, 1 DFSPH, 2 PBF
   gravity: vec3f,
   pushAcceleration: vec3f,
 }
+
+// PBF: the sorted velocities are the predicted ones, v* = v + dt (g + push).
+override PBF: bool = false;
 
 const NOT_FOUND: u32 = 0xffffffffu;
 
@@ -65,9 +68,10 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   out.gravity = params.gravity;
   out.pushAcceleration = terms.push;
   out.dt = dt;
-  out.solver = select(1u, 0u, PRESSURE);
+  out.solver = select(select(1u, 0u, PRESSURE), 2u, PBF);
   if (!PRESSURE) {
-    let nonPressure = params.gravity + terms.viscosity + terms.artificial + terms.push;
+    // PBF's step starts from the predicted velocity, which has the external terms in it already.
+    let nonPressure = select(params.gravity + terms.viscosity + terms.artificial + terms.push, vec3f(0.0), PBF);
     out.pressureAcceleration = (currentVelocities[i].xyz - startVelocities[i].xyz) / dt - nonPressure;
   }
   // The list holds the slots within h (itself left out); past its capacity it overflowed and the

@@ -8,10 +8,12 @@
 override ADAPTIVE: bool = false;
 override PISTON: bool = false;
 override DFSPH: bool = false;
+override PBF: bool = false;
 override CHUNK: u32 = 256u;
 
 // λc, λν, λf and the floor of dt: set from src/physics/timestep.ts (the one definition).
 override CFL_FACTOR: f32;
+override PBF_CFL_FACTOR: f32;     // λc of PBF's CFL guard (src/physics/pbf.ts)
 override VISCOUS_FACTOR: f32;
 override FORCE_FACTOR: f32;
 override DFSPH_FORCE_FACTOR: f32;  // λf of DFSPH (forceFactor in src/physics/timestep.ts)
@@ -76,7 +78,7 @@ fn advance() {
     }
     state.nonFinite = max(state.nonFinite, nonFinite);
     if (nonFinite > 0u) { return; } // keep the last dt: NaN must not become the step
-    var next = CFL_FACTOR * params.h / (params.soundSpeed + maxSpeed);
+    var next = select(CFL_FACTOR, PBF_CFL_FACTOR, PBF) * params.h / (params.soundSpeed + maxSpeed);
     var limit = 0u;
     if (params.kinematicViscosity > 0.0) {
       let viscous = VISCOUS_FACTOR * params.h2 / params.kinematicViscosity;

@@ -1,6 +1,6 @@
 /** In-page half of `npm run bench:solvers`: one scene at its defaults, for a solver, timed. */
 import { acquireGpu } from '../../src/gpu/device.ts';
-import type { Solver } from '../../src/physics/dfsph.ts';
+import type { Solver } from '../../src/physics/solvers.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
 import { Simulation } from '../../src/sim/simulation.ts';

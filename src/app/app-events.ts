@@ -4,7 +4,7 @@ import type { RenderSettings } from '../render/renderer.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import type { Inspection } from '../sim/simulation.ts';
 import type { StepStateReadback } from '../sim/step-state.ts';
-import type { Solver } from '../physics/dfsph.ts';
+import type { Solver } from '../physics/solvers.ts';
 import type { TimeStepLimit } from '../physics/timestep.ts';
 import type { PassRun } from './pass-stepper.ts';
 import type { LiveError } from './live-validation.ts';

@@ -71,7 +71,7 @@ export class InspectorPanel {
       const swatch = doc.createElement('span');
       swatch.className = 'sph-swatch';
       swatch.style.background = css(term.color);
-      const label = term.key === 'pressure' && i.solver === 'dfsph' ? 'pressure (the solves)' : term.label;
+      const label = term.key === 'pressure' && i.solver !== 'wcsph' ? (i.solver === 'dfsph' ? 'pressure (the solves)' : 'pressure (the constraint)') : term.label;
       name.append(swatch, label);
       row.append(name, cell(doc, 'td', formatNumber(norm(a))), cell(doc, 'td', vec(a)));
       table.append(row);

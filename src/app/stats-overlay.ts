@@ -5,10 +5,10 @@ import { DECOMPRESSION_PER_STEP } from '../physics/dfsph.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 
-const SOLVER_NAMES: Record<FrameStats['solver'], string> = { wcsph: 'WCSPH', dfsph: 'DFSPH' };
+const SOLVER_NAMES: Record<FrameStats['solver'], string> = { wcsph: 'WCSPH', dfsph: 'DFSPH', pbf: 'PBF' };
 
-/** DFSPH has no speed of sound: its "sound" limit is the flow's CFL limit λ h/|v|max. */
-const limitName = (s: FrameStats) => (s.solver === 'dfsph' && s.limitedBy === 'sound' ? 'flow speed' : s.limitedBy);
+/** DFSPH and PBF have no speed of sound: their "sound" limit is the flow's CFL limit λ h/|v|max. */
+const limitName = (s: FrameStats) => (s.solver !== 'wcsph' && s.limitedBy === 'sound' ? 'flow speed' : s.limitedBy);
 
 /** Frames the frame time's median is taken over: one slow frame (a rebuild, a compile) does not show as the frame rate. */
 const FRAME_WINDOW = 15;

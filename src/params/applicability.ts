@@ -26,12 +26,22 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'clamp':
       return v.solver === 'wcsph';
     case 'k':
-      // DFSPH has no equation of state; k remains the artificial viscosity's c = √k.
-      return v.solver === 'wcsph' || v.av > 0;
+      // DFSPH has no equation of state; k remains the artificial viscosity's c = √k. PBF uses neither.
+      return v.solver === 'wcsph' || (v.solver === 'dfsph' && v.av > 0);
     case 'eta':
     case 'etav':
     case 'maxiter':
       return v.solver === 'dfsph';
+    case 'pbfiter':
+    case 'pbfeps':
+    case 'scorr':
+    case 'xsph':
+      return v.solver === 'pbf';
+    case 'viscosity':
+      // PBF smooths velocities with XSPH instead of Müller's viscosity term.
+      return v.solver !== 'pbf';
+    case 'av':
+      return v.solver !== 'pbf';
     case 'index':
       return v.sort === 'bitonic';
     default:

@@ -4,7 +4,9 @@ import type { ColorMode } from '../render/passes/spheres.ts';
 import type { ViewMode } from '../render/passes/shade.ts';
 import type { SmoothingMethod } from '../render/renderer.ts';
 import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
-import { DFSPH_DEFAULTS, SOLVERS, type Solver } from '../physics/dfsph.ts';
+import { DFSPH_DEFAULTS } from '../physics/dfsph.ts';
+import { PBF_CFL_FACTOR, PBF_DEFAULTS } from '../physics/pbf.ts';
+import { SOLVERS, type Solver } from '../physics/solvers.ts';
 import { formatNumber } from './format.ts';
 
 /**
@@ -22,6 +24,10 @@ export interface ParamValues {
   eta: number;
   etav: number;
   maxiter: number;
+  pbfiter: number;
+  pbfeps: number;
+  scorr: number;
+  xsph: number;
   k: number;
   p0: number;
   viscosity: number;
@@ -103,7 +109,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   solver: {
     kind: 'enum', options: SOLVERS, default: 'wcsph', label: 'pressure solver',
-    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed — experimental: its dam-break front runs ahead of the experiment at fine resolution and the deep tank needs many iterations (docs/solvers.md).',
+    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed — experimental: its dam-break front runs ahead of the experiment at fine resolution and the deep tank needs many iterations (docs/solvers.md); pbf: position-based fluids (Macklin & Müller 2013), a few constraint iterations per step, dt limited by the flow speed (docs/solvers.md).',
     group: 'fluid', effect: 'reset',
   },
   eta: {
@@ -117,6 +123,22 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   maxiter: {
     kind: 'number', integer: true, unit: '', default: DFSPH_DEFAULTS.maxIterations, min: 2, max: 1000, step: 1,
     label: 'max solver iterations', help: 'DFSPH: the most corrections either solve applies in one step.', group: 'fluid', effect: 'physics',
+  },
+  pbfiter: {
+    kind: 'number', integer: true, unit: '', default: PBF_DEFAULTS.iterations, min: 1, max: 100, step: 1,
+    label: 'PBF iterations', help: 'PBF: density-constraint iterations per step (each: the multipliers λ, then the position corrections).', group: 'fluid', effect: 'physics',
+  },
+  pbfeps: {
+    kind: 'number', unit: '', default: PBF_DEFAULTS.relaxation, min: 1e-6, max: 100, step: 0.001,
+    label: 'PBF relaxation ε', help: 'PBF: the constraint-force mixing ε of λ = −C/(Σ|∇C|² + ε), as a fraction of a full neighbourhood\'s Σ|∇C|² (larger: softer, slower to reach ρ0).', group: 'fluid', effect: 'physics',
+  },
+  scorr: {
+    kind: 'number', unit: '', default: PBF_DEFAULTS.artificialPressure, min: 0, max: 10, step: 0.01,
+    label: 'PBF artificial pressure k', help: 'PBF: k of the tensile-instability term s_corr = −k (W(r)/W(0.2h))⁴, which keeps particles from clumping (0: off).', group: 'fluid', effect: 'physics',
+  },
+  xsph: {
+    kind: 'number', unit: '', default: PBF_DEFAULTS.xsph, min: 0, max: 1, step: 0.001,
+    label: 'PBF XSPH c', help: 'PBF: the XSPH velocity smoothing v_i += c Σ_j (m/ρ_j)(v_j − v_i) W_ij, PBF\'s viscosity (0: off).', group: 'fluid', effect: 'physics',
   },
   density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
   k: {
@@ -149,7 +171,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   adaptive: {
     kind: 'boolean', default: true, label: 'adaptive time step',
-    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max)), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
+    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max); PBF: ${PBF_CFL_FACTOR} h/|v|max alone), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
   },
   dt: {
     kind: 'number', unit: 's', default: 2e-4, min: 1e-6, max: 1 / 30, step: 1e-5,

@@ -5,10 +5,6 @@
  * (src/sim/passes/dfsph-*.ts) read. The equations are written out in src/reference/dfsph.ts.
  */
 
-/** Which pressure solver a step runs after the shared grid, sort and neighbour search. */
-export type Solver = 'wcsph' | 'dfsph';
-export const SOLVERS: readonly Solver[] = ['wcsph', 'dfsph'];
-
 export interface DfsphSettings {
   /** η: the density solve stops once the mean predicted density error is at most this (src/reference/dfsph.ts defines it). */
   readonly densityTolerance: number;

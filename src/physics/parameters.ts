@@ -2,7 +2,9 @@ import { boxSize, type Box, type Vec3 } from './vec.ts';
 import { CUBIC_KERNELS, kernelCoefficients, MULLER_KERNELS, type KernelCoefficients, type KernelPair } from './kernels.ts';
 import { gridForDomain, type GridSpec } from './grid.ts';
 import { wallTable, type WallTable } from './walls.ts';
-import { DFSPH_DEFAULTS, type DfsphSettings, type Solver } from './dfsph.ts';
+import { DFSPH_DEFAULTS, type DfsphSettings } from './dfsph.ts';
+import { SOLVERS, type Solver } from './solvers.ts';
+import { PBF_DEFAULTS, type PbfSettings } from './pbf.ts';
 
 /**
  * The physical parameters of one SPH run, in SI units. This is what the CPU reference and the GPU
@@ -66,6 +68,8 @@ export interface SphParameters {
   readonly solver?: Solver;
   /** DFSPH's tolerances and iteration limit (DFSPH_DEFAULTS where omitted). */
   readonly dfsph?: DfsphSettings;
+  /** PBF's iterations, relaxation, artificial pressure and XSPH (PBF_DEFAULTS where omitted). */
+  readonly pbf?: PbfSettings;
 }
 
 export function solverOf(p: SphParameters): Solver {
@@ -79,6 +83,19 @@ export function solverKernels(p: SphParameters): KernelPair {
 
 export function dfsphSettings(p: SphParameters): DfsphSettings {
   return p.dfsph ?? DFSPH_DEFAULTS;
+}
+
+export function pbfSettings(p: SphParameters): PbfSettings {
+  return p.pbf ?? PBF_DEFAULTS;
+}
+
+/**
+ * Whether the solver applies the dynamic viscosity μ (Müller's viscosity term). PBF smooths
+ * velocities with XSPH instead (its own c, unconditionally stable), so μ and its time-step limit
+ * do not apply to it.
+ */
+export function usesViscosity(p: SphParameters): boolean {
+  return solverOf(p) !== 'pbf';
 }
 
 /**
@@ -155,11 +172,18 @@ export function validateParameters(p: SphParameters): void {
   }
   if (!Number.isFinite(p.restPressure)) throw new RangeError(`restPressure must be finite, got ${p.restPressure}`);
   if (p.timeStepping !== 'fixed' && p.timeStepping !== 'adaptive') throw new RangeError(`timeStepping must be 'fixed' or 'adaptive', got ${String(p.timeStepping)}`);
-  if (p.solver !== undefined && p.solver !== 'wcsph' && p.solver !== 'dfsph') throw new RangeError(`solver must be 'wcsph' or 'dfsph', got ${String(p.solver)}`);
+  if (p.solver !== undefined && !SOLVERS.includes(p.solver)) throw new RangeError(`solver must be one of ${SOLVERS.join(', ')}, got ${String(p.solver)}`);
   if (p.dfsph) {
     const { densityTolerance: eta, divergenceTolerance: etaV, maxIterations } = p.dfsph;
     if (!(eta >= 0 && eta < 1) || !(etaV >= 0 && etaV < 1)) throw new RangeError(`DFSPH tolerances must be in [0, 1), got ${eta} and ${etaV}`);
     if (!Number.isInteger(maxIterations) || maxIterations < 2) throw new RangeError(`DFSPH maxIterations must be a whole number ≥ 2, got ${maxIterations}`);
+  }
+  if (p.pbf) {
+    const { iterations, relaxation, artificialPressure, xsph } = p.pbf;
+    if (!Number.isInteger(iterations) || iterations < 1) throw new RangeError(`PBF iterations must be a whole number ≥ 1, got ${iterations}`);
+    if (!(relaxation > 0) || !Number.isFinite(relaxation)) throw new RangeError(`PBF relaxation ε must be a positive finite number, got ${relaxation}`);
+    if (!(artificialPressure >= 0) || !Number.isFinite(artificialPressure)) throw new RangeError(`PBF artificial pressure k must be a finite number ≥ 0, got ${artificialPressure}`);
+    if (!(xsph >= 0 && xsph <= 1)) throw new RangeError(`PBF XSPH c must be in [0, 1], got ${xsph}`);
   }
   if (p.wallModel !== 'reflect' && p.wallModel !== 'ghost') throw new RangeError(`wallModel must be 'reflect' or 'ghost', got ${String(p.wallModel)}`);
   if (!(p.wallRestitution >= 0 && p.wallRestitution <= 1))

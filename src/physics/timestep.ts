@@ -1,4 +1,5 @@
-import { solverOf, type SphParameters } from './parameters.ts';
+import { solverOf, usesViscosity, type SphParameters } from './parameters.ts';
+import { PBF_CFL_FACTOR } from './pbf.ts';
 
 /**
  * Adaptive time step of explicit weakly compressible SPH:
@@ -27,9 +28,15 @@ export const FORCE_FACTOR = 0.25;
  */
 export const DFSPH_FORCE_FACTOR = 0.08;
 
-/** λf of the solver of p. */
+/** λf of the solver of p (PBF has none: its step leaves no acceleration to limit, velocities come from positions). */
 export function forceFactor(p: SphParameters): number {
-  return solverOf(p) === 'dfsph' ? DFSPH_FORCE_FACTOR : FORCE_FACTOR;
+  const solver = solverOf(p);
+  return solver === 'dfsph' ? DFSPH_FORCE_FACTOR : solver === 'pbf' ? Infinity : FORCE_FACTOR;
+}
+
+/** λc of the solver of p (src/physics/pbf.ts for PBF's). */
+export function cflFactor(p: SphParameters): number {
+  return solverOf(p) === 'pbf' ? PBF_CFL_FACTOR : CFL_FACTOR;
 }
 /** Below this dt a run is not going to get anywhere; the step is floored and the page warns. */
 export const MIN_TIME_STEP = 1e-7;
@@ -55,14 +62,19 @@ export function forceSoundSpeed2(stiffness: number): number {
  * (dt = λc h/|v|max, Bender & Koschier 2017, eq. 19 with the kernel support as length).
  */
 export function soundSpeed(p: SphParameters): number {
-  return solverOf(p) === 'dfsph' ? 0 : Math.sqrt(p.stiffness);
+  return solverOf(p) === 'wcsph' ? Math.sqrt(p.stiffness) : 0;
+}
+
+/** ν = μ/ρ0 of the viscosity term the solver applies (0 where it applies none: PBF). */
+export function kinematicViscosity(p: SphParameters): number {
+  return usesViscosity(p) ? p.viscosity / p.restDensity : 0;
 }
 
 export function adaptiveTimeStep(p: SphParameters, maxSpeed: number, maxAcceleration: number): { dt: number; limitedBy: TimeStepLimit } {
   const h = p.smoothingRadius;
   const candidates: [number, TimeStepLimit][] = [
-    [(CFL_FACTOR * h) / (soundSpeed(p) + maxSpeed), 'sound'],
-    [p.viscosity > 0 ? (VISCOUS_FACTOR * h * h) / (p.viscosity / p.restDensity) : Infinity, 'viscosity'],
+    [(cflFactor(p) * h) / (soundSpeed(p) + maxSpeed), 'sound'],
+    [kinematicViscosity(p) > 0 ? (VISCOUS_FACTOR * h * h) / kinematicViscosity(p) : Infinity, 'viscosity'],
     [maxAcceleration > 0 ? forceFactor(p) * Math.sqrt(h / maxAcceleration) : Infinity, 'force'],
     [p.timeStep, 'maximum'],
   ];

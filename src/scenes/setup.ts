@@ -4,15 +4,18 @@ import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { PARAMS, schemaDefaults, type ParamValues } from '../params/schema.ts';
 import { SCENES } from './catalog.ts';
 import type { SceneDescriptor, SceneId } from './types.ts';
-import type { Solver } from '../physics/dfsph.ts';
+import type { Solver } from '../physics/solvers.ts';
 
 /**
- * What a solver changes in the defaults: DFSPH's step is limited by the flow speed, not the speed
- * of sound, so its largest dt is that of an interactive frame's share rather than WCSPH's 0.2 ms.
+ * What a solver changes in the defaults: DFSPH's and PBF's steps are limited by the flow speed,
+ * not the speed of sound, so their largest dt is that of an interactive frame's share rather than
+ * WCSPH's 0.2 ms; PBF's is the 1/120 s of a real-time step, its CFL guard shortening it where the
+ * flow is fast.
  */
 export const SOLVER_DEFAULTS: Readonly<Record<Solver, Partial<ParamValues>>> = {
   wcsph: { dt: PARAMS.dt.default },
   dfsph: { dt: 0.005 },
+  pbf: { dt: 1 / 120 },
 };
 
 /**
@@ -103,6 +106,7 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     piston: scene.piston,
     solver: v.solver,
     dfsph: { densityTolerance: v.eta / 100, divergenceTolerance: v.etav / 100, maxIterations: v.maxiter },
+    pbf: { iterations: v.pbfiter, relaxation: v.pbfeps, artificialPressure: v.scorr, xsph: v.xsph },
   };
 }
 
@@ -123,7 +127,7 @@ export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
   const scene = SCENES[id];
   const params = sphParameters(scene, v);
   // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart): compressed by its weight
-  // with WCSPH, at ρ0 throughout with DFSPH (incompressible).
+  // with WCSPH, at ρ0 throughout with DFSPH and PBF (incompressible).
   const hydrostatic = v.solver === 'wcsph' ? { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) } : undefined;
   return { scene, params, positions: fillShapes(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic), requestedParticles: v.particles };
 }

@@ -1,5 +1,5 @@
-import { solverOf, type SphParameters } from '../physics/parameters.ts';
-import type { Solver } from '../physics/dfsph.ts';
+import { pbfSettings, solverOf, usesViscosity, type SphParameters } from '../physics/parameters.ts';
+import type { Solver } from '../physics/solvers.ts';
 
 /**
  * The terms and passes a step is built with, derived from the parameters: what a scene does not
@@ -8,7 +8,7 @@ import type { Solver } from '../physics/dfsph.ts';
 export interface StepFeatures {
   /** The pressure solver whose passes follow the shared grid, sort and neighbour search. */
   readonly solver: Solver;
-  /** The viscosity sum (off when μ = 0). */
+  /** The viscosity sum (off when μ = 0, and with PBF, which applies XSPH instead). */
   readonly viscosity: boolean;
   /** The user's push. */
   readonly interaction: boolean;
@@ -18,18 +18,26 @@ export interface StepFeatures {
   readonly ghostWalls: boolean;
   /** dt chosen on the GPU each step (the timestep pass reduces |v| and |a|). */
   readonly adaptive: boolean;
-  /** Monaghan's artificial viscosity (off when α = 0). */
+  /** Monaghan's artificial viscosity (off when α = 0; WCSPH and DFSPH only). */
   readonly artificialViscosity: boolean;
+  /** PBF: the XSPH velocity smoothing (off when c = 0). */
+  readonly xsph: boolean;
+  /** PBF: the artificial pressure s_corr (off when k = 0). */
+  readonly artificialPressure: boolean;
 }
 
 export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatures {
+  const solver = solverOf(p);
+  const pbf = solver === 'pbf' ? pbfSettings(p) : undefined;
   return {
-    solver: solverOf(p),
-    viscosity: p.viscosity > 0,
+    solver,
+    viscosity: usesViscosity(p) && p.viscosity > 0,
     interaction,
     piston: p.piston !== undefined && p.piston.amplitude > 0,
     ghostWalls: p.wallModel === 'ghost',
     adaptive: p.timeStepping === 'adaptive',
-    artificialViscosity: p.artificialViscosity > 0,
+    artificialViscosity: solver !== 'pbf' && p.artificialViscosity > 0,
+    xsph: pbf !== undefined && pbf.xsph > 0,
+    artificialPressure: pbf !== undefined && pbf.artificialPressure > 0,
   };
 }

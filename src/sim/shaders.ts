@@ -29,6 +29,11 @@ import dfsphError from '../../shaders/dfsph-error.wgsl?raw';
 import dfsphCheck from '../../shaders/dfsph-check.wgsl?raw';
 import dfsphApply from '../../shaders/dfsph-apply.wgsl?raw';
 import dfsphIntegrate from '../../shaders/dfsph-integrate.wgsl?raw';
+import pbfCommon from '../../shaders/pbf-common.wgsl?raw';
+import pbfPredict from '../../shaders/pbf-predict.wgsl?raw';
+import pbfLambda from '../../shaders/pbf-lambda.wgsl?raw';
+import pbfCorrect from '../../shaders/pbf-correct.wgsl?raw';
+import pbfVelocity from '../../shaders/pbf-velocity.wgsl?raw';
 
 const PASS_SOURCES = {
   'grid-insert': gridInsert,
@@ -48,6 +53,10 @@ const PASS_SOURCES = {
   'dfsph-check': dfsphCheck,
   'dfsph-apply': dfsphApply,
   'dfsph-integrate': dfsphIntegrate,
+  'pbf-predict': pbfPredict,
+  'pbf-lambda': pbfLambda,
+  'pbf-correct': pbfCorrect,
+  'pbf-velocity': pbfVelocity,
 } as const;
 
 export type SimShaderName = keyof typeof PASS_SOURCES;
@@ -55,10 +64,11 @@ export type SimShaderName = keyof typeof PASS_SOURCES;
 export const SIM_SHADER_NAMES = Object.keys(PASS_SOURCES) as SimShaderName[];
 
 /** The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their stub. */
-type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common';
+type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common' | 'pbf-common';
 
 const NEIGHBOUR_LOOP: readonly Part[] = ['common', 'neighbour-rows', 'walls'];
 const DFSPH_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'dfsph-common', 'neighbour-visit'];
+const PBF_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'pbf-common', 'neighbour-visit'];
 
 /** Passes not listed compile after common.wgsl alone. */
 const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
@@ -73,6 +83,9 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
   'dfsph-apply': DFSPH_LOOP,
   'dfsph-check': ['common', 'dfsph-common'],
   'dfsph-integrate': ['common', 'wall-contact'],
+  'pbf-lambda': PBF_LOOP,
+  'pbf-correct': PBF_LOOP,
+  'pbf-velocity': PBF_LOOP,
 };
 
 export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean } = {}): string {
@@ -84,6 +97,7 @@ export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boo
     'force-terms': forceTerms,
     'wall-contact': wallContact,
     'dfsph-common': dfsphCommon,
+    'pbf-common': pbfCommon,
   };
   const parts = [dispatch, ...(PARTS[name] ?? ['common']).map((part) => sources[part])];
   return `${parts.join('\n')}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;

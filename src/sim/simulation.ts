@@ -4,7 +4,7 @@ import { deriveConstants, type DerivedConstants, type SphParameters } from '../p
 import { checkCapacity } from './capacity.ts';
 import { CELLS_PER_H } from './constants.ts';
 import { gridForDomain, type GridSpec } from '../physics/grid.ts';
-import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourCapacity, neighbourStride, packDfsphParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
+import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourCapacity, neighbourStride, packDfsphParams, packPbfParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
 import { stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
@@ -27,9 +27,13 @@ import { DfsphFactorPass } from './passes/dfsph-factor.ts';
 import { DfsphSolvePass } from './passes/dfsph-solve.ts';
 import { DfsphIntegratePass } from './passes/dfsph-integrate.ts';
 import { DfsphBuffers } from './dfsph-buffers.ts';
+import { PbfBuffers } from './pbf-buffers.ts';
+import { PbfPredictPass } from './passes/pbf-predict.ts';
+import { PbfSolvePass } from './passes/pbf-solve.ts';
+import { PbfVelocityPass } from './passes/pbf-velocity.ts';
 import { DfsphBudget } from './dfsph-budget.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
-import { dfsphSettings, solverOf } from '../physics/parameters.ts';
+import { dfsphSettings, pbfSettings, solverOf } from '../physics/parameters.ts';
 
 export type { StepStateReadback };
 
@@ -148,6 +152,8 @@ function zeroWallTable(): ArrayBuffer {
  * then the solver's passes
  *   WCSPH: forces (pressure, viscosity, gravity, integration, walls)
  *   DFSPH: dfsph factor → divergence solve → non-pressure forces (v*) → density solve → dfsph integrate
+ *   PBF:   (pbf predict before the front half, which then runs on the predicted positions)
+ *          → pbf constraint (λ, Δp) × iterations → pbf velocity (XSPH)
  * then timestep (the clock, and with adaptive stepping the next dt from GPU max-reductions).
  */
 export class Simulation {
@@ -157,6 +163,8 @@ export class Simulation {
   private wallsBuffer?: GPUBuffer;
   /** DFSPH's buffers, while the solver is DFSPH. */
   private dfsph?: DfsphBuffers;
+  /** PBF's buffers, while the solver is PBF. */
+  private pbf?: PbfBuffers;
   /** DFSPH's encoded iterations per solve, following what the GPU reports. */
   private budget: DfsphBudget;
   private interaction: Interaction = NO_INTERACTION;
@@ -282,7 +290,7 @@ export class Simulation {
   get features(): StepFeatures {
     const derived = stepFeatures(this.params, this.interactionCompiled);
     if (this.prune) return derived;
-    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, adaptive: derived.adaptive };
+    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, xsph: true, artificialPressure: true, adaptive: derived.adaptive };
   }
 
   /**
@@ -630,6 +638,14 @@ export class Simulation {
     return rho.map((r, i) => r * r * stiffness[2 * i + 1]).slice(0, this.particles.count);
   }
 
+  /** PBF's last constraint iteration per particle, in readState()'s order: its multiplier λ_i and the density ρ_i it was computed from. */
+  async readPbfMultipliers(): Promise<{ lambda: Float32Array; density: Float32Array }> {
+    if (!this.pbf) throw new Error('readPbfMultipliers: the solver is not PBF');
+    const [bytes] = await this.readBuffers([this.pbf.multipliers]);
+    const pairs = new Float32Array(bytes);
+    return { lambda: pairs.filter((_, k) => k % 2 === 0), density: pairs.filter((_, k) => k % 2 === 1) };
+  }
+
   async readDfsphFactors(): Promise<Float32Array> {
     if (!this.dfsph) throw new Error('readDfsphFactors: the solver is not DFSPH');
     const [factors] = await this.readBuffers([this.dfsph.factors]);
@@ -662,7 +678,7 @@ export class Simulation {
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid, dfsph: this.dfsph };
+    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid, dfsph: this.dfsph, pbf: this.pbf };
   }
 
   /** Selects (compiling on first use) the variants of every pass for the current features. */
@@ -685,11 +701,11 @@ export class Simulation {
     let set: StageSet;
     if (sort === 'counting') {
       const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(d), PrefixSumPass.create(d, this.buffers), CountingScatterPass.create(d)]);
-      set = { passes: [insert, scan, scatter, reorder, density, ...solver], destroy: () => scan.destroy() };
+      set = { passes: [...solver.before, insert, scan, scatter, reorder, density, ...solver.after], destroy: () => scan.destroy() };
     } else {
       const [bitonic, index] = await Promise.all([BitonicSortPass.create(d, this.buffers), GridIndexPass.create(d, this.index)]);
       this.gridIndex = index;
-      set = { passes: [bitonic, index, reorder, density, ...solver], destroy: () => bitonic.destroy() };
+      set = { passes: [...solver.before, bitonic, index, reorder, density, ...solver.after], destroy: () => bitonic.destroy() };
     }
     for (const pass of set.passes) pass.bind(this.resources);
     this.stageSets.set(sort, set);
@@ -697,19 +713,29 @@ export class Simulation {
     return set;
   }
 
-  /** The passes after the density pass: the pressure solver's. */
-  private async solverStages(): Promise<SimStage[]> {
+  /** The pressure solver's passes: before the shared front half (PBF's prediction) and after its density pass. */
+  private async solverStages(): Promise<{ before: SimStage[]; after: SimStage[] }> {
     const d = this.device;
     const f = this.features;
-    const forces = ForcesPass.create(d, f, this.cellsPerH);
-    if (f.solver === 'wcsph') return [await forces];
-    return Promise.all([
-      DfsphFactorPass.create(d, f, this.cellsPerH),
-      DfsphSolvePass.create(d, 'divergence', f, this.cellsPerH),
-      forces,
-      DfsphSolvePass.create(d, 'density', f, this.cellsPerH),
-      DfsphIntegratePass.create(d, f),
-    ]);
+    switch (f.solver) {
+      case 'wcsph':
+        return { before: [], after: [await ForcesPass.create(d, f, this.cellsPerH)] };
+      case 'dfsph':
+        return {
+          before: [],
+          after: await Promise.all([
+            DfsphFactorPass.create(d, f, this.cellsPerH),
+            DfsphSolvePass.create(d, 'divergence', f, this.cellsPerH),
+            ForcesPass.create(d, f, this.cellsPerH),
+            DfsphSolvePass.create(d, 'density', f, this.cellsPerH),
+            DfsphIntegratePass.create(d, f),
+          ]),
+        };
+      case 'pbf': {
+        const [predict, solve, velocity] = await Promise.all([PbfPredictPass.create(d, f), PbfSolvePass.create(d, f, this.cellsPerH), PbfVelocityPass.create(d, f, this.cellsPerH)]);
+        return { before: [predict], after: [solve, velocity] };
+      }
+    }
   }
 
   /**
@@ -717,19 +743,28 @@ export class Simulation {
    * `resize` says the particle count changed); the caller rebinds.
    */
   private followSolver(resize = false): void {
-    const wanted = solverOf(this.params) === 'dfsph';
-    if (this.dfsph && (!wanted || resize)) {
+    const solver = solverOf(this.params);
+    if (this.dfsph && (solver !== 'dfsph' || resize)) {
       this.dfsph.destroy();
       this.dfsph = undefined;
     }
-    if (wanted && !this.dfsph) this.dfsph = new DfsphBuffers(this.buffers, this.particles.count);
+    if (solver === 'dfsph' && !this.dfsph) this.dfsph = new DfsphBuffers(this.buffers, this.particles.count);
+    if (this.pbf && (solver !== 'pbf' || resize)) {
+      this.pbf.destroy();
+      this.pbf = undefined;
+    }
+    if (solver === 'pbf' && !this.pbf) this.pbf = new PbfBuffers(this.buffers, this.particles.count);
   }
 
-  /** The encoded iterations, into the solve passes and the uniforms the checks read. */
+  /** The encoded iterations, into the solve passes (and the uniforms DFSPH's checks read). */
   private applyBudget(): void {
     const [divergence, density] = this.budget.limits;
+    const pbf = pbfSettings(this.params).iterations;
     for (const set of this.stageSets.values())
-      for (const pass of set.passes) if (pass instanceof DfsphSolvePass) pass.iterations = pass.solve === 'density' ? density : divergence;
+      for (const pass of set.passes) {
+        if (pass instanceof DfsphSolvePass) pass.iterations = pass.solve === 'density' ? density : divergence;
+        if (pass instanceof PbfSolvePass || pass instanceof PbfVelocityPass) pass.iterations = pbf;
+      }
     this.writeParams();
   }
 
@@ -758,6 +793,7 @@ export class Simulation {
       const limits = this.device.limits;
       this.device.queue.writeBuffer(this.dfsph.params, 0, packDfsphParams(this.params, this.particles.count, WORKGROUP_SIZE, limits.maxComputeWorkgroupsPerDimension, this.budget.limits));
     }
+    if (this.pbf) this.device.queue.writeBuffer(this.pbf.params, 0, packPbfParams(this.params, this.constants));
     // The wall table exists only while ghost walls are compiled in (a reflecting-walls scene has
     // none); unpruned reflecting walls get an all-zero table (ghost walls of zero strength).
     if (this.features.ghostWalls) {

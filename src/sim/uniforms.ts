@@ -1,6 +1,7 @@
 import { structLayout } from '../gpu/struct-layout.ts';
-import { dfsphSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
-import { soundSpeed } from '../physics/timestep.ts';
+import { pbfConstants } from '../physics/pbf.ts';
+import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
 import { CHEBYSHEV_RHO, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
@@ -106,6 +107,14 @@ export const DFSPH_PARAMS = structLayout('DfsphParams', [
   ['decompression', 'f32'],
   ['_pad0', 'f32'],
   ['_pad1', 'f32'],
+]);
+
+/** Host layout of `struct PbfParams` in shaders/pbf-common.wgsl. */
+export const PBF_PARAMS = structLayout('PbfParams', [
+  ['epsilon', 'f32'],
+  ['artificialPressureScale', 'f32'],
+  ['inverseKernelAtDeltaQ', 'f32'],
+  ['xsph', 'f32'],
 ]);
 
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
@@ -230,7 +239,7 @@ export function packSimParams(
     pistonAmplitude: p.piston?.amplitude ?? 0,
     pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
     soundSpeed: soundSpeed(p),
-    kinematicViscosity: p.viscosity / p.restDensity,
+    kinematicViscosity: kinematicViscosity(p),
     artificialViscosity: artificialViscosityScale(p),
     wallInset: wallInset(p),
     neighbourStride: stride,
@@ -269,6 +278,13 @@ export function packDfsphParams(
   });
 }
 
+/** PBF's uniforms (src/physics/pbf.ts: ε and s_corr scaled by the rest lattice's denominator). */
+export function packPbfParams(p: SphParameters, c: DerivedConstants): ArrayBuffer {
+  const settings = pbfSettings(p);
+  const constants = pbfConstants(settings, p.particleSpacing, p.smoothingRadius, c.particleMass, p.restDensity);
+  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph });
+}
+
 /** Every struct the host packs or decodes, with the shader file that declares it (checked by tests, as uniforms). */
 export const SIM_UNIFORM_STRUCTS = [
   { layout: SIM_PARAMS, shader: 'common.wgsl' },
@@ -277,5 +293,6 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: STEP_STATE, shader: 'common.wgsl' },
   { layout: WALL_TABLE, shader: 'ghost-walls.wgsl' },
   { layout: DFSPH_PARAMS, shader: 'dfsph-common.wgsl' },
+  { layout: PBF_PARAMS, shader: 'pbf-common.wgsl' },
   { layout: INSPECTION, shader: 'inspect.wgsl' },
 ] as const;

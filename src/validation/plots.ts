@@ -13,7 +13,7 @@ import {
 } from 'chart.js';
 import type { RunResult } from './sweep.ts';
 import { PARAMS } from '../params/schema.ts';
-import { SOLVERS, type Solver } from '../physics/dfsph.ts';
+import { SOLVERS, type Solver } from '../physics/solvers.ts';
 
 /**
  * Plots of the report and of bench.html, drawn with Chart.js (no hand-written chart code): error

@@ -1,3 +1,4 @@
+import { SOLVERS, type Solver } from '../../physics/solvers.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import type { StepFeatures } from '../features.ts';
 import { INSPECTION } from '../uniforms.ts';
@@ -36,7 +37,7 @@ export interface Inspection {
   /** The neighbours' ids (and their slots), as listed; empty where the list overflowed. */
   readonly neighbours: readonly number[];
   readonly neighbourSlots: readonly number[];
-  readonly solver: 'wcsph' | 'dfsph';
+  readonly solver: Solver;
 }
 
 /** Decodes the inspection buffer and its neighbour list; null when the particle was not found. */
@@ -60,7 +61,7 @@ export function decodeInspection(header: ArrayBuffer, neighbours: Uint32Array): 
       slots.push(neighbours[2 * k]);
       ids.push(neighbours[2 * k + 1]);
     }
-  const solver = u('solver') === 0 ? 'wcsph' : 'dfsph';
+  const solver = SOLVERS[u('solver')];
   return {
     id: u('id'),
     slot: u('slot'),
@@ -99,7 +100,7 @@ export class InspectPass implements SimStage {
   readonly buffer: GPUBuffer;
   readonly neighbours: GPUBuffer;
   private readonly staging: GPUBuffer;
-  private readonly kernels: KernelVariants<ForceTermFlags>;
+  private readonly kernels: KernelVariants<ForceTermFlags & { PBF: boolean }>;
   private resources?: SimResources;
   private busy = false;
 
@@ -127,7 +128,7 @@ export class InspectPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select(forceTermFlags(f));
+    return this.kernels.select({ ...forceTermFlags(f), PBF: f.solver === 'pbf' });
   }
 
   /** Inspects particle `id` from the next encode on (nothing is found until then). */

@@ -4,9 +4,10 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, MIN_TIME_STEP, VISCOUS_FACTOR } from '../../physics/timestep.ts';
+import { PBF_CFL_FACTOR } from '../../physics/pbf.ts';
 
 const CHUNK = 256;
-type TimestepFlags = { ADAPTIVE: boolean; PISTON: boolean; DFSPH: boolean };
+type TimestepFlags = { ADAPTIVE: boolean; PISTON: boolean; DFSPH: boolean; PBF: boolean };
 
 /**
  * End of the step (shaders/timestep.wgsl): advances the GPU clock and, with adaptive stepping,
@@ -24,7 +25,7 @@ export class TimestepPass implements SimStage {
     device: GPUDevice,
     private readonly registry: BufferRegistry,
   ) {
-    const options = { shader: 'timestep', constants: { CHUNK, CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, DFSPH_FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
+    const options = { shader: 'timestep', constants: { CHUNK, CFL_FACTOR, PBF_CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, DFSPH_FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
     this.reduce = new KernelVariants(device, { ...options, label: 'timestep reduce', entryPoint: 'reducePartials' });
     this.advance = new KernelVariants(device, { ...options, label: 'timestep advance', entryPoint: 'advance' });
   }
@@ -36,7 +37,7 @@ export class TimestepPass implements SimStage {
   }
 
   async setFeatures(f: StepFeatures): Promise<void> {
-    const flags = { ADAPTIVE: f.adaptive, PISTON: f.piston, DFSPH: f.solver === 'dfsph' };
+    const flags = { ADAPTIVE: f.adaptive, PISTON: f.piston, DFSPH: f.solver === 'dfsph', PBF: f.solver === 'pbf' };
     await Promise.all([this.reduce.select(flags), this.advance.select(flags)]);
     this.adaptive = f.adaptive;
   }

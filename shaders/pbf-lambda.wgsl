@@ -1,0 +1,63 @@
+// PBF 2: the multipliers of one constraint iteration (Macklin & Müller 2013, eq. 1–11), at the
+// positions the last iteration left (the predicted ones in the first):
+//   ρ_i = Σ_j m W_ij + m D_i,  C_i = ρ_i/ρ0 − 1,
+//   λ_i = −C_i / (|(m/ρ0)(Σ_j ∇W_ij + G_i)|² + Σ_j |(m/ρ0) ∇W_ij|² + ε),
+// with poly6 W, the spiky ∇W, and the ghost walls' density D_i and gradient sum G_i. Writes
+// (λ_i, ρ_i); the neighbours are the density pass's list at the predicted positions.
+
+override GHOST_WALLS: bool = false;
+override PISTON: bool = false;
+
+@group(0) @binding(0) var<uniform> params: SimParams;
+@group(0) @binding(1) var<storage, read> positions: array<vec4f>;   // sorted, this iteration's
+@group(0) @binding(2) var<storage, read> cellStart: array<u32>;
+@group(0) @binding(3) var<storage, read> neighbourList: array<u32>;
+@group(0) @binding(4) var<storage, read_write> state: StepState;
+@group(0) @binding(5) var<storage, read_write> multipliers: array<vec2f>; // sorted (λ, ρ)
+@group(0) @binding(6) var<uniform> pbf: PbfParams;
+
+struct Particle {
+  x: vec3f,
+  index: u32,
+}
+
+struct PairSums {
+  density: f32,    // Σ_j W_ij / poly6Scaled (the shape; self excluded)
+  gradient: vec3f, // Σ_j (m/ρ0) ∇W_ij
+  squares: f32,    // Σ_j |(m/ρ0) ∇W_ij|²
+}
+
+fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
+  if (j == me.index) { return; }
+  let d = me.x - positions[j].xyz;
+  let r2 = dot(d, d);
+  if (r2 >= params.h2) { return; }
+  (*sums).density += poly6Shape(r2 * params.invH * params.invH);
+  if (r2 == 0.0) { return; }
+  let r = sqrt(r2);
+  let w = 1.0 - r * params.invH;
+  let g = (params.mass / params.restDensity * params.spikyGradScaled * w * w / r) * d;
+  (*sums).gradient += g;
+  (*sums).squares += dot(g, g);
+}
+
+@compute @workgroup_size(WORKGROUP_SIZE)
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
+  let i = threadIndex(gid, workgroups);
+  if (i >= params.particleCount) { return; }
+  let xi = positions[i].xyz;
+  // The particle itself: W(0) = poly6Scaled, no gradient.
+  var sums = PairSums(1.0, vec3f(0.0), 0.0);
+  forEachNeighbour(&sums, Particle(xi, i), i);
+  var rho = params.mass * params.poly6Scaled * sums.density;
+  var gradient = sums.gradient;
+  if (GHOST_WALLS) {
+    var xMin = params.domainMin.x;
+    if (PISTON) { xMin = pistonPosition(state.pistonTime); }
+    let ghost = ghostTerms(xi, xMin);
+    rho += params.mass * ghost.density;
+    gradient += (params.mass / params.restDensity) * ghost.force;
+  }
+  let constraint = rho / params.restDensity - 1.0;
+  multipliers[i] = vec2f(-constraint / (dot(gradient, gradient) + sums.squares + pbf.epsilon), rho);
+}

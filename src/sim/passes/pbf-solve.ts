@@ -1,0 +1,66 @@
+import type { GpuProfiler } from '../../gpu/profiler.ts';
+import type { StepFeatures } from '../features.ts';
+import { KernelVariants } from '../variants.ts';
+import { PbfBuffers } from '../pbf-buffers.ts';
+import { computePass, pbfOf, type SimResources, type SimStage } from '../stage.ts';
+
+type LambdaFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+type CorrectFlags = LambdaFlags & { ARTIFICIAL_PRESSURE: boolean };
+
+/**
+ * PBF 2–3, the density constraint (Macklin & Müller 2013, Algorithm 1, lines 8–19): `iterations`
+ * times the multipliers λ (shaders/pbf-lambda.wgsl) then the position corrections
+ * (shaders/pbf-correct.wgsl), at the predicted positions' neighbour list. The iterations alternate
+ * between two position buffers (PbfBuffers.buffersOf); a fixed count, as in the paper: nothing to
+ * check, nothing read back.
+ */
+export class PbfSolvePass implements SimStage {
+  readonly label = 'pbf constraint';
+  private resources?: SimResources;
+  private readonly lambda: KernelVariants<LambdaFlags>;
+  private readonly correct: KernelVariants<CorrectFlags>;
+  /** Constraint iterations per step (PbfSettings.iterations; set by the simulation). */
+  iterations = 1;
+
+  private constructor(device: GPUDevice, searchRadius: number) {
+    const constants = { SEARCH_RADIUS: searchRadius };
+    this.lambda = new KernelVariants(device, { label: 'pbf lambda', shader: 'pbf-lambda', constants });
+    this.correct = new KernelVariants(device, { label: 'pbf correct', shader: 'pbf-correct', constants });
+  }
+
+  static async create(device: GPUDevice, features: StepFeatures, searchRadius: number): Promise<PbfSolvePass> {
+    const pass = new PbfSolvePass(device, searchRadius);
+    await pass.setFeatures(features);
+    return pass;
+  }
+
+  setFeatures(f: StepFeatures): Promise<void> {
+    const walls = { GHOST_WALLS: f.ghostWalls, PISTON: f.piston };
+    return Promise.all([this.lambda.select(walls), this.correct.select({ ...walls, ARTIFICIAL_PRESSURE: f.artificialPressure })]).then(() => undefined);
+  }
+
+  bind(r: SimResources): void {
+    this.resources = r;
+    const p = r.particles;
+    const b = pbfOf(r);
+    const loop = { params: r.params, cellStart: r.grid.cellStart, neighbourList: p.neighbourList, state: r.stepState, pbf: b.params };
+    // Bind group g reads sorted.positions (g = 0), a (1) or b (2); the correction writes the other.
+    const sources = [p.sorted.positions, b.positions[0], b.positions[1]];
+    const targets = [b.positions[0], b.positions[1], b.positions[0]];
+    this.lambda.bind(...sources.map((positions) => ({ ...loop, positions, multipliers: b.multipliers })));
+    this.correct.bind(...sources.map((positions, g) => ({ ...loop, positions, multipliers: b.multipliers, positionsOut: targets[g] })));
+    this.lambda.bindWalls(r.walls);
+    this.correct.bindWalls(r.walls);
+  }
+
+  encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
+    const n = this.resources!.particles.count;
+    computePass(encoder, this.label, profiler, (pass) => {
+      for (let k = 0; k < this.iterations; k++) {
+        const group = PbfBuffers.buffersOf(k).read + 1;
+        this.lambda.dispatch(pass, n, group);
+        this.correct.dispatch(pass, n, group);
+      }
+    });
+  }
+}

@@ -1,0 +1,44 @@
+import type { BufferRegistry } from '../gpu/buffer-registry.ts';
+import { VEC4_BYTES } from './constants.ts';
+import { PBF_PARAMS } from './uniforms.ts';
+
+const STORAGE = GPUBufferUsage.STORAGE;
+
+/**
+ * What only PBF uses (built for PBF scenes only): the constraint iterations' positions, two
+ * buffers they alternate between (each iteration reads one and writes the other), the multipliers
+ * and densities (λ, ρ) per particle in sorted order, and the uniforms.
+ */
+export class PbfBuffers {
+  readonly positions: readonly [GPUBuffer, GPUBuffer];
+  readonly multipliers: GPUBuffer;
+  readonly params: GPUBuffer;
+
+  constructor(
+    private readonly registry: BufferRegistry,
+    readonly count: number,
+  ) {
+    const positions = (which: string) => registry.create({ label: `pbf positions ${which}`, size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
+    this.positions = [positions('a'), positions('b')];
+    this.multipliers = registry.create({ label: 'pbf multipliers', size: count * 8, usage: STORAGE | GPUBufferUsage.COPY_SRC });
+    this.params = registry.create({ label: 'pbf params', size: PBF_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+  }
+
+  /**
+   * Which of `positions` iteration k (0-based) reads and writes, for `iterations` in all: the
+   * first reads the predicted positions (−1, the sorted state), then they alternate, a, b, a, …
+   */
+  static buffersOf(iteration: number): { read: -1 | 0 | 1; write: 0 | 1 } {
+    const write = (iteration % 2) as 0 | 1;
+    return { read: iteration === 0 ? -1 : ((1 - write) as 0 | 1), write };
+  }
+
+  /** The buffer (0: a, 1: b) that holds the positions after `iterations` iterations. */
+  static finalOf(iterations: number): 0 | 1 {
+    return PbfBuffers.buffersOf(iterations - 1).write;
+  }
+
+  destroy(): void {
+    for (const b of [...this.positions, this.multipliers, this.params]) this.registry.destroy(b);
+  }
+}
