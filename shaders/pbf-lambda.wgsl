@@ -1,6 +1,6 @@
 // PBF 2: the multipliers of one constraint iteration (Macklin & Müller 2013, eq. 1–11), at the
 // positions the last iteration left (the predicted ones in the first):
-//   ρ_i = Σ_j m W_ij + m D_i,  C_i = ρ_i/ρ0 − 1,
+//   ρ_i = Σ_j m W_ij + m D_i,  C_i = max(ρ_i/ρ0 − 1, 0)  (one-sided: src/reference/pbf.ts),
 //   λ_i = −C_i / (|(m/ρ0)(Σ_j ∇W_ij + G_i)|² + Σ_j |(m/ρ0) ∇W_ij|² + ε),
 // with poly6 W, the spiky ∇W, and the ghost walls' density D_i and gradient sum G_i. Writes
 // (λ_i, ρ_i); the neighbours are the density pass's list at the predicted positions.
@@ -58,6 +58,6 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     rho += params.mass * ghost.density;
     gradient += (params.mass / params.restDensity) * ghost.force;
   }
-  let constraint = rho / params.restDensity - 1.0;
+  let constraint = max(rho / params.restDensity - 1.0, 0.0);
   multipliers[i] = vec2f(-constraint / (dot(gradient, gradient) + sums.squares + pbf.epsilon), rho);
 }

@@ -3,7 +3,7 @@
 //   v* = v + dt (g + a_push),   x* = x + dt v*,
 // in place in `current`; the grid, the sort and the density pass then run on x*. A particle more
 // than h outside the box is counted (an exploding run shows there first); the constraint passes
-// put every particle back inside.
+// put every particle back inside. The velocity's w carries |a| to the time step (pbf-velocity.wgsl).
 
 override INTERACTION: bool = false;
 
@@ -26,5 +26,6 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let inside = clamp(predicted, params.domainMin, params.domainMax);
   if (any(abs(predicted - inside) > vec3f(params.h))) { atomicAdd(&state.escaped, 1u); }
   positions[i] = vec4f(predicted, 0.0);
-  velocities[i] = vec4f(v, 0.0);
+  // |a| of the external terms, for the time step's force limit (carried through the reorder).
+  velocities[i] = vec4f(v, length(a));
 }

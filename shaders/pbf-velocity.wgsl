@@ -56,5 +56,5 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     v += (pbf.xsph * params.mass * params.poly6Scaled) * sums.smoothing;
   }
   positionsOut[i] = vec4f(xi, 0.0);
-  velocitiesOut[i] = vec4f(v, 0.0);
+  velocitiesOut[i] = vec4f(v, predictedVelocities[i].w); // w: |a| of the external terms (the time step's force limit)
 }

@@ -17,6 +17,7 @@ override PBF_CFL_FACTOR: f32;     // λc of PBF's CFL guard (src/physics/pbf.ts)
 override VISCOUS_FACTOR: f32;
 override FORCE_FACTOR: f32;
 override DFSPH_FORCE_FACTOR: f32;  // λf of DFSPH (forceFactor in src/physics/timestep.ts)
+override PBF_FORCE_FACTOR: f32;    // … and of PBF
 override MIN_DT: f32;
 
 struct StepPartial {
@@ -85,7 +86,7 @@ fn advance() {
       if (viscous < next) { next = viscous; limit = 1u; }
     }
     if (maxAcceleration > 0.0) {
-      let force = select(FORCE_FACTOR, DFSPH_FORCE_FACTOR, DFSPH) * sqrt(params.h / maxAcceleration);
+      let force = select(select(FORCE_FACTOR, DFSPH_FORCE_FACTOR, DFSPH), PBF_FORCE_FACTOR, PBF) * sqrt(params.h / maxAcceleration);
       if (force < next) { next = force; limit = 2u; }
     }
     if (params.maxDt < next) { next = params.maxDt; limit = 3u; }

@@ -5,7 +5,7 @@ import type { ViewMode } from '../render/passes/shade.ts';
 import type { SmoothingMethod } from '../render/renderer.ts';
 import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 import { DFSPH_DEFAULTS } from '../physics/dfsph.ts';
-import { PBF_CFL_FACTOR, PBF_DEFAULTS } from '../physics/pbf.ts';
+import { PBF_CFL_FACTOR, PBF_DEFAULTS, PBF_FORCE_FACTOR } from '../physics/pbf.ts';
 import { SOLVERS, type Solver } from '../physics/solvers.ts';
 import { formatNumber } from './format.ts';
 
@@ -134,7 +134,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   scorr: {
     kind: 'number', unit: '', default: PBF_DEFAULTS.artificialPressure, min: 0, max: 10, step: 0.01,
-    label: 'PBF artificial pressure k', help: 'PBF: k of the tensile-instability term s_corr = −k (W(r)/W(0.2h))⁴, which keeps particles from clumping (0: off).', group: 'fluid', effect: 'physics',
+    label: 'PBF artificial pressure k', help: 'PBF: k of Macklin & Müller\'s tensile-instability term s_corr = −k (W(r)/W(0.2h))⁴, which pushes close particles apart (the paper: 0.1; 0: off — the constraint here only corrects compression, so nothing pulls particles together).', group: 'fluid', effect: 'physics',
   },
   xsph: {
     kind: 'number', unit: '', default: PBF_DEFAULTS.xsph, min: 0, max: 1, step: 0.001,
@@ -171,7 +171,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   adaptive: {
     kind: 'boolean', default: true, label: 'adaptive time step',
-    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max); PBF: ${PBF_CFL_FACTOR} h/|v|max alone), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
+    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max); PBF: ${PBF_CFL_FACTOR} h/|v|max and ${PBF_FORCE_FACTOR} √(h/|a|max) of gravity and the push), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
   },
   dt: {
     kind: 'number', unit: 's', default: 2e-4, min: 1e-6, max: 1 / 30, step: 1e-5,

@@ -14,21 +14,23 @@ export interface PbfSettings {
    * its scenes' units, this one is the same softening at any spacing.
    */
   readonly relaxation: number;
-  /** k of the artificial pressure s_corr = −k (W(r)/W(Δq))ⁿ (0: off, the term is not compiled). */
+  /** k of the artificial pressure s_corr = −k (W(r)/W(Δq))ⁿ (0: off, the term is not compiled; the paper's 0.1). */
   readonly artificialPressure: number;
   /** c of the XSPH velocity smoothing v_i += c Σ_j (m/ρ_j)(v_j − v_i) W_ij (0: off). */
   readonly xsph: number;
 }
 
 /**
- * The paper's values: k = 0.1, n = 4, |Δq| = 0.2 h for the artificial pressure (it gives
- * |Δq| = 0.1 … 0.3 h), c = 0.01 for XSPH. The paper leaves ε and the iteration count to the user:
+ * The paper's c = 0.01 for XSPH and, where the artificial pressure is switched on, its n = 4 and
+ * |Δq| = 0.2 h (it gives 0.1 … 0.3 h); k = 0 by default, not the paper's 0.1: the constraint here
+ * is one-sided (src/reference/pbf.ts), so there is no tensile instability for s_corr to counter,
+ * and it only pushes particles apart. The paper leaves ε and the iteration count to the user:
  * 4 iterations, within the few its real-time scenes run with; ε = a full neighbourhood's term,
- * which halves λ inside the fluid and bounds it where a particle has few neighbours: a still
- * column (float64, 1,000 particles, dt = 2 ms) held a mean density error of 0.5–0.6 % at
- * ε = 0.5–1, jittered at 0.3 (rms speed 9 cm/s) and blew up at 0.01 (docs/solvers.md).
+ * which halves λ inside the fluid and bounds it where a particle has few neighbours (a still
+ * column, float64, 1,000 particles, dt = 2 ms: rms speed 3.6 cm/s at ε = 1, 5 cm/s at 0.1; with
+ * the two-sided constraint 0.3 jittered at 9 cm/s and 0.01 blew up; docs/solvers.md).
  */
-export const PBF_DEFAULTS: PbfSettings = { iterations: 4, relaxation: 1, artificialPressure: 0.1, xsph: 0.01 };
+export const PBF_DEFAULTS: PbfSettings = { iterations: 4, relaxation: 1, artificialPressure: 0, xsph: 0.01 };
 
 /** n of s_corr = −k (W(r)/W(Δq))ⁿ (Macklin & Müller 2013, eq. 13). */
 export const ARTIFICIAL_PRESSURE_EXPONENT = 4;
@@ -42,6 +44,17 @@ export const ARTIFICIAL_PRESSURE_DISTANCE = 0.2;
  * support in one step, past neighbours it never met.
  */
 export const PBF_CFL_FACTOR = 0.4;
+
+/**
+ * λf of PBF's step, dt ≤ λf √(h/|a|max) with the external accelerations (gravity, the push). The
+ * constraint iterations hold a column up only as far as they reach into it: like a weakly
+ * compressible fluid whose stiffness grows with the iterations and 1/dt², a still column settles
+ * compressed by about g H dt²/(K h²) (K iterations) and its mean density error grows as dt². The
+ * 8,000-particle tank (h = 5.6 mm): 1.3 % at dt = 1 ms, 5.1 % at 2 ms, boiling at 8.3 ms
+ * (1/120 s) until it blew up; λf = 0.08 keeps it at ~1.9 ms there (docs/solvers.md). The flow's
+ * CFL limit alone does not: a still fluid has no speed.
+ */
+export const PBF_FORCE_FACTOR = 0.08;
 
 /**
  * Σ_j |(m/ρ0) ∇W_spiky(x_i − x_j)|² over a particle's neighbours in the rest lattice of spacing s

@@ -1,5 +1,5 @@
 import { solverOf, usesViscosity, type SphParameters } from './parameters.ts';
-import { PBF_CFL_FACTOR } from './pbf.ts';
+import { PBF_CFL_FACTOR, PBF_FORCE_FACTOR } from './pbf.ts';
 
 /**
  * Adaptive time step of explicit weakly compressible SPH:
@@ -28,10 +28,10 @@ export const FORCE_FACTOR = 0.25;
  */
 export const DFSPH_FORCE_FACTOR = 0.08;
 
-/** λf of the solver of p (PBF has none: its step leaves no acceleration to limit, velocities come from positions). */
+/** λf of the solver of p (src/physics/pbf.ts for PBF's, whose |a| is that of the external accelerations). */
 export function forceFactor(p: SphParameters): number {
   const solver = solverOf(p);
-  return solver === 'dfsph' ? DFSPH_FORCE_FACTOR : solver === 'pbf' ? Infinity : FORCE_FACTOR;
+  return solver === 'dfsph' ? DFSPH_FORCE_FACTOR : solver === 'pbf' ? PBF_FORCE_FACTOR : FORCE_FACTOR;
 }
 
 /** λc of the solver of p (src/physics/pbf.ts for PBF's). */

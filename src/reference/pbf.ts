@@ -15,7 +15,7 @@ import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
  * With m the particle mass, ρ0 the rest density, the ghost walls' density D_i and kernel-gradient
  * sum G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts), poly6 W and the spiky gradient ∇W:
  *   predict     v*_i = v_i + dt (g + a_push),  x*_i = x_i + dt v*_i
- *   constraint  C_i = ρ_i/ρ0 − 1,  ρ_i = Σ_j m W_ij + m D_i   (self included)
+ *   constraint  C_i = max(ρ_i/ρ0 − 1, 0),  ρ_i = Σ_j m W_ij + m D_i   (self included)
  *   gradients   ∇_i C_i = (m/ρ0)(Σ_j ∇W_ij + G_i),  ∇_j C_i = −(m/ρ0) ∇W_ij
  *   multiplier  λ_i = −C_i / (|∇_i C_i|² + Σ_j |∇_j C_i|² + ε)                      (eq. 11)
  *   correction  Δp_i = (m/ρ0) [Σ_j (λ_i + λ_j + s_corr,ij) ∇W_ij + λ_i G_i]            (eq. 12, 14)
@@ -24,11 +24,13 @@ import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
  *   velocity    v_i = (p_i − x_i)/dt = v*_i + (p_i − x*_i)/dt
  *   XSPH        v_i ← v_i + c Σ_j (m/ρ_j)(v_j − v_i) W_ij                               (eq. 17)
  *   position    x_i ← p_i
- * The constraint is the paper's, two-sided: a particle at a free surface, with part of its support
- * empty, is drawn into the fluid, and the artificial pressure keeps such particles from clumping
- * (the surface tension the paper describes). One-sided (C ≥ 0, as some implementations do), the
- * artificial pressure only pushes particles apart and nothing draws them back: a still column
- * expanded by 2–3 % in 0.3 s (float64, 1,000 particles; docs/solvers.md). The multipliers of one iteration are all
+ * The constraint is one-sided (C ≥ 0): a liquid is not pulled together by the air. The paper's
+ * is two-sided, which draws a particle at a free surface (part of its support empty) into the
+ * fluid; its artificial pressure s_corr then keeps such particles from clumping. Two-sided, the
+ * dam break's thin front is held back (RMS Z 0.126 against 0.080 one-sided, 8,000 particles;
+ * docs/solvers.md). One-sided there is no negative pressure and no tensile instability for
+ * s_corr to counter: it only pushes particles apart, and a still column expanded by 2–3 % in
+ * 0.3 s with it; so it is off by default (PBF_DEFAULTS). The multipliers of one iteration are all
  * computed from the same positions, and the corrections applied together (Jacobi, as on the GPU).
  * The neighbours are those within h at the predicted positions, kept through the iterations (as
  * in the paper); a pair that moves apart past h then contributes nothing. The ghosts are walls:
@@ -46,7 +48,7 @@ export interface PbfStepRecord {
   readonly iterationDensity: Float64Array[];
   /** λ_i of each iteration. */
   readonly lambda: Float64Array[];
-  /** The mean of |C_i| over the particles, at each iteration's multipliers. */
+  /** The mean of C_i (the compression) over the particles, at each iteration's multipliers. */
   readonly meanConstraint: number[];
   /** The velocities before XSPH, xyz per particle. */
   readonly positionVelocity: Float64Array;
@@ -106,7 +108,7 @@ export function pbfMultipliers(
     }
     const rho = m * sum;
     density[i] = rho;
-    const constraint = rho / p.restDensity - 1;
+    const constraint = Math.max(rho / p.restDensity - 1, 0);
     lambda[i] = -constraint / (gx * gx + gy * gy + gz * gz + squares + pbf.epsilon);
   }
   return { density, lambda };
@@ -177,7 +179,7 @@ export function pbfStep(state: ParticleState, p: SphParameters, c: DerivedConsta
     const { density, lambda } = pbfMultipliers(positions, n, neighbors, p, c, pbf, state.time);
     iterationDensity.push(density);
     lambdas.push(lambda);
-    meanConstraint.push(density.reduce((s, rho) => s + Math.abs(rho / p.restDensity - 1), 0) / n);
+    meanConstraint.push(density.reduce((s, rho) => s + Math.max(rho / p.restDensity - 1, 0), 0) / n);
     positions = pbfCorrect(positions, n, lambda, neighbors, p, c, pbf, state.time, state.time + dt);
   }
   // Velocities from the displacement, then XSPH with the last iteration's densities.

@@ -4,7 +4,7 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, MIN_TIME_STEP, VISCOUS_FACTOR } from '../../physics/timestep.ts';
-import { PBF_CFL_FACTOR } from '../../physics/pbf.ts';
+import { PBF_CFL_FACTOR, PBF_FORCE_FACTOR } from '../../physics/pbf.ts';
 
 const CHUNK = 256;
 type TimestepFlags = { ADAPTIVE: boolean; PISTON: boolean; DFSPH: boolean; PBF: boolean };
@@ -25,7 +25,7 @@ export class TimestepPass implements SimStage {
     device: GPUDevice,
     private readonly registry: BufferRegistry,
   ) {
-    const options = { shader: 'timestep', constants: { CHUNK, CFL_FACTOR, PBF_CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, DFSPH_FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
+    const options = { shader: 'timestep', constants: { CHUNK, CFL_FACTOR, PBF_CFL_FACTOR, VISCOUS_FACTOR, FORCE_FACTOR, DFSPH_FORCE_FACTOR, PBF_FORCE_FACTOR, MIN_DT: MIN_TIME_STEP } } as const;
     this.reduce = new KernelVariants(device, { ...options, label: 'timestep reduce', entryPoint: 'reducePartials' });
     this.advance = new KernelVariants(device, { ...options, label: 'timestep advance', entryPoint: 'advance' });
   }
