@@ -7,6 +7,10 @@ struct PbfParams {
   artificialPressureScale: f32, // k / D_rest [m²]: s_corr = −scale (W/W(Δq))ⁿ
   inverseKernelAtDeltaQ: f32,   // 1 / W_poly6(Δq) [m³]
   xsph: f32,                    // c of the XSPH smoothing
+  decompression: f32,           // β ρ0 [kg/m³]: the most density the constraint takes back in a step
+  _pad0: f32,
+  _pad1: f32,
+  _pad2: f32,
 }
 
 // n of s_corr (ARTIFICIAL_PRESSURE_EXPONENT in src/physics/pbf.ts).

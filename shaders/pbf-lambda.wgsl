@@ -1,6 +1,7 @@
 // PBF 2: the multipliers of one constraint iteration (Macklin & Müller 2013, eq. 1–11), at the
 // positions the last iteration left (the predicted ones in the first):
-//   ρ_i = Σ_j m W_ij + m D_i,  C_i = max(ρ_i/ρ0 − 1, 0)  (one-sided: src/reference/pbf.ts),
+//   ρ_i = Σ_j m W_ij + m D_i,  C_i = max(ρ_i − ρ_t,i, 0)/ρ0  (one-sided: src/reference/pbf.ts),
+//   ρ_t,i = max(ρ0, ρ*_i − β ρ0)  (ρ*_i the density pass's, at the predicted positions),
 //   λ_i = −C_i / (|(m/ρ0)(Σ_j ∇W_ij + G_i)|² + Σ_j |(m/ρ0) ∇W_ij|² + ε),
 // with poly6 W, the spiky ∇W, and the ghost walls' density D_i and gradient sum G_i. Writes
 // (λ_i, ρ_i); the neighbours are the density pass's list at the predicted positions.
@@ -15,6 +16,7 @@ override PISTON: bool = false;
 @group(0) @binding(4) var<storage, read_write> state: StepState;
 @group(0) @binding(5) var<storage, read_write> multipliers: array<vec2f>; // sorted (λ, ρ)
 @group(0) @binding(6) var<uniform> pbf: PbfParams;
+@group(0) @binding(7) var<storage, read> predictedDensity: array<f32>;    // sorted, the density pass's
 
 struct Particle {
   x: vec3f,
@@ -58,6 +60,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     rho += params.mass * ghost.density;
     gradient += (params.mass / params.restDensity) * ghost.force;
   }
-  let constraint = max(rho / params.restDensity - 1.0, 0.0);
+  let targetDensity = max(params.restDensity, predictedDensity[i] - pbf.decompression);
+  let constraint = max(rho - targetDensity, 0.0) / params.restDensity;
   multipliers[i] = vec2f(-constraint / (dot(gradient, gradient) + sums.squares + pbf.epsilon), rho);
 }

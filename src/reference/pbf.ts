@@ -1,6 +1,7 @@
 import { poly6, spikyGradFactor } from '../physics/kernels.ts';
 import { ghostTerms } from '../physics/walls.ts';
 import { pbfConstants, ARTIFICIAL_PRESSURE_EXPONENT, type PbfConstants } from '../physics/pbf.ts';
+import { DECOMPRESSION_PER_STEP } from '../physics/dfsph.ts';
 import { deriveConstants, pbfSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
@@ -15,7 +16,9 @@ import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
  * With m the particle mass, ρ0 the rest density, the ghost walls' density D_i and kernel-gradient
  * sum G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts), poly6 W and the spiky gradient ∇W:
  *   predict     v*_i = v_i + dt (g + a_push),  x*_i = x_i + dt v*_i
- *   constraint  C_i = max(ρ_i/ρ0 − 1, 0),  ρ_i = Σ_j m W_ij + m D_i   (self included)
+ *   constraint  C_i = max(ρ_i − ρ_t,i, 0)/ρ0,  ρ_i = Σ_j m W_ij + m D_i   (self included),
+ *               ρ_t,i = max(ρ0, ρ*_i − β ρ0): ρ0 unless the start is far denser (ρ*_i at the
+ *               predicted positions, β = DECOMPRESSION_PER_STEP, as DFSPH takes back at most)
  *   gradients   ∇_i C_i = (m/ρ0)(Σ_j ∇W_ij + G_i),  ∇_j C_i = −(m/ρ0) ∇W_ij
  *   multiplier  λ_i = −C_i / (|∇_i C_i|² + Σ_j |∇_j C_i|² + ε)                      (eq. 11)
  *   correction  Δp_i = (m/ρ0) [Σ_j (λ_i + λ_j + s_corr,ij) ∇W_ij + λ_i G_i]            (eq. 12, 14)
@@ -81,6 +84,8 @@ export function pbfMultipliers(
   c: DerivedConstants,
   pbf: PbfConstants,
   time: number,
+  /** ρ_t,i; ρ0 for every particle where omitted. */
+  target?: Float64Array,
 ): { density: Float64Array; lambda: Float64Array } {
   const m = c.particleMass;
   const scale = m / p.restDensity;
@@ -108,7 +113,7 @@ export function pbfMultipliers(
     }
     const rho = m * sum;
     density[i] = rho;
-    const constraint = Math.max(rho / p.restDensity - 1, 0);
+    const constraint = Math.max(rho - (target ? target[i] : p.restDensity), 0) / p.restDensity;
     lambda[i] = -constraint / (gx * gx + gy * gy + gz * gz + squares + pbf.epsilon);
   }
   return { density, lambda };
@@ -170,16 +175,17 @@ export function pbfStep(state: ParticleState, p: SphParameters, c: DerivedConsta
   // The neighbours, and the density pass's density, at the predicted positions (the walls where they are now).
   const neighbors = findNeighbors(predicted, n, c.grid, p.smoothingRadius);
   const predictedDensity = pbfMultipliers(predicted, n, neighbors, p, c, pbf, state.time).density;
+  const target = predictedDensity.map((rho) => Math.max(p.restDensity, rho - DECOMPRESSION_PER_STEP * p.restDensity));
   // The constraint iterations; the walls' sums at the piston's position now, the projection at its end-of-step position.
   let positions: Float64Array = predicted;
   const iterationDensity: Float64Array[] = [];
   const lambdas: Float64Array[] = [];
   const meanConstraint: number[] = [];
   for (let iteration = 0; iteration < settings.iterations; iteration++) {
-    const { density, lambda } = pbfMultipliers(positions, n, neighbors, p, c, pbf, state.time);
+    const { density, lambda } = pbfMultipliers(positions, n, neighbors, p, c, pbf, state.time, target);
     iterationDensity.push(density);
     lambdas.push(lambda);
-    meanConstraint.push(density.reduce((s, rho) => s + Math.max(rho / p.restDensity - 1, 0), 0) / n);
+    meanConstraint.push(density.reduce((s, rho, i) => s + Math.max(rho - target[i], 0), 0) / n / p.restDensity);
     positions = pbfCorrect(positions, n, lambda, neighbors, p, c, pbf, state.time, state.time + dt);
   }
   // Velocities from the displacement, then XSPH with the last iteration's densities.

@@ -17,7 +17,8 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   const f = r.features;
   const pipelines = r.passes.flatMap((p) => p.pipelines);
   const forces = pipelines.filter((l) => l.startsWith('forces['));
-  expect(forces.length).toBeGreaterThan(0);
+  // PBF has no force pass: its external terms are in the prediction, its viscosity is XSPH.
+  expect(forces.length > 0).toBe(f.solver !== 'pbf');
   for (const label of forces) {
     const expected: [string, boolean][] = [
       ['VISCOSITY', f.viscosity],
@@ -33,9 +34,19 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   // One solver's passes and buffers only.
   const dfsph = f.solver === 'dfsph';
   for (const label of ['dfsph factor', 'divergence solve', 'density solve', 'dfsph integrate']) expect(r.passes.some((p) => p.label === label)).toBe(dfsph);
-  expect(r.passes.some((p) => p.label === 'forces')).toBe(!dfsph);
+  expect(r.passes.some((p) => p.label === 'forces')).toBe(f.solver === 'wcsph');
   expect(r.passes.some((p) => p.label === 'non-pressure forces')).toBe(dfsph);
   expect(r.buffers.some((b) => b.startsWith('dfsph'))).toBe(dfsph);
+  const pbf = f.solver === 'pbf';
+  for (const label of ['pbf predict', 'pbf constraint', 'pbf velocity']) expect(r.passes.some((p) => p.label === label)).toBe(pbf);
+  expect(r.buffers.some((b) => b.startsWith('pbf'))).toBe(pbf);
+  if (pbf) expect(r.passes.some((p) => p.label === 'forces' || p.label === 'non-pressure forces')).toBe(false);
+  for (const label of pipelines.filter((l) => l.startsWith('pbf correct['))) {
+    expect(hasConstant(label, 'ARTIFICIAL_PRESSURE', flag(f.artificialPressure))).toBe(true);
+    expect(hasConstant(label, 'GHOST_WALLS', flag(f.ghostWalls))).toBe(true);
+  }
+  for (const label of pipelines.filter((l) => l.startsWith('pbf velocity['))) expect(hasConstant(label, 'XSPH', flag(f.xsph))).toBe(true);
+  for (const label of pipelines.filter((l) => l.startsWith('pbf predict['))) expect(hasConstant(label, 'INTERACTION', flag(f.interaction))).toBe(true);
   for (const label of pipelines.filter((l) => l.startsWith('divergence error[') || l.startsWith('density error[') || l.startsWith('dfsph factor[')))
     expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
   for (const label of pipelines.filter((l) => l.startsWith('density['))) expect(label).toContain(`GHOST_WALLS=${flag(f.ghostWalls)}`);
@@ -74,6 +85,9 @@ describe('each scene builds only what it declares', () => {
     ['dam-break', { solver: 'dfsph' }, true],
     ['hydrostatic', { solver: 'dfsph', viscosity: 0, av: 0, walls: 'reflect' }, false],
     ['wave-tank', { solver: 'dfsph', view: 'depth' }, true],
+    ['dam-break', { solver: 'pbf' }, true],
+    ['hydrostatic', { solver: 'pbf', xsph: 0, scorr: 0.1, walls: 'reflect' }, false],
+    ['wave-tank', { solver: 'pbf', view: 'depth' }, true],
   ];
   for (const [scene, overrides, render] of cases) {
     it(`${scene} ${JSON.stringify(overrides)}${render ? '' : ', compute only'}`, async () => {

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { usePage, type TestPage } from './harness/page.ts';
 import type { StabilityCase, StabilityReport } from './fixtures/stability.ts';
+import { PBF_DEFAULTS, type PbfSettings } from '../../src/physics/pbf.ts';
 
 const FIXTURE = '/tests/browser/fixtures/stability.ts';
 
@@ -108,6 +109,56 @@ describe('DFSPH stability on the same extreme cases (adaptive time step)', () =>
   it('DFSPH: 262,144 particles step stably too', async () => {
     const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 5, params: DFSPH, energy: false });
     console.log(`DFSPH large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
+    expect(r.particles).toBeGreaterThan(250_000);
+    expect(r.finite).toBe(true);
+    expect(r.inside).toBe(true);
+  });
+});
+
+/**
+ * The same matrix for PBF (src/physics/pbf.ts): its step is limited by the flow speed and the
+ * external accelerations, it has no stiffness (the k cases do not apply) and no μ (the viscosity
+ * cases become XSPH's c = 0 and 1), plus its own extremes: 1 and 20 iterations a step, the
+ * paper's artificial pressure, and a fixed dt of 1/30 s with no guard at all. The energy budget
+ * is the same: a position projection must not create kinetic energy either.
+ */
+const PBF = { solver: 'pbf' } as const;
+const pbfWith = (settings: Partial<PbfSettings>) => ({ ...PBF, pbf: { ...PBF_DEFAULTS, ...settings } });
+/**
+ * PBF creates energy on one case (docs/solvers.md): at dt ≤ 1e-4 s the fill's density noise (the
+ * lattice's ±5 % jitter: 1–3 % over ρ0 here and there) is taken back by the first steps' position
+ * corrections, and a correction becomes velocity Δx/dt: 0.48 m/s of mean speed after 2.5 ms,
+ * 40× the energy the start's compression holds at k = 200. Pre-stabilisation (Macklin et al.
+ * 2014: the constraint projected on the positions before the prediction, moving both) would
+ * take the noise back without velocity. Run as an expected failure, as DFSPH's.
+ */
+const PBF_KNOWN_UNSTABLE = new Set(['PBF: dt at most 1e-4 s']);
+/**
+ * PBF's pool settles compressed by ~g H dt²/(K h²) (src/physics/pbf.ts, K iterations: 2.5 % in
+ * its corners at dt = 2.2 ms) and keeps the jitter of a position projection (5 cm/s).
+ */
+const PBF_SETTLES: Record<string, Pick<MatrixCase, 'settles'>> = { 'a pool over the whole floor, settling': { settles: { maxCompression: 0.03, meanSpeed: 0.06 } } };
+const PBF_CASES: MatrixCase[] = [
+  ...CASES.filter((c) => c.params?.stiffness === undefined && c.params?.viscosity === undefined).map((c) => ({ ...c, ...PBF_SETTLES[c.name], name: `PBF: ${c.name}`, params: { ...c.params, ...PBF } })),
+  { name: 'PBF: no XSPH (c = 0)', params: pbfWith({ xsph: 0 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: XSPH c = 1', params: pbfWith({ xsph: 1 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: 1 iteration a step', params: pbfWith({ iterations: 1 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: 20 iterations a step', params: pbfWith({ iterations: 20 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: the paper\'s artificial pressure k = 0.1', params: pbfWith({ artificialPressure: 0.1 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: fixed dt = 1/30 s', params: { ...PBF, timeStepping: 'fixed', timeStep: 1 / 30 }, simTime: 0.5, maxSteps: 15 },
+];
+
+describe('PBF stability on the same extreme cases (adaptive time step)', () => {
+  const page = usePage();
+
+  for (const c of PBF_CASES) {
+    if (PBF_KNOWN_UNSTABLE.has(c.name)) it.fails(`${c.name} (known unstable)`, () => checkCase(page(), c));
+    else it(c.name, () => checkCase(page(), c));
+  }
+
+  it('PBF: 262,144 particles step stably too', async () => {
+    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 5, params: PBF, energy: false });
+    console.log(`PBF large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
     expect(r.particles).toBeGreaterThan(250_000);
     expect(r.finite).toBe(true);
     expect(r.inside).toBe(true);

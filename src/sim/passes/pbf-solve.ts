@@ -47,7 +47,7 @@ export class PbfSolvePass implements SimStage {
     // Bind group g reads sorted.positions (g = 0), a (1) or b (2); the correction writes the other.
     const sources = [p.sorted.positions, b.positions[0], b.positions[1]];
     const targets = [b.positions[0], b.positions[1], b.positions[0]];
-    this.lambda.bind(...sources.map((positions) => ({ ...loop, positions, multipliers: b.multipliers })));
+    this.lambda.bind(...sources.map((positions) => ({ ...loop, positions, multipliers: b.multipliers, predictedDensity: p.density })));
     this.correct.bind(...sources.map((positions, g) => ({ ...loop, positions, multipliers: b.multipliers, positionsOut: targets[g] })));
     this.lambda.bindWalls(r.walls);
     this.correct.bindWalls(r.walls);
