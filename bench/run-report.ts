@@ -2,7 +2,8 @@
  * npm run report [-- --quick] [--gpu]
  * npm run report -- --replot bench/results/report-<adapter>.json   (the plots again, from a run's data)
  * npm run report -- --add-dfsph bench/results/report-<adapter>.json (the DFSPH points of the full plan
- *   only, merged into a saved run's WCSPH points, convergence reference and stability map)
+ *   only, merged into a saved run's other points, convergence reference and stability map)
+ * npm run report -- --add-pbf bench/results/report-<adapter>.json   (the same for the PBF points)
  *
  * Error against run time: the validation sweep (dam break against Martin & Moyce 1952, the
  * hydrostatic tank, convergence to the finest run) and the stability map of fixed stepping, in
@@ -30,6 +31,7 @@ const plan: SweepPlan = quick
       bitonicAt: [],
       reference: { particles: 4096, maxDt: 1e-4 },
       dfsph: { particles: [1024, 2048], tolerances: [{ eta: 0.01, etav: 0.1 }], maxDt: 0.005 },
+      pbf: { particles: [1024, 2048], iterations: [4], maxDts: [1 / 120] },
     }
   : {
       cases: ['dam-break', 'hydrostatic'],
@@ -40,6 +42,8 @@ const plan: SweepPlan = quick
       reference: { particles: gpu ? 1_048_576 : 16384, maxDt: 5e-5 },
       // DFSPH at the papers' tolerances and at ten times them.
       dfsph: { particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192], tolerances: [{ eta: 0.01, etav: 0.1 }, { eta: 0.1, etav: 1 }], maxDt: 0.005 },
+      // PBF at the default 4 iterations and at 8, its default largest dt (the guards then set it) and 1 ms.
+      pbf: { particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192], iterations: [4, 8], maxDts: [1 / 120, 1e-3] },
     };
 const mapConfig = {
   ks: [3, 10, 30, 100, 300, 1000, 3000],
@@ -66,20 +70,21 @@ if (typeof replot === 'string') {
   console.log(`report: drew ${Object.keys(plots).map((n) => `docs/${n}`).join(', ')} again from ${replot}`);
   process.exit(0);
 }
-const addDfsph = args.get('add-dfsph');
-const saved =
-  typeof addDfsph === 'string'
-    ? (JSON.parse(readFileSync(addDfsph, 'utf8')) as { runs: RunResult[]; reference: RunResult | null; stabilityMap: { points: MapPoint[]; adaptive: AdaptivePoint[]; h: number } })
-    : null;
+/** --add-dfsph / --add-pbf FILE: that solver's points only, merged into FILE's other points. */
+const added = (['dfsph', 'pbf'] as const).map((solver) => ({ solver, file: args.get(`add-${solver}`) })).find((a) => typeof a.file === 'string');
+const saved = added
+  ? (JSON.parse(readFileSync(String(added.file), 'utf8')) as { runs: RunResult[]; reference: RunResult | null; stabilityMap: { points: MapPoint[]; adaptive: AdaptivePoint[]; h: number } })
+  : null;
 const started = Date.now();
 console.log(`report: ${quick ? 'quick' : 'full'} sweep, ${plan.particles.join('/')} particles × k ${plan.stiffness.join('/')} × dt ${plan.timeSteps.join('/')} × ${plan.cases.join(', ')}`);
 const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html', gpu }, async (call, browserVersion) => {
   const about = await call<{ adapter: string; adapterDescription: unknown; userAgent: string }>(MODULE, 'describe', null);
-  // With --add-dfsph: only the DFSPH settings; the WCSPH ones come from the saved run.
-  const settings = planSettings(plan).filter((setting) => !saved || setting.overrides?.solver === 'dfsph');
-  const runs: RunResult[] = saved ? saved.runs.filter((r) => r.setting.overrides?.solver !== 'dfsph') : [];
+  // With --add-<solver>: only that solver's settings; the others come from the saved run.
+  const settings = planSettings(plan).filter((setting) => !added || setting.overrides?.solver === added.solver);
+  const runs: RunResult[] = saved ? saved.runs.filter((r) => r.setting.overrides?.solver !== added!.solver) : [];
   for (const [i, setting] of settings.entries()) {
-    const solver = setting.overrides?.solver === 'dfsph' ? ` DFSPH η=${setting.overrides.eta}% η_v=${setting.overrides.etav}%` : '';
+    const o = setting.overrides;
+    const solver = o?.solver === 'dfsph' ? ` DFSPH η=${o.eta}% η_v=${o.etav}%` : o?.solver === 'pbf' ? ` PBF ${o.pbfiter} iterations dt≤${setting.maxDt}` : '';
     const label = `run ${i + 1}/${settings.length} ${setting.case} N=${setting.particles} k=${setting.k} dt=${setting.dt} ${setting.sort}${solver}`;
     const r = await call<RunResult>(MODULE, 'runOne', { setting, label });
     runs.push(r);

@@ -13,7 +13,7 @@ override ARTIFICIAL_PRESSURE: bool = true;
 @group(0) @binding(2) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(3) var<storage, read> neighbourList: array<u32>;
 @group(0) @binding(4) var<storage, read_write> state: StepState;
-@group(0) @binding(5) var<storage, read> multipliers: array<vec2f>;     // sorted (λ, ρ)
+@group(0) @binding(5) var<storage, read> multipliers: array<vec4f>;     // sorted (λ, ρ, Σλ, p)
 @group(0) @binding(6) var<uniform> pbf: PbfParams;
 @group(0) @binding(7) var<storage, read_write> positionsOut: array<vec4f>; // sorted, the next iteration's
 

@@ -4,17 +4,20 @@
 //   ρ_t,i = max(ρ0, ρ*_i − β ρ0)  (ρ*_i the density pass's, at the predicted positions),
 //   λ_i = −C_i / (|(m/ρ0)(Σ_j ∇W_ij + G_i)|² + Σ_j |(m/ρ0) ∇W_ij|² + ε),
 // with poly6 W, the spiky ∇W, and the ghost walls' density D_i and gradient sum G_i. Writes
-// (λ_i, ρ_i); the neighbours are the density pass's list at the predicted positions.
+// (λ_i, ρ_i, Σ λ_i over the step's iterations so far, p_i); the neighbours are the density pass's
+// list at the predicted positions. The sum is the step's pressure, p_i = −ρ0 Σ_k λ_i/dt²: the
+// corrections (m/ρ0) Σ_j (λ_i + λ_j) ∇W_ij are those of −dt² Σ_j m (p_i/ρ0² + p_j/ρ0²) ∇W_ij.
 
 override GHOST_WALLS: bool = false;
 override PISTON: bool = false;
+override FIRST_ITERATION: bool = false;  // the step's sum of λ starts here
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;   // sorted, this iteration's
 @group(0) @binding(2) var<storage, read> cellStart: array<u32>;
 @group(0) @binding(3) var<storage, read> neighbourList: array<u32>;
 @group(0) @binding(4) var<storage, read_write> state: StepState;
-@group(0) @binding(5) var<storage, read_write> multipliers: array<vec2f>; // sorted (λ, ρ)
+@group(0) @binding(5) var<storage, read_write> multipliers: array<vec4f>; // sorted (λ, ρ, Σλ, p)
 @group(0) @binding(6) var<uniform> pbf: PbfParams;
 @group(0) @binding(7) var<storage, read> predictedDensity: array<f32>;    // sorted, the density pass's
 
@@ -62,5 +65,8 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   }
   let targetDensity = max(params.restDensity, predictedDensity[i] - pbf.decompression);
   let constraint = max(rho - targetDensity, 0.0) / params.restDensity;
-  multipliers[i] = vec2f(-constraint / (dot(gradient, gradient) + sums.squares + pbf.epsilon), rho);
+  let lambda = -constraint / (dot(gradient, gradient) + sums.squares + pbf.epsilon);
+  let before = select(multipliers[i].z, 0.0, FIRST_ITERATION);
+  let sum = before + lambda;
+  multipliers[i] = vec4f(lambda, rho, sum, -params.restDensity * sum / (state.dt * state.dt));
 }

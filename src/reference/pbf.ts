@@ -55,6 +55,8 @@ export interface PbfStepRecord {
   readonly meanConstraint: number[];
   /** The velocities before XSPH, xyz per particle. */
   readonly positionVelocity: Float64Array;
+  /** The step's pressure p_i = −ρ0 Σ_k λ_i/dt² [Pa]: the corrections (m/ρ0) Σ_j (λ_i + λ_j) ∇W_ij are −dt² Σ_j m (p_i + p_j)/ρ0² ∇W_ij. */
+  readonly pressure: Float64Array;
 }
 
 /** The artificial pressure s_corr of a pair at distance² r2 (zero with k = 0 and beyond h). */
@@ -192,6 +194,8 @@ export function pbfStep(state: ParticleState, p: SphParameters, c: DerivedConsta
   const positionVelocity = new Float64Array(3 * n);
   for (let k = 0; k < 3 * n; k++) positionVelocity[k] = predictedVelocity[k] + (positions[k] - predicted[k]) / dt;
   const density = iterationDensity[iterationDensity.length - 1];
+  const pressure = new Float64Array(n);
+  for (const lambda of lambdas) for (let i = 0; i < n; i++) pressure[i] -= (p.restDensity * lambda[i]) / (dt * dt);
   for (let i = 0; i < n; i++) {
     let sx = 0, sy = 0, sz = 0;
     if (settings.xsph > 0) {
@@ -213,5 +217,5 @@ export function pbfStep(state: ParticleState, p: SphParameters, c: DerivedConsta
   }
   x.set(positions);
   state.time += dt;
-  return { predicted, predictedDensity, iterationDensity, lambda: lambdas, meanConstraint, positionVelocity };
+  return { predicted, predictedDensity, iterationDensity, lambda: lambdas, meanConstraint, positionVelocity, pressure };
 }

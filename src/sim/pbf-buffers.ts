@@ -6,8 +6,9 @@ const STORAGE = GPUBufferUsage.STORAGE;
 
 /**
  * What only PBF uses (built for PBF scenes only): the constraint iterations' positions, two
- * buffers they alternate between (each iteration reads one and writes the other), the multipliers
- * and densities (λ, ρ) per particle in sorted order, and the uniforms.
+ * buffers they alternate between (each iteration reads one and writes the other), per particle in
+ * sorted order the last multiplier, its density and the step's sum of multipliers (λ, ρ, Σλ), and
+ * the uniforms.
  */
 export class PbfBuffers {
   readonly positions: readonly [GPUBuffer, GPUBuffer];
@@ -20,7 +21,7 @@ export class PbfBuffers {
   ) {
     const positions = (which: string) => registry.create({ label: `pbf positions ${which}`, size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
     this.positions = [positions('a'), positions('b')];
-    this.multipliers = registry.create({ label: 'pbf multipliers', size: count * 8, usage: STORAGE | GPUBufferUsage.COPY_SRC });
+    this.multipliers = registry.create({ label: 'pbf multipliers', size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
     this.params = registry.create({ label: 'pbf params', size: PBF_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
   }
 

@@ -638,12 +638,17 @@ export class Simulation {
     return rho.map((r, i) => r * r * stiffness[2 * i + 1]).slice(0, this.particles.count);
   }
 
-  /** PBF's last constraint iteration per particle, in readState()'s order: its multiplier λ_i and the density ρ_i it was computed from. */
-  async readPbfMultipliers(): Promise<{ lambda: Float32Array; density: Float32Array }> {
+  /**
+   * PBF's last step per particle, in readState()'s order: the last iteration's multiplier λ_i and
+   * the density ρ_i it was computed from, and the step's pressure p_i = −ρ0 Σ_k λ_i/dt² [Pa]
+   * (src/reference/pbf.ts).
+   */
+  async readPbfMultipliers(): Promise<{ lambda: Float32Array; density: Float32Array; pressure: Float32Array }> {
     if (!this.pbf) throw new Error('readPbfMultipliers: the solver is not PBF');
     const [bytes] = await this.readBuffers([this.pbf.multipliers]);
-    const pairs = new Float32Array(bytes);
-    return { lambda: pairs.filter((_, k) => k % 2 === 0), density: pairs.filter((_, k) => k % 2 === 1) };
+    const values = new Float32Array(bytes);
+    const component = (c: number) => new Float32Array(this.particles.count).map((_, i) => values[4 * i + c]);
+    return { lambda: component(0), density: component(1), pressure: component(3) };
   }
 
   async readDfsphFactors(): Promise<Float32Array> {

@@ -28,6 +28,8 @@ export interface SweepPlan {
   readonly reference?: { readonly particles: number; readonly maxDt: number };
   /** DFSPH runs: every case × these counts × these tolerances [%], adaptive (dt ≤ maxDt). */
   readonly dfsph?: { readonly particles: readonly number[]; readonly tolerances: readonly { eta: number; etav: number }[]; readonly maxDt: number };
+  /** PBF runs: every case × these counts × iterations × largest dt, adaptive (its CFL and force guards). */
+  readonly pbf?: { readonly particles: readonly number[]; readonly iterations: readonly number[]; readonly maxDts: readonly number[] };
 }
 
 export function planSettings(plan: SweepPlan): RunSetting[] {
@@ -42,5 +44,12 @@ export function planSettings(plan: SweepPlan): RunSetting[] {
       for (const { eta, etav } of d.tolerances)
         for (const particles of d.particles)
           out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', maxDt: d.maxDt, sort: 'counting', overrides: { solver: 'dfsph', eta, etav } });
+  const b = plan.pbf;
+  if (b)
+    for (const c of plan.cases)
+      for (const pbfiter of b.iterations)
+        for (const maxDt of b.maxDts)
+          for (const particles of b.particles)
+            out.push({ case: c, particles, k: plan.stiffness[plan.stiffness.length - 1], dt: 'adaptive', maxDt, sort: 'counting', overrides: { solver: 'pbf', pbfiter } });
   return out;
 }

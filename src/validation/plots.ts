@@ -28,10 +28,16 @@ export function solverOfRun(r: RunResult): Solver {
   return r.setting.overrides?.solver ?? 'wcsph';
 }
 
+const formatMs = (seconds: number) => Number((1000 * seconds).toPrecision(3)).toString();
+
 export function settingLabel(r: RunResult): string {
   if (solverOfRun(r) === 'dfsph') {
     const o = r.setting.overrides!;
     return `DFSPH, η = ${o.eta ?? PARAMS.eta.default} %, η_v = ${o.etav ?? PARAMS.etav.default} %`;
+  }
+  if (solverOfRun(r) === 'pbf') {
+    const o = r.setting.overrides!;
+    return `PBF, ${o.pbfiter ?? PARAMS.pbfiter.default} iterations, dt ≤ ${formatMs(r.setting.maxDt ?? PARAMS.dt.default)} ms`;
   }
   const dt = r.setting.dt === 'adaptive' ? 'adaptive dt' : `dt = ${r.setting.dt} s`;
   return `k = ${r.setting.k}, ${dt}${r.setting.sort === 'bitonic' ? ', bitonic' : ''}`;

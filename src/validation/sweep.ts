@@ -47,6 +47,18 @@ export const CASE_DURATION: Record<ValidationCase, number> = { 'dam-break': 0.18
 const CASE_SETTINGS: Record<ValidationCase, Partial<ParamValues>> = { 'dam-break': {}, hydrostatic: { viscosity: 0.5 } };
 
 
+/** The pressure an incompressible solver holds per particle (DFSPH's solves, PBF's multipliers); undefined for WCSPH, whose is its equation of state's. */
+async function solverPressure(sim: Simulation): Promise<Float32Array | undefined> {
+  switch (sim.parameters.solver ?? 'wcsph') {
+    case 'dfsph':
+      return sim.readDfsphPressure();
+    case 'pbf':
+      return (await sim.readPbfMultipliers()).pressure;
+    default:
+      return undefined;
+  }
+}
+
 export async function runValidation(device: GPUDevice, setting: RunSetting, progress?: (fraction: number) => void): Promise<RunResult> {
   const values: ParamValues = {
     ...sceneDefaults(setting.case),
@@ -104,7 +116,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     }
     stable = finite && maxSpeed < speedLimit && state.step.nonFinite === 0;
     if (setting.case === 'dam-break') curve.push({ t: time, x: runSurgeFront({ ...state, stride: 4 }, p, time) });
-    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4, pressure: p.solver === 'dfsph' ? await sim.readDfsphPressure() : undefined });
+    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4, pressure: await solverPressure(sim) });
     progress?.(Math.min(1, time / duration));
   }
   let error: number | null = null;

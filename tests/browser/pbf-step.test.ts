@@ -20,6 +20,7 @@ describe('GPU PBF step against the float64 reference', () => {
     expect(e.correctionMax).toBeGreaterThan(0.01);
     expect(e.densityMaxRel).toBeLessThan(1e-4);
     expect(e.lambdaMaxRel).toBeLessThan(1e-3);
+    expect(e.pressureMaxRel).toBeLessThan(1e-3);
     expect(e.positionMaxRel).toBeLessThan(1e-4);
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
   });

@@ -4,8 +4,9 @@ import { KernelVariants } from '../variants.ts';
 import { PbfBuffers } from '../pbf-buffers.ts';
 import { computePass, pbfOf, type SimResources, type SimStage } from '../stage.ts';
 
-type LambdaFlags = { GHOST_WALLS: boolean; PISTON: boolean };
-type CorrectFlags = LambdaFlags & { ARTIFICIAL_PRESSURE: boolean };
+type WallFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+type LambdaFlags = WallFlags & { FIRST_ITERATION: boolean };
+type CorrectFlags = WallFlags & { ARTIFICIAL_PRESSURE: boolean };
 
 /**
  * PBF 2–3, the density constraint (Macklin & Müller 2013, Algorithm 1, lines 8–19): `iterations`
@@ -18,6 +19,8 @@ export class PbfSolvePass implements SimStage {
   readonly label = 'pbf constraint';
   private resources?: SimResources;
   private readonly lambda: KernelVariants<LambdaFlags>;
+  /** The first iteration's, which starts the step's sum of λ. */
+  private readonly firstLambda: KernelVariants<LambdaFlags>;
   private readonly correct: KernelVariants<CorrectFlags>;
   /** Constraint iterations per step (PbfSettings.iterations; set by the simulation). */
   iterations = 1;
@@ -25,6 +28,7 @@ export class PbfSolvePass implements SimStage {
   private constructor(device: GPUDevice, searchRadius: number) {
     const constants = { SEARCH_RADIUS: searchRadius };
     this.lambda = new KernelVariants(device, { label: 'pbf lambda', shader: 'pbf-lambda', constants });
+    this.firstLambda = new KernelVariants(device, { label: 'pbf lambda', shader: 'pbf-lambda', constants });
     this.correct = new KernelVariants(device, { label: 'pbf correct', shader: 'pbf-correct', constants });
   }
 
@@ -36,7 +40,11 @@ export class PbfSolvePass implements SimStage {
 
   setFeatures(f: StepFeatures): Promise<void> {
     const walls = { GHOST_WALLS: f.ghostWalls, PISTON: f.piston };
-    return Promise.all([this.lambda.select(walls), this.correct.select({ ...walls, ARTIFICIAL_PRESSURE: f.artificialPressure })]).then(() => undefined);
+    return Promise.all([
+      this.firstLambda.select({ ...walls, FIRST_ITERATION: true }),
+      this.lambda.select({ ...walls, FIRST_ITERATION: false }),
+      this.correct.select({ ...walls, ARTIFICIAL_PRESSURE: f.artificialPressure }),
+    ]).then(() => undefined);
   }
 
   bind(r: SimResources): void {
@@ -47,9 +55,11 @@ export class PbfSolvePass implements SimStage {
     // Bind group g reads sorted.positions (g = 0), a (1) or b (2); the correction writes the other.
     const sources = [p.sorted.positions, b.positions[0], b.positions[1]];
     const targets = [b.positions[0], b.positions[1], b.positions[0]];
-    this.lambda.bind(...sources.map((positions) => ({ ...loop, positions, multipliers: b.multipliers, predictedDensity: p.density })));
+    for (const lambda of [this.firstLambda, this.lambda]) {
+      lambda.bind(...sources.map((positions) => ({ ...loop, positions, multipliers: b.multipliers, predictedDensity: p.density })));
+      lambda.bindWalls(r.walls);
+    }
     this.correct.bind(...sources.map((positions, g) => ({ ...loop, positions, multipliers: b.multipliers, positionsOut: targets[g] })));
-    this.lambda.bindWalls(r.walls);
     this.correct.bindWalls(r.walls);
   }
 
@@ -58,7 +68,7 @@ export class PbfSolvePass implements SimStage {
     computePass(encoder, this.label, profiler, (pass) => {
       for (let k = 0; k < this.iterations; k++) {
         const group = PbfBuffers.buffersOf(k).read + 1;
-        this.lambda.dispatch(pass, n, group);
+        (k === 0 ? this.firstLambda : this.lambda).dispatch(pass, n, group);
         this.correct.dispatch(pass, n, group);
       }
     });
