@@ -1,12 +1,13 @@
 /**
  * npm run bench:solvers [-- --rounds 2] [--particles 8000] [--scenes] [--gpu] [--only dam-break|hydrostatic]
  *
- * WCSPH against DFSPH, run alternately in one sitting (W D, D W, …: SwiftShader's speed drifts by
- * tens of per cent within minutes, so only runs side by side compare): the dam break against
- * Martin & Moyce and the hydrostatic tank (the report's validation cases, src/validation/sweep.ts),
- * with WCSPH at k = 225 m²/s² adaptive (the report's accurate stiffness) and DFSPH at the papers'
- * tolerances. --scenes adds every scene at its defaults: steps per simulated second and ×real time
- * per solver. --solvers dfsph runs one solver's validation only. Writes bench/results/solvers[-<only>]-<adapter>.json and .md.
+ * WCSPH, DFSPH and PBF, run in turn in one sitting (W D P, D P W, P W D, …: SwiftShader's speed
+ * drifts by tens of per cent within minutes, so only runs side by side compare): the dam break
+ * against Martin & Moyce and the hydrostatic tank (the report's validation cases,
+ * src/validation/sweep.ts), with WCSPH at k = 225 m²/s² adaptive (the report's accurate
+ * stiffness), DFSPH at the papers' tolerances and PBF at its defaults. --scenes adds every scene
+ * at its defaults: steps per simulated second and ×real time per solver. --solvers dfsph,pbf runs
+ * those solvers' validation only. Writes bench/results/solvers[-<only>]-<adapter>.json and .md.
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
@@ -21,7 +22,7 @@ const rounds = Number(args.get('rounds') ?? 2);
 const particles = Number(args.get('particles') ?? 8000);
 const only = args.get('only');
 /** --solvers dfsph: only these solvers' validation runs (the other's figures then come from an earlier run). */
-const solvers = (typeof args.get('solvers') === 'string' ? String(args.get('solvers')).split(',') : ['wcsph', 'dfsph']) as Solver[];
+const solvers = (typeof args.get('solvers') === 'string' ? String(args.get('solvers')).split(',') : ['wcsph', 'dfsph', 'pbf']) as Solver[];
 const gpu = args.has('gpu');
 const started = Date.now();
 
@@ -43,9 +44,9 @@ const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html'
   const runs: { round: number; solver: Solver; result: RunResult }[] = [];
   for (let round = 0; round < rounds; round++) {
     for (const c of cases) {
-      // Alternate which solver goes first, so drift shows as scatter, not bias.
-      const pair = settings.filter((s) => s.setting.case === c);
-      const ordered = round % 2 === 0 ? pair : [...pair].reverse();
+      // Rotate which solver goes first, so drift shows as scatter, not bias.
+      const group = settings.filter((s) => s.setting.case === c);
+      const ordered = group.map((_, k) => group[(k + round) % group.length]);
       for (const { solver, setting } of ordered) {
         const label = `round ${round + 1}/${rounds} ${c} ${solver} N=${setting.particles}`;
         const result = await call<RunResult>('/bench/browser/report.ts', 'runOne', { setting, label });
@@ -59,7 +60,7 @@ const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html'
   const scenes: SceneRun[] = [];
   if (args.has('scenes'))
     for (const scene of SCENE_IDS)
-      for (const solver of ['wcsph', 'dfsph'] as const) {
+      for (const solver of solvers) {
         const r = await call<SceneRun>(MODULE, 'runScene', { scene, solver });
         scenes.push(r);
         console.log(`solvers: ${scene} ${solver}: ${r.stepsPerSimSecond.toFixed(0)} steps/sim s, ×${r.realTime.toPrecision(2)} real time, ${r.stable ? 'stable' : 'UNSTABLE'}`);
@@ -69,20 +70,25 @@ const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html'
 
 const adapter = outcome.about.adapter;
 const record = { kind: 'solver-comparison', date: new Date().toISOString(), adapter, browser: outcome.browserVersion, machine: machineDescription(), rounds, settings, runs: outcome.runs.map(({ result: { curve, ...r }, ...rest }) => ({ ...rest, result: r })), scenes: outcome.scenes, wallSeconds: (Date.now() - started) / 1000 };
-const lines = [`# WCSPH against DFSPH (${adapter}, ${record.date.slice(0, 10)})`, '', 'Runs alternate W D / D W per round; figures are medians over the rounds, the ratio the median of the rounds\' ratios.', ''];
+const SOLVER_LABELS: Record<Solver, string> = { wcsph: 'WCSPH k = 225, adaptive', dfsph: 'DFSPH η = 0.01 %, η_v = 0.1 %', pbf: 'PBF, 4 iterations, dt ≤ 1/120 s' };
+const lines = [`# ${solvers.map((x) => x.toUpperCase()).join(', ')} side by side (${adapter}, ${record.date.slice(0, 10)})`, '', 'The solvers run in turn, the first one rotating per round; figures are medians over the rounds, the ratios the medians of the rounds\' ratios.', ''];
 for (const c of cases) {
   const of = (solver: Solver) => outcome.runs.filter((r) => r.solver === solver && r.result.setting.case === c).map((r) => r.result);
-  const [w, d] = [of('wcsph'), of('dfsph')];
+  const w = of('wcsph');
   const metric = c === 'dam-break' ? 'front RMS Z' : 'pressure L2 / density mean [%]';
-  lines.push(`## ${c}, ${w[0]?.particles ?? '?'} particles`, '', `| solver | ${metric} | wall s per sim s | steps per sim s | iterations per step (divergence + density) | stable |`, '|---|---:|---:|---:|---:|:-:|');
-  for (const [name, list] of [['WCSPH k = 225, adaptive', w], ['DFSPH η = 0.01 %, η_v = 0.1 %', d]] as const) {
+  lines.push(`## ${c}, ${outcome.runs.find((r) => r.result.setting.case === c)?.result.particles ?? '?'} particles`, '', `| solver | ${metric} | wall s per sim s | steps per sim s | iterations per step (divergence + density) | stable |`, '|---|---:|---:|---:|---:|:-:|');
+  for (const solver of solvers) {
+    const [name, list] = [SOLVER_LABELS[solver], of(solver)];
     if (list.length === 0) continue;
     const err = c === 'dam-break' ? median(list.map((r) => r.error ?? NaN)).toFixed(3) : `${median(list.map((r) => r.error ?? NaN)).toFixed(3)} / ${(100 * median(list.map((r) => r.details.densityMean ?? NaN))).toFixed(3)}`;
     const it = list[0]?.iterationsPerStep ? `${median(list.map((r) => r.iterationsPerStep!.divergence)).toFixed(2)} + ${median(list.map((r) => r.iterationsPerStep!.density)).toFixed(2)}` : '–';
     lines.push(`| ${name} | ${err} | ${median(list.map((r) => r.wallPerSimSecond)).toPrecision(3)} | ${median(list.map((r) => r.stepsPerSimSecond)).toFixed(0)} | ${it} | ${list.every((r) => r.stable) ? '✓' : '✗'} |`);
   }
-  const ratios = w.map((r, i) => (d[i] ? d[i].wallPerSimSecond / r.wallPerSimSecond : NaN));
-  if (ratios.length > 0) lines.push('', `DFSPH / WCSPH wall time per simulated second: ×${median(ratios).toFixed(3)} (rounds: ${ratios.map((x) => x.toFixed(3)).join(', ')})`);
+  for (const solver of solvers.filter((x) => x !== 'wcsph')) {
+    const other = of(solver);
+    const ratios = w.map((r, i) => (other[i] ? other[i].wallPerSimSecond / r.wallPerSimSecond : NaN));
+    if (ratios.length > 0) lines.push('', `${solver.toUpperCase()} / WCSPH wall time per simulated second: ×${median(ratios).toFixed(3)} (rounds: ${ratios.map((x) => x.toFixed(3)).join(', ')})`);
+  }
   lines.push('');
 }
 if (outcome.scenes.length > 0) {

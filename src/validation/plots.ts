@@ -21,7 +21,14 @@ import { SOLVERS, type Solver } from '../physics/solvers.ts';
  */
 Chart.register(ScatterController, LineController, LineElement, PointElement, LinearScale, LogarithmicScale, Legend, Title, Tooltip);
 
-const COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf'];
+const COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf', '#393b79', '#e7969c', '#637939', '#fdae6b', '#9c9ede'];
+
+/** How each solver's settings and its Pareto front are drawn: point shape, line dash, the front's colour. */
+const SOLVER_STYLE: Record<Solver, { point: 'circle' | 'triangle' | 'rect'; dash: number[]; front: string }> = {
+  wcsph: { point: 'circle', dash: [], front: '#000' },
+  dfsph: { point: 'triangle', dash: [8, 3], front: '#777' },
+  pbf: { point: 'rect', dash: [2, 2], front: '#c00' },
+};
 
 /** The run's pressure solver (WCSPH unless the setting asks for another). */
 export function solverOfRun(r: RunResult): Solver {
@@ -74,21 +81,23 @@ export function errorCostChart(canvas: HTMLCanvasElement, runs: readonly RunResu
     data: list.sort((a, b) => a.particles - b.particles).map((r) => ({ x: r.wallPerSimSecond, y: errorOf(r)!, particles: r.particles })),
     borderColor: COLORS[i % COLORS.length],
     backgroundColor: COLORS[i % COLORS.length],
+    borderDash: SOLVER_STYLE[solverOfRun(list[0])].dash,
+    pointStyle: SOLVER_STYLE[solverOfRun(list[0])].point,
     pointRadius: 4,
     showLine: true,
   }));
-  // One Pareto front per solver (black: WCSPH, grey: DFSPH).
-  for (const [k, solver] of SOLVERS.entries()) {
+  // One Pareto front per solver (SOLVER_STYLE's colour).
+  for (const solver of SOLVERS) {
     const front = paretoFront(usable.filter((r) => solverOfRun(r) === solver), (r) => r.wallPerSimSecond, (r) => errorOf(r)!);
     if (front.length === 0) continue;
     datasets.push({
       label: `Pareto front ${solver.toUpperCase()}`,
       data: front.map((r) => ({ x: r.wallPerSimSecond, y: errorOf(r)!, particles: r.particles })),
-      borderColor: k === 0 ? '#000' : '#888',
+      borderColor: SOLVER_STYLE[solver].front,
       backgroundColor: 'rgba(0,0,0,0)',
       borderDash: [6, 4],
       pointRadius: 9,
-      pointStyle: k === 0 ? 'circle' : 'rectRot',
+      pointStyle: 'circle',
       borderWidth: 1.5,
       showLine: true,
     });
