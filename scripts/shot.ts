@@ -26,7 +26,10 @@ function fail(message: string): never {
 const args = parseArgs(process.argv.slice(2));
 const scene = checkValue('scene', args.get('scene') ?? 'dam-break');
 if (!scene.ok) fail(scene.error.message);
-const values = { ...sceneDefaults(scene.value), paused: true };
+// A solver given on the command line brings its defaults (its largest dt), as on the page (src/app/launch.ts).
+const solver = args.has('solver') ? checkValue('solver', args.get('solver')) : undefined;
+if (solver && !solver.ok) fail(solver.error.message);
+const values = { ...sceneDefaults(scene.value, solver?.ok ? solver.value : undefined), paused: true };
 const given = checkValues([...args].filter(([flag]) => !TOOL_FLAGS.has(flag) && flag !== 'scene').map(([flag, raw]) => [flag, raw === true ? 'true' : raw] as const));
 if (given.errors.length > 0) fail(given.errors.map((e) => (isParamKey(e.key) ? e.message : `--${e.key}: ${e.message} Tool options: ${[...TOOL_FLAGS].join(', ')}.`)).join(' '));
 Object.assign(values, given.values);

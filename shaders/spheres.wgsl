@@ -70,8 +70,14 @@ fn vsPressure(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, 
 }
 
 @vertex
-fn vsSolverPressure(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32, @location(2) stiffness: vec2f) -> VertexOut {
+fn vsSolverStiffness(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32, @location(2) stiffness: vec2f) -> VertexOut {
   return quad(vertex, position.xyz, colorMap(density * density * stiffness.y / render.colorRange));
+}
+
+// PBF's pressure, p = −ρ0 Σ_k λ/dt² over the last step's iterations (shaders/pbf-lambda.wgsl).
+@vertex
+fn vsSolverPressure(@builtin(vertex_index) vertex: u32, @location(0) position: vec4f, @location(1) density: f32, @location(2) pressure: f32) -> VertexOut {
+  return quad(vertex, position.xyz, colorMap(pressure / render.colorRange));
 }
 
 // Pipeline views: what the step's first stages did, on the particles.

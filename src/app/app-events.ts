@@ -31,6 +31,8 @@ export interface FrameStats {
   /** The pressure solver, and with DFSPH its solves in the last step read back. */
   readonly solver: Solver;
   readonly solves: StepStateReadback['solves'] | null;
+  /** With PBF: its constraint iterations a step (fixed). */
+  readonly constraintIterations: number | null;
   /** Simulated seconds per wall second over the last frames (1: real time). */
   readonly speed: number;
   /** Particles put back after getting more than h out of the box since the last reset. */

@@ -13,7 +13,7 @@ import { Simulation } from '../sim/simulation.ts';
 import { pickParticle } from './pick.ts';
 import { PassStepper, type PassRun } from './pass-stepper.ts';
 import type { Ray } from './push-geometry.ts';
-import { solverOf } from '../physics/parameters.ts';
+import { pbfSettings, solverOf } from '../physics/parameters.ts';
 import type { Interaction } from '../sim/uniforms.ts';
 import { cflNumber, initialTimeStep } from '../physics/timestep.ts';
 import { Emitter } from './emitter.ts';
@@ -469,6 +469,7 @@ export class FluidApp {
       limitedBy: p.timeStepping === 'adaptive' ? (this.lastFluidStats?.step.limitedBy ?? null) : null,
       solver: solverOf(p),
       solves: solverOf(p) === 'dfsph' ? (this.lastFluidStats?.step.solves ?? null) : null,
+      constraintIterations: solverOf(p) === 'pbf' ? pbfSettings(p).iterations : null,
       speed: this.speed.speed,
       escaped: this.lastFluidStats?.step.escaped ?? 0,
       fluid: this.lastFluidStats,

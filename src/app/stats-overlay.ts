@@ -110,11 +110,12 @@ export class StatsOverlay {
       const capped = dv.unconvergedSteps + rho.unconvergedSteps;
       rows.push(`solver iterations: divergence ${dv.iterations} (error ${pct(dv.error)}), density ${rho.iterations} (error ${pct(rho.error)})${capped > 0 ? ` · ${capped} solves stopped by the iteration limit` : ''}`);
     }
+    if (s.constraintIterations !== null) rows.push(`constraint iterations: ${s.constraintIterations} a step (λ, then the position corrections)`);
     if (s.fluid) {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
       rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);
-      if (s.solver === 'dfsph' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
-        rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: DFSPH takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
+      if (s.solver !== 'wcsph' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
+        rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: ${SOLVER_NAMES[s.solver]} takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
     }
     if (s.escaped > 0) rows.push(`⚠ ${s.escaped} particles put back into the tank`);

@@ -1,3 +1,9 @@
+/** A solver's per-particle pressure buffer and how it holds the pressure (ParticleSource.solverPressure). */
+export interface SolverPressure {
+  readonly buffer: GPUBuffer;
+  readonly layout: 'stiffness' | 'pressure';
+}
+
 /** What the renderer reads from the simulation (and never writes). */
 export interface ParticleSource {
   /** vec4f per particle, xyz [m]. */
@@ -12,6 +18,9 @@ export interface ParticleSource {
   readonly count: number;
   /** While a particle is inspected: the inspection (shaders/inspect.wgsl), its neighbours' (slot, id), how many it holds. */
   readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
-  /** DFSPH's solve stiffness per particle, vec2f (divergence, density) S/dt, in the same order: p = ρ² · y. */
-  readonly solverPressure?: GPUBuffer;
+  /**
+   * The pressure an incompressible solver held, per particle in the same order: 'stiffness' is
+   * DFSPH's, vec2f (divergence, density) S/dt, p = ρ² · y; 'pressure' is PBF's, vec4f with p [Pa] in w.
+   */
+  readonly solverPressure?: SolverPressure;
 }

@@ -21,7 +21,8 @@ export class PbfBuffers {
   ) {
     const positions = (which: string) => registry.create({ label: `pbf positions ${which}`, size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
     this.positions = [positions('a'), positions('b')];
-    this.multipliers = registry.create({ label: 'pbf multipliers', size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC });
+    // Also a vertex buffer: the pressure colour reads the step's pressure from its w.
+    this.multipliers = registry.create({ label: 'pbf multipliers', size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.VERTEX });
     this.params = registry.create({ label: 'pbf params', size: PBF_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
   }
 

@@ -94,8 +94,12 @@ export interface SimulationState {
   readonly neighbourStride: number;
   readonly count: number;
   readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
-  /** DFSPH: the stiffness each solve held per particle, (divergence, density) S/dt; p = ρ² · density's. */
-  readonly solverPressure?: GPUBuffer;
+  /**
+   * The pressure an incompressible solver held, per particle in the same order: 'stiffness' is
+   * DFSPH's warm start, vec2f (divergence, density) S/dt, p = ρ² · y; 'pressure' is PBF's
+   * multipliers, vec4f (λ, ρ, Σλ, p [Pa]).
+   */
+  readonly solverPressure?: { readonly buffer: GPUBuffer; readonly layout: 'stiffness' | 'pressure' };
 }
 
 /** The grid's voxel offsets and geometry, with the positions in their order (Simulation.voxelOffsets). */
@@ -273,7 +277,7 @@ export class Simulation {
       neighbourList: this.particles.neighbourList,
       neighbourStride: this.particles.neighbourStride,
       count: this.particles.count,
-      solverPressure: this.dfsph?.warmStart,
+      solverPressure: this.dfsph ? { buffer: this.dfsph.warmStart, layout: 'stiffness' } : this.pbf ? { buffer: this.pbf.multipliers, layout: 'pressure' } : undefined,
       // Mid-step the inspection (of the last step, in its order) does not match the buffers.
       inspection: this.inspector && this.passCursor === 0 ? { buffer: this.inspector.buffer, neighbours: this.inspector.neighbours, capacity: this.inspector.capacity } : undefined,
     };

@@ -3,7 +3,7 @@ import { createRenderPipeline } from '../../gpu/compute.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
-import type { ParticleSource } from '../types.ts';
+import type { ParticleSource, SolverPressure } from '../types.ts';
 
 /**
  * What colours the particles: uniform water, speed, acceleration, density deviation, pressure, or one of the
@@ -18,7 +18,11 @@ const POSITION: GPUVertexBufferLayout = {
 };
 const DENSITY: GPUVertexBufferLayout = { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] };
 /** DFSPH's solve stiffness (divergence, density) per particle, for its pressure. */
-const SOLVER_STIFFNESS: GPUVertexBufferLayout = { arrayStride: 8, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 0, format: 'float32x2' }] };
+/** The solvers' pressure buffers as a third attribute (ParticleSource.solverPressure): DFSPH's stiffness pair, PBF's pressure (w of a vec4). */
+const SOLVER_PRESSURE: Record<SolverPressure['layout'], { layout: GPUVertexBufferLayout; entry: string }> = {
+  stiffness: { layout: { arrayStride: 8, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 0, format: 'float32x2' }] }, entry: 'vsSolverStiffness' },
+  pressure: { layout: { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 12, format: 'float32' }] }, entry: 'vsSolverPressure' },
+};
 const VELOCITY: GPUVertexBufferLayout = { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] };
 const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
   uniform: null,
@@ -36,8 +40,8 @@ export function readsParticleAttribute(mode: ColorMode): boolean {
 }
 const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', acceleration: 'vsAcceleration', density: 'vsDensity', pressure: 'vsPressure', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
 
-/** A colour mode's pipeline; the pressure mode has a second for DFSPH, whose pressure is its solve's. */
-type PipelineKey = ColorMode | 'pressure-solver';
+/** A colour mode's pipeline; the pressure mode has one more per solver pressure layout (DFSPH's and PBF's pressure is their solve's). */
+type PipelineKey = ColorMode | `pressure-${SolverPressure['layout']}`;
 
 /**
  * Impostor spheres: the G-buffer pass (linear depth, colour, hardware depth) and the additive
@@ -82,17 +86,18 @@ export class SpheresPass {
 
   /** Builds the colour mode's pipeline(s) if they are not built yet. */
   async prepare(mode: ColorMode): Promise<void> {
-    const keys: PipelineKey[] = mode === 'pressure' ? ['pressure', 'pressure-solver'] : [mode];
+    const keys: PipelineKey[] = mode === 'pressure' ? ['pressure', 'pressure-stiffness', 'pressure-pressure'] : [mode];
     await Promise.all(keys.filter((key) => !this.gbufferPipelines.has(key)).map((key) => this.build(key)));
   }
 
   private async build(key: PipelineKey): Promise<void> {
-    const mode: ColorMode = key === 'pressure-solver' ? 'pressure' : key;
+    const solver = key === 'pressure-stiffness' ? SOLVER_PRESSURE.stiffness : key === 'pressure-pressure' ? SOLVER_PRESSURE.pressure : undefined;
+    const mode: ColorMode = solver ? 'pressure' : (key as ColorMode);
     const second = SECOND_ATTRIBUTE[mode];
-    const buffers = [POSITION, ...(second ? [second] : []), ...(key === 'pressure-solver' ? [SOLVER_STIFFNESS] : [])];
+    const buffers = [POSITION, ...(second ? [second] : []), ...(solver ? [solver.layout] : [])];
     const pipeline = await createRenderPipeline(this.device, `spheres (${key})`, renderShaderSource('spheres'), (module) => ({
       layout: mode === 'neighbours' ? this.listsPipelineLayout : this.layout,
-      vertex: { module, entryPoint: key === 'pressure-solver' ? 'vsSolverPressure' : ENTRY[mode], buffers },
+      vertex: { module, entryPoint: solver?.entry ?? ENTRY[mode], buffers },
       fragment: {
         module,
         entryPoint: 'fsGBuffer',
@@ -106,7 +111,7 @@ export class SpheresPass {
 
   encodeGBuffer(encoder: GPUCommandEncoder, g: GBuffer, particles: ParticleSource, mode: ColorMode, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
     const solverPressure = mode === 'pressure' ? particles.solverPressure : undefined;
-    const pipeline = this.gbufferPipelines.get(solverPressure ? 'pressure-solver' : mode);
+    const pipeline = this.gbufferPipelines.get(solverPressure ? `pressure-${solverPressure.layout}` : mode);
     if (!pipeline) throw new Error(`colour mode ${mode} is not prepared`);
     const pass = encoder.beginRenderPass({
       label: 'spheres',
@@ -122,7 +127,7 @@ export class SpheresPass {
     pass.setVertexBuffer(0, particles.positions);
     if (mode === 'speed' || mode === 'acceleration') pass.setVertexBuffer(1, particles.velocities);
     if (mode === 'density' || mode === 'pressure') pass.setVertexBuffer(1, particles.density);
-    if (solverPressure) pass.setVertexBuffer(2, solverPressure);
+    if (solverPressure) pass.setVertexBuffer(2, solverPressure.buffer);
     if (mode === 'neighbours') pass.setBindGroup(1, this.listsGroup(particles.neighbourList));
     pass.draw(4, particles.count);
     pass.end();
