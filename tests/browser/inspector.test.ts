@@ -41,30 +41,32 @@ describe('particle inspector', () => {
   });
 });
 
-describe('particle inspector with DFSPH', () => {
+describe('particle inspector with DFSPH and PBF', () => {
   const page = usePage();
 
-  // DFSPH's pressure is not a pair sum of the state but the solves' velocity corrections: the
-  // inspector reports (v_end − v_start)/dt − the non-pressure terms. One particle's fluctuates from
-  // step to step (each particle's stiffness is its own Jacobi solution); over the interior of the
-  // column, which the floor holds up against gravity, it points up on average.
-  it('reports the non-pressure terms and the solves\' pressure acceleration', async () => {
-    // Interior particles of the 16 × 32 × 8 block (id = x + 16 (y + 32 z)): x 4–11, y 2–12, z 2–5.
-    const ids = [];
-    for (const z of [2, 5]) for (const y of [2, 6, 12]) for (const x of [4, 11]) ids.push(x + 16 * (y + 32 * z));
-    const all = await page().run<(Inspection | null)[]>(FIXTURE, 'dfsphInspections', ids, 20);
-    const found = all.filter((i): i is Inspection => i !== null);
-    expect(found.length).toBe(ids.length);
-    for (const i of found) {
-      expect(i.solver).toBe('dfsph');
-      expect(i.pressure).toBeNull();
-      expect(i.neighbourCount).toBeGreaterThan(10);
-      expect(Object.values(i.accelerations).flat().every(Number.isFinite)).toBe(true);
-    }
-    const upward = found.reduce((s, i) => s + i.accelerations.pressure[1], 0) / found.length;
-    console.log(`DFSPH: mean vertical pressure acceleration of ${found.length} interior particles ${upward.toFixed(2)} m/s² (each: ${found.map((i) => i.accelerations.pressure[1].toFixed(1)).join(', ')})`);
-    expect(upward).toBeGreaterThan(0.2 * 9.81);
-  });
+  // DFSPH's and PBF's pressure is not a pair sum of the state but the solver's velocity
+  // corrections: the inspector reports (v_end − v_start)/dt − the non-pressure terms (PBF: its
+  // start velocity is the prediction, which holds them already). One particle's fluctuates from
+  // step to step (each particle's correction is its own Jacobi solution); over the interior of
+  // the column, which the floor holds up against gravity, it points up on average.
+  for (const solver of ['dfsph', 'pbf'] as const)
+    it(`${solver}: reports the non-pressure terms and the solver's pressure acceleration`, async () => {
+      // Interior particles of the 16 × 32 × 8 block (id = x + 16 (y + 32 z)): x 4–11, y 2–12, z 2–5.
+      const ids = [];
+      for (const z of [2, 5]) for (const y of [2, 6, 12]) for (const x of [4, 11]) ids.push(x + 16 * (y + 32 * z));
+      const all = await page().run<(Inspection | null)[]>(FIXTURE, 'solverInspections', solver, ids, 20);
+      const found = all.filter((i): i is Inspection => i !== null);
+      expect(found.length).toBe(ids.length);
+      for (const i of found) {
+        expect(i.solver).toBe(solver);
+        expect(i.pressure).toBeNull();
+        expect(i.neighbourCount).toBeGreaterThan(10);
+        expect(Object.values(i.accelerations).flat().every(Number.isFinite)).toBe(true);
+      }
+      const upward = found.reduce((s, i) => s + i.accelerations.pressure[1], 0) / found.length;
+      console.log(`${solver}: mean vertical pressure acceleration of ${found.length} interior particles ${upward.toFixed(2)} m/s² (each: ${found.map((i) => i.accelerations.pressure[1].toFixed(1)).join(', ')})`);
+      expect(upward).toBeGreaterThan(0.2 * 9.81);
+    });
 });
 
 describe('particle inspector on the demo page', () => {
