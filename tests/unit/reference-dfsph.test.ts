@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { closedTank } from '../support/closed-tank.ts';
 import { fillBoxes } from '../../src/physics/fill.ts';
 import { deriveConstants, type SphParameters } from '../../src/physics/parameters.ts';
 import { DFSPH_DEFAULTS } from '../../src/physics/dfsph.ts';
@@ -7,37 +8,14 @@ import { computeDensity, createState } from '../../src/reference/sph.ts';
 import { createDfsphState, densityRates, dfsphStep, meanDivergenceError } from '../../src/reference/dfsph.ts';
 import { chebyshevWeight, CHEBYSHEV_RHO } from '../../src/physics/dfsph.ts';
 
-/** A closed tank of 10³ lattice cells of s = 5 mm, h = 2s, with ghost walls and no gravity, filled wall to wall. */
-function closedTank(overrides: Partial<SphParameters> = {}): { params: SphParameters; box: { min: [number, number, number]; max: [number, number, number] } } {
-  const s = 0.005;
-  const n = 10;
-  const box = { min: [0, 0, 0] as [number, number, number], max: [n * s, n * s, n * s] as [number, number, number] };
-  const params: SphParameters = {
-    smoothingRadius: 2 * s,
-    particleSpacing: s,
-    restDensity: 1000,
-    stiffness: 200,
-    restPressure: 0,
-    clampNegativePressure: true,
-    viscosity: 0,
-    artificialViscosity: 0,
-    gravity: [0, 0, 0],
-    timeStep: 1e-3,
-    wallRestitution: 0.3,
-    wallModel: 'ghost',
-    timeStepping: 'fixed',
-    domain: box,
-    solver: 'dfsph',
-    ...overrides,
-  };
-  return { params, box };
-}
+
+const closedTankDfsph = (overrides: Partial<SphParameters> = {}) => closedTank('dfsph', overrides);
 
 const ITERATIONS = 300;
 
 describe('CPU reference DFSPH', () => {
   it('a still lattice at rest density gets no corrective pressure', () => {
-    const { params, box } = closedTank();
+    const { params, box } = closedTankDfsph();
     const c = deriveConstants(params);
     const state = createDfsphState(createState(fillBoxes([box], params.particleSpacing, 1, 0)));
     const record = dfsphStep(state, params, c);
@@ -60,7 +38,7 @@ describe('CPU reference DFSPH', () => {
     // The same tank filled at 0.97 of the spacing: ~9 % denser than ρ0 in the middle.
     // Relaxed Jacobi (ω = 1/2) takes this 6 % compression, far more than one step of any flow
     // brings, down to η in ITERATIONS corrections: the test allows them.
-    const { params, box } = closedTank({ domain: closedTank().box, dfsph: { ...DFSPH_DEFAULTS, maxIterations: ITERATIONS } });
+    const { params, box } = closedTankDfsph({ domain: closedTankDfsph().box, dfsph: { ...DFSPH_DEFAULTS, maxIterations: ITERATIONS } });
     const s = params.particleSpacing;
     const inner = { min: [0.2 * s, 0.2 * s, 0.2 * s] as [number, number, number], max: [9.9 * s, 9.9 * s, 9.9 * s] as [number, number, number] };
     const state = createDfsphState(createState(fillBoxes([inner], 0.97 * s, 2, 0.02)));
@@ -75,7 +53,7 @@ describe('CPU reference DFSPH', () => {
   });
 
   it('the divergence solve removes an imposed expansion', () => {
-    const { params, box } = closedTank();
+    const { params, box } = closedTankDfsph();
     const c = deriveConstants(params);
     const state = createDfsphState(createState(fillBoxes([box], params.particleSpacing, 3, 0)));
     // v = ε (x − centre): uniform expansion, div v = 3ε = 30 s⁻¹, i.e. 3 % of the density per step.
@@ -97,7 +75,7 @@ describe('CPU reference DFSPH', () => {
     // density, walls and edges included, it drives the wrong quantity to zero (Müller's poly6
     // density with the spiky gradient was 10 % off inside; the wall table held below s/2 was 30 %
     // off at the wall layers, and a still tank ended several per cent compressed).
-    const { params, box } = closedTank({ gravity: [0, -9.81, 0] });
+    const { params, box } = closedTankDfsph({ gravity: [0, -9.81, 0] });
     const c = deriveConstants(params);
     const state = createState(fillBoxes([box], params.particleSpacing, 4, 0.1));
     for (let k = 0; k < state.velocity.length; k++) state.velocity[k] = Math.sin(977 * k) * 0.1;
@@ -142,7 +120,7 @@ describe('CPU reference DFSPH, a still column under gravity', () => {
     // 6 × 12 × 4 lattice cells of s = 5 mm under gravity in a tank with 2 cells of air above.
     const s = 0.005;
     const fluid = { min: [0, 0, 0] as [number, number, number], max: [6 * s, 12 * s, 4 * s] as [number, number, number] };
-    const { params } = closedTank({ gravity: [0, -9.81, 0], viscosity: 0.5, timeStep: 2e-3, domain: { min: [0, 0, 0], max: [6 * s, 14 * s, 4 * s] } });
+    const { params } = closedTankDfsph({ gravity: [0, -9.81, 0], viscosity: 0.5, timeStep: 2e-3, domain: { min: [0, 0, 0], max: [6 * s, 14 * s, 4 * s] } });
     const c = deriveConstants(params);
     const state = createDfsphState(createState(fillBoxes([fluid], s, 5, 0)));
     let worstMean = 0, kinetic = 0;

@@ -1,35 +1,11 @@
 import { describe, expect, it } from 'vitest';
+import { closedTank } from '../support/closed-tank.ts';
 import { fillBoxes } from '../../src/physics/fill.ts';
 import { deriveConstants, type SphParameters } from '../../src/physics/parameters.ts';
 import { PBF_DEFAULTS, pbfConstants, restDenominator } from '../../src/physics/pbf.ts';
 import { createState } from '../../src/reference/sph.ts';
 import { pbfStep } from '../../src/reference/pbf.ts';
 
-/** A closed tank of 10³ lattice cells of s = 5 mm, h = 2s, with ghost walls, filled wall to wall. */
-function closedTank(overrides: Partial<SphParameters> = {}): { params: SphParameters; box: { min: [number, number, number]; max: [number, number, number] } } {
-  const s = 0.005;
-  const n = 10;
-  const box = { min: [0, 0, 0] as [number, number, number], max: [n * s, n * s, n * s] as [number, number, number] };
-  const params: SphParameters = {
-    smoothingRadius: 2 * s,
-    particleSpacing: s,
-    restDensity: 1000,
-    stiffness: 200,
-    restPressure: 0,
-    clampNegativePressure: true,
-    viscosity: 0,
-    artificialViscosity: 0,
-    gravity: [0, 0, 0],
-    timeStep: 2e-3,
-    wallRestitution: 0.3,
-    wallModel: 'ghost',
-    timeStepping: 'fixed',
-    domain: box,
-    solver: 'pbf',
-    ...overrides,
-  };
-  return { params, box };
-}
 
 const maxSpeed = (v: Float64Array) => {
   let m = 0;
@@ -37,12 +13,15 @@ const maxSpeed = (v: Float64Array) => {
   return m;
 };
 
+/** The shared tank at PBF's test step of 2 ms. */
+const closedTankPbf = (overrides: Partial<SphParameters> = {}) => closedTank('pbf', { timeStep: 2e-3, ...overrides });
+
 describe('CPU reference PBF', () => {
   it('a still lattice at rest density does not move', () => {
     // With the artificial pressure on as well: inside the lattice its pushes cancel by symmetry,
     // and the walls' ghosts complete the boundary layers' neighbourhoods.
     for (const artificialPressure of [0, 0.1]) {
-      const { params, box } = closedTank({ pbf: { ...PBF_DEFAULTS, artificialPressure } });
+      const { params, box } = closedTankPbf({ pbf: { ...PBF_DEFAULTS, artificialPressure } });
       const state = createState(fillBoxes([box], params.particleSpacing, 1, 0));
       const record = pbfStep(state, params, deriveConstants(params));
       // Every particle starts within 0.3 % of ρ0 (the ghost table is calibrated on the lattice;
@@ -61,7 +40,7 @@ describe('CPU reference PBF', () => {
     // The tank filled at 0.97 of the spacing: ~6 % denser than ρ0 on average. Each Jacobi
     // iteration takes a share of the compression back, the first ones the most (the short-range
     // modes), the smooth block-wide mode slowly (~1 − 1/L² per iteration, L layers deep).
-    const { params, box } = closedTank({ pbf: { ...PBF_DEFAULTS, iterations: 20 } });
+    const { params, box } = closedTankPbf({ pbf: { ...PBF_DEFAULTS, iterations: 20 } });
     const s = params.particleSpacing;
     const inner = { min: [0.2 * s, 0.2 * s, 0.2 * s] as [number, number, number], max: [9.9 * s, 9.9 * s, 9.9 * s] as [number, number, number] };
     const fill = fillBoxes([inner], 0.97 * s, 2, 0.02);
@@ -82,7 +61,7 @@ describe('CPU reference PBF', () => {
   });
 
   it('the scales of ε and s_corr are the rest lattice\'s denominator', () => {
-    const { params } = closedTank();
+    const { params } = closedTankPbf();
     const c = deriveConstants(params);
     const rest = restDenominator(params.particleSpacing, params.smoothingRadius, c.particleMass, params.restDensity);
     // Σ_j |(m/ρ0) ∇W_ij|² ≈ n (s³ · 45/(π h⁶) (h − r)²)² over ~30 neighbours at h = 2s: of order 6/h².
@@ -96,7 +75,7 @@ describe('CPU reference PBF', () => {
   it('a still column under gravity is held up near ρ0', () => {
     // 1,000 particles, 10 layers, dt = 2 ms, the default 4 iterations: the column settles
     // compressed by ~g H dt²/(K h²) (src/physics/pbf.ts, PBF_FORCE_FACTOR) and keeps a small jitter.
-    const { params, box } = closedTank({ gravity: [0, -9.81, 0] });
+    const { params, box } = closedTankPbf({ gravity: [0, -9.81, 0] });
     const tall = { ...params, domain: { min: box.min, max: [box.max[0], 2 * box.max[1], box.max[2]] as [number, number, number] } };
     const c = deriveConstants(tall);
     const state = createState(fillBoxes([box], params.particleSpacing, 1, 0));
