@@ -8,7 +8,7 @@ struct PbfParams {
   inverseKernelAtDeltaQ: f32,   // 1 / W_poly6(Δq) [m³]
   xsph: f32,                    // c of the XSPH smoothing
   decompression: f32,           // β ρ0 [kg/m³]: the most density the constraint takes back in a step
-  _pad0: f32,
+  vorticity: f32,               // ε of the vorticity confinement [m/s] (0: off)
   _pad1: f32,
   _pad2: f32,
 }

@@ -36,6 +36,7 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'pbfeps':
     case 'scorr':
     case 'xsph':
+    case 'vorticity':
       return v.solver === 'pbf';
     case 'viscosity':
       // PBF smooths velocities with XSPH instead of Müller's viscosity term.

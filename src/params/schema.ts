@@ -28,6 +28,7 @@ export interface ParamValues {
   pbfeps: number;
   scorr: number;
   xsph: number;
+  vorticity: number;
   k: number;
   p0: number;
   viscosity: number;
@@ -139,6 +140,10 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   xsph: {
     kind: 'number', unit: '', default: PBF_DEFAULTS.xsph, min: 0, max: 1, step: 0.001,
     label: 'PBF XSPH c', help: 'PBF: the XSPH velocity smoothing v_i += c Σ_j (m/ρ_j)(v_j − v_i) W_ij, PBF\'s viscosity (0: off).', group: 'fluid', effect: 'physics',
+  },
+  vorticity: {
+    kind: 'number', unit: 'm/s', default: PBF_DEFAULTS.vorticity, min: 0, max: 10, step: 0.001,
+    label: 'PBF vorticity confinement ε', help: 'PBF: a_i = ε (N × ω), which gives back the rotation the position projection and XSPH damp (Macklin & Müller 2013, eq. 16; 0: off).', group: 'fluid', effect: 'physics',
   },
   density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
   k: {

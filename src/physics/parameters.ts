@@ -179,11 +179,12 @@ export function validateParameters(p: SphParameters): void {
     if (!Number.isInteger(maxIterations) || maxIterations < 2) throw new RangeError(`DFSPH maxIterations must be a whole number ≥ 2, got ${maxIterations}`);
   }
   if (p.pbf) {
-    const { iterations, relaxation, artificialPressure, xsph } = p.pbf;
+    const { iterations, relaxation, artificialPressure, xsph, vorticity } = p.pbf;
     if (!Number.isInteger(iterations) || iterations < 1) throw new RangeError(`PBF iterations must be a whole number ≥ 1, got ${iterations}`);
     if (!(relaxation > 0) || !Number.isFinite(relaxation)) throw new RangeError(`PBF relaxation ε must be a positive finite number, got ${relaxation}`);
     if (!(artificialPressure >= 0) || !Number.isFinite(artificialPressure)) throw new RangeError(`PBF artificial pressure k must be a finite number ≥ 0, got ${artificialPressure}`);
     if (!(xsph >= 0 && xsph <= 1)) throw new RangeError(`PBF XSPH c must be in [0, 1], got ${xsph}`);
+    if (!(vorticity >= 0) || !Number.isFinite(vorticity)) throw new RangeError(`PBF vorticity ε must be a finite number ≥ 0, got ${vorticity}`);
   }
   if (p.wallModel !== 'reflect' && p.wallModel !== 'ghost') throw new RangeError(`wallModel must be 'reflect' or 'ghost', got ${String(p.wallModel)}`);
   if (!(p.wallRestitution >= 0 && p.wallRestitution <= 1))

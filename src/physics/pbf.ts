@@ -18,7 +18,18 @@ export interface PbfSettings {
   readonly artificialPressure: number;
   /** c of the XSPH velocity smoothing v_i += c Σ_j (m/ρ_j)(v_j − v_i) W_ij (0: off). */
   readonly xsph: number;
+  /** ε of the vorticity confinement a_i = ε (N_i × ω_i) [m/s] (the paper's eq. 16; 0: off, its passes are not encoded). */
+  readonly vorticity: number;
 }
+
+/**
+ * The default ε of the vorticity confinement [m/s]. The paper gives none in physical units. The
+ * dam break at 8,000 particles (RMS Z against Martin & Moyce, 4 iterations): 0.080 without,
+ * 0.077 at 0.02, 0.061 at 0.1, 0.056 at 0.2, 0.108 at 0.5 (the front then overshoots); the still
+ * tank reads the same at 0.1 (docs/solvers.md). Chosen on that case, so the dam break calibrates
+ * it rather than validates it; 0.1 rather than the best 0.2, below where it overshoots.
+ */
+export const VORTICITY_CONFINEMENT = 0.1;
 
 /**
  * The paper's c = 0.01 for XSPH and, where the artificial pressure is switched on, its n = 4 and
@@ -30,7 +41,8 @@ export interface PbfSettings {
  * column, float64, 1,000 particles, dt = 2 ms: rms speed 3.6 cm/s at ε = 1, 5 cm/s at 0.1; with
  * the two-sided constraint 0.3 jittered at 9 cm/s and 0.01 blew up; docs/solvers.md).
  */
-export const PBF_DEFAULTS: PbfSettings = { iterations: 4, relaxation: 1, artificialPressure: 0, xsph: 0.01 };
+export const PBF_DEFAULTS: PbfSettings = { iterations: 4, relaxation: 1, artificialPressure: 0, xsph: 0.01, vorticity: VORTICITY_CONFINEMENT };
+
 
 /** n of s_corr = −k (W(r)/W(Δq))ⁿ (Macklin & Müller 2013, eq. 13). */
 export const ARTIFICIAL_PRESSURE_EXPONENT = 4;

@@ -26,6 +26,8 @@ import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
  *               p_i ← p_i + Δp_i, then the walls: the centre is kept s/2 inside each face
  *   velocity    v_i = (p_i − x_i)/dt = v*_i + (p_i − x*_i)/dt
  *   XSPH        v_i ← v_i + c Σ_j (m/ρ_j)(v_j − v_i) W_ij                               (eq. 17)
+ *   vorticity   ω_i = Σ_j (m/ρ_j) ∇W_ij × (v_j − v_i),  η_i = Σ_j (m/ρ_j)(|ω_j| − |ω_i|) ∇W_ij,
+ *               v_i ← v_i + dt ε (η_i/|η_i| × ω_i)                                     (eq. 15–16; ε > 0 only)
  *   position    x_i ← p_i
  * The constraint is one-sided (C ≥ 0): a liquid is not pulled together by the air. The paper's
  * is two-sided, which draws a particle at a free surface (part of its support empty) into the
@@ -215,7 +217,40 @@ export function pbfStep(state: ParticleState, p: SphParameters, c: DerivedConsta
     v[3 * i + 1] = positionVelocity[3 * i + 1] + settings.xsph * sy;
     v[3 * i + 2] = positionVelocity[3 * i + 2] + settings.xsph * sz;
   }
+  if (settings.vorticity > 0) confineVorticity(positions, v, density, neighbors, c, settings.vorticity * dt);
   x.set(positions);
   state.time += dt;
   return { predicted, predictedDensity, iterationDensity, lambda: lambdas, meanConstraint, positionVelocity, pressure };
+}
+
+/** The vorticity confinement of the step's final state, in place: v_i += scale (N_i × ω_i), scale = ε dt. */
+function confineVorticity(x: Float64Array, v: Float64Array, density: Float64Array, neighbors: NeighborLists, c: DerivedConstants, scale: number): void {
+  const n = density.length;
+  const m = c.particleMass;
+  // Σ_j (m/ρ_j) f(j) ∇W_ij over i's neighbours, f(j) given the pair's gradient.
+  const pairSum = (i: number, term: (j: number, g: [number, number, number]) => [number, number, number]): [number, number, number] => {
+    const out: [number, number, number] = [0, 0, 0];
+    for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
+      const j = neighbors.indices[s];
+      if (j === i) continue;
+      const d = [x[3 * i] - x[3 * j], x[3 * i + 1] - x[3 * j + 1], x[3 * i + 2] - x[3 * j + 2]];
+      const r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= c.kernel.h2 || r2 === 0) continue;
+      const f = (m / density[j]) * spikyGradFactor(Math.sqrt(r2), c.kernel);
+      const t = term(j, [f * d[0], f * d[1], f * d[2]]);
+      out[0] += t[0]; out[1] += t[1]; out[2] += t[2];
+    }
+    return out;
+  };
+  const cross = (a: readonly number[], b: readonly number[]): [number, number, number] => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const omega: [number, number, number][] = [];
+  for (let i = 0; i < n; i++) omega.push(pairSum(i, (j, g) => cross(g, [v[3 * j] - v[3 * i], v[3 * j + 1] - v[3 * i + 1], v[3 * j + 2] - v[3 * i + 2]])));
+  const size = omega.map((w) => Math.hypot(...w));
+  for (let i = 0; i < n; i++) {
+    const eta = pairSum(i, (j, g) => [(size[j] - size[i]) * g[0], (size[j] - size[i]) * g[1], (size[j] - size[i]) * g[2]]);
+    const length = Math.hypot(...eta);
+    if (length === 0) continue;
+    const a = cross([eta[0] / length, eta[1] / length, eta[2] / length], omega[i]);
+    for (let k = 0; k < 3; k++) v[3 * i + k] += scale * a[k];
+  }
 }

@@ -106,7 +106,7 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     piston: scene.piston,
     solver: v.solver,
     dfsph: { densityTolerance: v.eta / 100, divergenceTolerance: v.etav / 100, maxIterations: v.maxiter },
-    pbf: { iterations: v.pbfiter, relaxation: v.pbfeps, artificialPressure: v.scorr, xsph: v.xsph },
+    pbf: { iterations: v.pbfiter, relaxation: v.pbfeps, artificialPressure: v.scorr, xsph: v.xsph, vorticity: v.vorticity },
   };
 }
 

@@ -24,6 +24,8 @@ export interface StepFeatures {
   readonly xsph: boolean;
   /** PBF: the artificial pressure s_corr (off when k = 0). */
   readonly artificialPressure: boolean;
+  /** PBF: the vorticity confinement (off when ε = 0). */
+  readonly vorticity: boolean;
 }
 
 export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatures {
@@ -39,5 +41,6 @@ export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatur
     artificialViscosity: solver !== 'pbf' && p.artificialViscosity > 0,
     xsph: pbf !== undefined && pbf.xsph > 0,
     artificialPressure: pbf !== undefined && pbf.artificialPressure > 0,
+    vorticity: pbf !== undefined && pbf.vorticity > 0,
   };
 }

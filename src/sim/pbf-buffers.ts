@@ -13,6 +13,8 @@ const STORAGE = GPUBufferUsage.STORAGE;
 export class PbfBuffers {
   readonly positions: readonly [GPUBuffer, GPUBuffer];
   readonly multipliers: GPUBuffer;
+  /** (ω, |ω|) per particle for the vorticity confinement (16 bytes a particle, made with the solver). */
+  readonly vorticity: GPUBuffer;
   readonly params: GPUBuffer;
 
   constructor(
@@ -23,6 +25,7 @@ export class PbfBuffers {
     this.positions = [positions('a'), positions('b')];
     // Also a vertex buffer: the pressure colour reads the step's pressure from its w.
     this.multipliers = registry.create({ label: 'pbf multipliers', size: count * VEC4_BYTES, usage: STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.VERTEX });
+    this.vorticity = registry.create({ label: 'pbf vorticity', size: count * VEC4_BYTES, usage: STORAGE });
     this.params = registry.create({ label: 'pbf params', size: PBF_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
   }
 
@@ -41,6 +44,6 @@ export class PbfBuffers {
   }
 
   destroy(): void {
-    for (const b of [...this.positions, this.multipliers, this.params]) this.registry.destroy(b);
+    for (const b of [...this.positions, this.multipliers, this.vorticity, this.params]) this.registry.destroy(b);
   }
 }

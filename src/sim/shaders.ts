@@ -34,6 +34,7 @@ import pbfPredict from '../../shaders/pbf-predict.wgsl?raw';
 import pbfLambda from '../../shaders/pbf-lambda.wgsl?raw';
 import pbfCorrect from '../../shaders/pbf-correct.wgsl?raw';
 import pbfVelocity from '../../shaders/pbf-velocity.wgsl?raw';
+import pbfVorticity from '../../shaders/pbf-vorticity.wgsl?raw';
 
 const PASS_SOURCES = {
   'grid-insert': gridInsert,
@@ -57,6 +58,7 @@ const PASS_SOURCES = {
   'pbf-lambda': pbfLambda,
   'pbf-correct': pbfCorrect,
   'pbf-velocity': pbfVelocity,
+  'pbf-vorticity': pbfVorticity,
 } as const;
 
 export type SimShaderName = keyof typeof PASS_SOURCES;
@@ -86,6 +88,7 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
   'pbf-lambda': PBF_LOOP,
   'pbf-correct': PBF_LOOP,
   'pbf-velocity': PBF_LOOP,
+  'pbf-vorticity': PBF_LOOP,
 };
 
 export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean } = {}): string {

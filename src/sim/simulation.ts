@@ -31,6 +31,7 @@ import { PbfBuffers } from './pbf-buffers.ts';
 import { PbfPredictPass } from './passes/pbf-predict.ts';
 import { PbfSolvePass } from './passes/pbf-solve.ts';
 import { PbfVelocityPass } from './passes/pbf-velocity.ts';
+import { PbfVorticityPass } from './passes/pbf-vorticity.ts';
 import { DfsphBudget } from './dfsph-budget.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
 import { dfsphSettings, pbfSettings, solverOf } from '../physics/parameters.ts';
@@ -157,7 +158,7 @@ function zeroWallTable(): ArrayBuffer {
  *   WCSPH: forces (pressure, viscosity, gravity, integration, walls)
  *   DFSPH: dfsph factor → divergence solve → non-pressure forces (v*) → density solve → dfsph integrate
  *   PBF:   (pbf predict before the front half, which then runs on the predicted positions)
- *          → pbf constraint (λ, Δp) × iterations → pbf velocity (XSPH)
+ *          → pbf constraint (λ, Δp) × iterations → pbf velocity (XSPH) → pbf vorticity (when ε > 0)
  * then timestep (the clock, and with adaptive stepping the next dt from GPU max-reductions).
  */
 export class Simulation {
@@ -294,7 +295,7 @@ export class Simulation {
   get features(): StepFeatures {
     const derived = stepFeatures(this.params, this.interactionCompiled);
     if (this.prune) return derived;
-    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, xsph: true, artificialPressure: true, adaptive: derived.adaptive };
+    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, xsph: true, artificialPressure: true, vorticity: true, adaptive: derived.adaptive };
   }
 
   /**
@@ -741,8 +742,13 @@ export class Simulation {
           ]),
         };
       case 'pbf': {
-        const [predict, solve, velocity] = await Promise.all([PbfPredictPass.create(d, f), PbfSolvePass.create(d, f, this.cellsPerH), PbfVelocityPass.create(d, f, this.cellsPerH)]);
-        return { before: [predict], after: [solve, velocity] };
+        const [predict, solve, velocity, vorticity] = await Promise.all([
+          PbfPredictPass.create(d, f),
+          PbfSolvePass.create(d, f, this.cellsPerH),
+          PbfVelocityPass.create(d, f, this.cellsPerH),
+          PbfVorticityPass.create(d, f, this.cellsPerH),
+        ]);
+        return { before: [predict], after: [solve, velocity, vorticity] };
       }
     }
   }

@@ -116,7 +116,7 @@ export const PBF_PARAMS = structLayout('PbfParams', [
   ['inverseKernelAtDeltaQ', 'f32'],
   ['xsph', 'f32'],
   ['decompression', 'f32'],
-  ['_pad0', 'f32'],
+  ['vorticity', 'f32'],
   ['_pad1', 'f32'],
   ['_pad2', 'f32'],
 ]);
@@ -286,7 +286,7 @@ export function packDfsphParams(
 export function packPbfParams(p: SphParameters, c: DerivedConstants): ArrayBuffer {
   const settings = pbfSettings(p);
   const constants = pbfConstants(settings, p.particleSpacing, p.smoothingRadius, c.particleMass, p.restDensity);
-  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompression: DECOMPRESSION_PER_STEP * p.restDensity, _pad0: 0, _pad1: 0, _pad2: 0 });
+  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompression: DECOMPRESSION_PER_STEP * p.restDensity, vorticity: settings.vorticity, _pad1: 0, _pad2: 0 });
 }
 
 /** Every struct the host packs or decodes, with the shader file that declares it (checked by tests, as uniforms). */

@@ -24,4 +24,15 @@ describe('GPU PBF step against the float64 reference', () => {
     expect(e.positionMaxRel).toBeLessThan(1e-4);
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
   });
+
+  // The vorticity confinement on (ε = 0.05 m/s), with XSPH off: the same tolerances;
+  // `vorticityChange` (float64, with against without) shows the term changed the velocities.
+  it('with the vorticity confinement (and without XSPH) they match too', async () => {
+    const e = await page().run<PbfStepErrors>(FIXTURE, 'pbfStepErrors', { steps: 2, vorticity: 0.05, xsph: 0 });
+    console.log('PBF with vorticity confinement:', JSON.stringify(e));
+    expect(e.vorticityChange).toBeGreaterThan(1e-3);
+    expect(e.densityMaxRel).toBeLessThan(1e-4);
+    expect(e.positionMaxRel).toBeLessThan(1e-4);
+    expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
 });

@@ -39,6 +39,7 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   expect(r.buffers.some((b) => b.startsWith('dfsph'))).toBe(dfsph);
   const pbf = f.solver === 'pbf';
   for (const label of ['pbf predict', 'pbf constraint', 'pbf velocity']) expect(r.passes.some((p) => p.label === label)).toBe(pbf);
+  expect(r.passes.some((p) => p.label === 'pbf vorticity')).toBe(pbf && f.vorticity);
   expect(r.buffers.some((b) => b.startsWith('pbf'))).toBe(pbf);
   if (pbf) expect(r.passes.some((p) => p.label === 'forces' || p.label === 'non-pressure forces')).toBe(false);
   for (const label of pipelines.filter((l) => l.startsWith('pbf correct['))) {
@@ -87,7 +88,7 @@ describe('each scene builds only what it declares', () => {
     ['wave-tank', { solver: 'dfsph', view: 'depth' }, true],
     ['dam-break', { solver: 'pbf' }, true],
     ['hydrostatic', { solver: 'pbf', xsph: 0, scorr: 0.1, walls: 'reflect' }, false],
-    ['wave-tank', { solver: 'pbf', view: 'depth' }, true],
+    ['wave-tank', { solver: 'pbf', view: 'depth', vorticity: 0 }, true],
   ];
   for (const [scene, overrides, render] of cases) {
     it(`${scene} ${JSON.stringify(overrides)}${render ? '' : ', compute only'}`, async () => {

@@ -145,6 +145,8 @@ const PBF_CASES: MatrixCase[] = [
   { name: 'PBF: 1 iteration a step', params: pbfWith({ iterations: 1 }), simTime: 0.08, maxSteps: 400 },
   { name: 'PBF: 20 iterations a step', params: pbfWith({ iterations: 20 }), simTime: 0.08, maxSteps: 400 },
   { name: 'PBF: the paper\'s artificial pressure k = 0.1', params: pbfWith({ artificialPressure: 0.1 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: no vorticity confinement', params: pbfWith({ vorticity: 0 }), simTime: 0.08, maxSteps: 400 },
+  { name: 'PBF: vorticity confinement ε = 1 m/s (10× the default)', params: pbfWith({ vorticity: 1 }), simTime: 0.08, maxSteps: 400 },
   { name: 'PBF: fixed dt = 1/30 s', params: { ...PBF, timeStepping: 'fixed', timeStep: 1 / 30 }, simTime: 0.5, maxSteps: 15 },
 ];
 
