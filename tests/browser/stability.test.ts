@@ -130,9 +130,12 @@ const pbfWith = (settings: Partial<PbfSettings>) => ({ ...PBF, pbf: { ...PBF_DEF
  * corrections, and a correction becomes velocity Δx/dt: 0.48 m/s of mean speed after 2.5 ms,
  * 40× the energy the start's compression holds at k = 200. Pre-stabilisation (Macklin et al.
  * 2014: the constraint projected on the positions before the prediction, moving both) would
- * take the noise back without velocity. Run as an expected failure, as DFSPH's.
+ * take the noise back without velocity. Run as an expected failure, as DFSPH's. And the
+ * vorticity confinement adds energy by construction (it gives back rotation the projection took):
+ * at 10× its default ε it created 64 % of the case's energy budget (at the default, every other
+ * PBF case, it stays within it).
  */
-const PBF_KNOWN_UNSTABLE = new Set(['PBF: dt at most 1e-4 s']);
+const PBF_KNOWN_UNSTABLE = new Set(['PBF: dt at most 1e-4 s', 'PBF: vorticity confinement ε = 1 m/s (10× the default)']);
 /**
  * PBF's pool settles compressed by ~g H dt²/(K h²) (src/physics/pbf.ts, K iterations: 2.5 % in
  * its corners at dt = 2.2 ms) and keeps the jitter of a position projection (5 cm/s).
