@@ -1,4 +1,6 @@
+import { fillBoxes } from '../../src/physics/fill.ts';
 import type { SphParameters } from '../../src/physics/parameters.ts';
+import { mulberry32 } from '../../src/physics/random.ts';
 import type { Box } from '../../src/physics/vec.ts';
 
 /**
@@ -32,4 +34,16 @@ export function damBreakSetup(options: { layers?: number; hOverSpacing?: number;
     domain: { min: [0, 0, 0], max: [4 * a, 3 * a, depth] },
   };
   return { params, fluid: [{ min: [0, 0, 0], max: [a, 2 * a, depth] }] };
+}
+
+/**
+ * The GPU-against-reference tests' particle set: `fluid` filled at `spacing` (seed 1234, jitter
+ * 0.1 s), with velocities uniform in ±speed per axis (seed 99).
+ */
+export function seededMovingBlock(fluid: readonly Box[], spacing: number, speed: number): { positions: Float32Array; velocities: Float32Array; count: number } {
+  const positions = fillBoxes(fluid, spacing, 1234, 0.1);
+  const count = positions.length / 3;
+  const random = mulberry32(99);
+  const velocities = new Float32Array(3 * count).map(() => (random() * 2 - 1) * speed);
+  return { positions, velocities, count };
 }
