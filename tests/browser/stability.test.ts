@@ -54,6 +54,21 @@ async function checkCase(page: TestPage, c: MatrixCase): Promise<void> {
   }
 }
 
+/**
+ * The benchmark's largest count (262,144 particles): the buffers, dispatch sizes and the solver's
+ * iteration budget at that size, for a few steps (a WCSPH step takes about 1.3 s there on
+ * SwiftShader, a DFSPH or PBF step 5–6 s; the energy is not tracked: its float64 start density
+ * alone would take longer than the steps).
+ */
+async function checkLarge(page: TestPage, solver: string, params: StabilityCase['params'], steps: number): Promise<void> {
+  const r = await page.run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: steps, params, energy: false });
+  console.log(`${solver} large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
+  expect(r.particles).toBeGreaterThan(250_000);
+  expect(r.steps).toBe(steps);
+  expect(r.finite).toBe(true);
+  expect(r.inside).toBe(true);
+}
+
 describe('stability on stiff and extreme cases (adaptive time step)', () => {
   const page = usePage();
 
@@ -61,13 +76,7 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
     it(c.name, () => checkCase(page(), c));
   }
 
-  it('the largest particle count of the benchmark (262,144) steps stably too', async () => {
-    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 25, energy: false });
-    console.log(`large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)} s`);
-    expect(r.particles).toBeGreaterThan(250_000);
-    expect(r.finite).toBe(true);
-    expect(r.inside).toBe(true);
-  });
+  it('the largest particle count of the benchmark (262,144) steps stably too', () => checkLarge(page(), 'WCSPH', {}, 6));
 });
 
 /**
@@ -106,13 +115,7 @@ describe('DFSPH stability on the same extreme cases (adaptive time step)', () =>
     else it(c.name, () => checkCase(page(), c));
   }
 
-  it('DFSPH: 262,144 particles step stably too', async () => {
-    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 5, params: DFSPH, energy: false });
-    console.log(`DFSPH large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
-    expect(r.particles).toBeGreaterThan(250_000);
-    expect(r.finite).toBe(true);
-    expect(r.inside).toBe(true);
-  });
+  it('DFSPH: 262,144 particles step stably too', () => checkLarge(page(), 'DFSPH', DFSPH, 2));
 });
 
 /**
@@ -161,11 +164,5 @@ describe('PBF stability on the same extreme cases (adaptive time step)', () => {
     else it(c.name, () => checkCase(page(), c));
   }
 
-  it('PBF: 262,144 particles step stably too', async () => {
-    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'large', particles: 262_144, maxSteps: 5, params: PBF, energy: false });
-    console.log(`PBF large: ${r.particles} particles, ${r.steps} steps, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s`);
-    expect(r.particles).toBeGreaterThan(250_000);
-    expect(r.finite).toBe(true);
-    expect(r.inside).toBe(true);
-  });
+  it('PBF: 262,144 particles step stably too', () => checkLarge(page(), 'PBF', PBF, 2));
 });
