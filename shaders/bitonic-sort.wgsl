@@ -6,8 +6,6 @@
 struct BitonicStage {
   j: u32,     // distance between the two elements compared
   k: u32,     // size of the bitonic sequences being merged
-  _pad0: u32,
-  _pad1: u32,
 }
 
 @group(0) @binding(0) var<uniform> stage: BitonicStage;

@@ -2,7 +2,7 @@
 // Each pass file declares `@group(0) @binding(0) var<uniform> params: SimParams;` itself; the
 // functions below read it (WGSL module-scope names may be used before their declaration).
 
-// Host layout: SIM_PARAMS in src/sim/uniforms.ts (tested against this declaration).
+// Host layout: SIM_PARAMS in src/sim/uniforms.ts (reflected from this declaration).
 struct SimParams {
   gridOrigin: vec3f,
   cellSize: f32,

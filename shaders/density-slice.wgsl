@@ -5,7 +5,7 @@
 // their sorted order), on the colour map of ρ/ρ0 − 1 in ± slice.range; transparent where the density
 // is below a tenth of ρ0 (outside the water).
 
-// Host layout: DENSITY_SLICE in src/render/uniforms.ts.
+// Host layout: DENSITY_SLICE in src/render/uniforms.ts, reflected from this declaration.
 struct DensitySlice {
   origin: vec3f,      // the grid's corner [m]
   cellSize: f32,

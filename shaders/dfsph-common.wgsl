@@ -1,7 +1,7 @@
 // Shared by the DFSPH passes (src/physics/dfsph.ts, src/reference/dfsph.ts): their uniforms and the
 // loop control of one solve.
 
-// Host layout: DFSPH_PARAMS in src/sim/uniforms.ts.
+// Host layout: DFSPH_PARAMS in src/sim/uniforms.ts, reflected from this declaration.
 struct DfsphParams {
   workgroups: vec2u,        // one thread per particle, as the host folds the dispatch (x, y)
   iterationLimit: vec2u,    // corrections the host encoded per step (divergence, density): at most maxIterations
@@ -14,8 +14,6 @@ struct DfsphParams {
   chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (chebyshevWeight)
   neighbourBound: f32,      // n_max: above it α' is scaled by n_max/n_i (jacobiNeighbourBound)
   decompression: f32,       // β ρ0 [kg/m³]: the most density the density solve takes back in a step
-  _pad0: f32,
-  _pad1: f32,
 }
 
 

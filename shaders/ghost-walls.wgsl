@@ -4,7 +4,7 @@
 // d1). Closer than d0, D is held at D(d0) and the force is zero. Included (with its bind group 1)
 // only in the variants compiled with GHOST_WALLS; the others include ghost-walls-off.wgsl.
 
-// Host layout: WALL_TABLE in src/sim/uniforms.ts.
+// Host layout: WALL_TABLE in src/sim/uniforms.ts, reflected from this declaration.
 struct WallTable {
   range: vec4f,                         // x: d0 [m], y: 1/(h − d0) [1/m]
   density: array<vec4f, 16>,            // D [1/m³], four samples to an element

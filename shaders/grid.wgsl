@@ -3,7 +3,7 @@
 // how many (colorMap: 1 blue … 4 or more red); empty voxels draw nothing. Over the finished
 // image, without depth: the grid the insert filled and the sort indexed.
 
-// Host layout: GRID_VIEW in src/render/uniforms.ts.
+// Host layout: GRID_VIEW in src/render/uniforms.ts, reflected from this declaration.
 struct GridView {
   origin: vec3f,
   cellSize: f32,

@@ -15,30 +15,6 @@
 @group(0) @binding(9) var<storage, read_write> inspectedNeighbours: array<vec2u>;  // (slot, id)
 @group(0) @binding(10) var<storage, read> startVelocities: array<vec4f>;  // the step's start, sorted
 
-// Host layout: INSPECTION in src/sim/uniforms.ts.
-struct Inspection {
-  id: u32,                      // written by the host: the particle to inspect
-  slot: u32,                    // its index after the sort (NOT_FOUND until the pass finds it)
-  listed: u32,                  // neighbours within h the density pass found (> capacity: the list overflowed)
-  recorded: u32,                // of those, how many inspectedNeighbours holds
-  voxel: vec3i,                 // the grid voxel it was sorted into
-  searchRadius: i32,            // voxels searched on each side
-  gridOrigin: vec3f,
-  cellSize: f32,
-  position: vec3f,              // at the step's start [m]
-  h: f32,
-  velocity: vec3f,              // at the step's start [m/s]
-  density: f32,                 // [kg/m³]
-  pressureAcceleration: vec3f,  // [m/s²]
-  pressure: f32,                // the equation of state's p [Pa] (WCSPH)
-  viscosityAcceleration: vec3f,
-  dt: f32,                      // the next step's dt [s]
-  artificialAcceleration: vec3f,
-  solver: u32,                  // 0 WCSPH, 1 DFSPH, 2 PBF
-  gravity: vec3f,
-  pushAcceleration: vec3f,
-}
-
 // PBF: the sorted velocities are the predicted ones, v* = v + dt (g + push).
 override PBF: bool = false;
 

@@ -7,30 +7,6 @@
 //              voxel and the block of voxels searched, and one arrow per acceleration term.
 // Drawn without depth, lines over markers: the particles inside the water are what it shows.
 
-// Host layout: INSPECTION in src/sim/uniforms.ts (declared in shaders/inspect.wgsl).
-struct Inspection {
-  id: u32,
-  slot: u32,
-  listed: u32,
-  recorded: u32,
-  voxel: vec3i,
-  searchRadius: i32,
-  gridOrigin: vec3f,
-  cellSize: f32,
-  position: vec3f,
-  h: f32,
-  velocity: vec3f,
-  density: f32,
-  pressureAcceleration: vec3f,
-  pressure: f32,
-  viscosityAcceleration: vec3f,
-  dt: f32,
-  artificialAcceleration: vec3f,
-  solver: u32,
-  gravity: vec3f,
-  pushAcceleration: vec3f,
-}
-
 @group(1) @binding(0) var<storage, read> inspection: Inspection;
 @group(1) @binding(1) var<storage, read> inspectedNeighbours: array<vec2u>;  // (slot, id)
 @group(1) @binding(2) var<storage, read> positions: array<vec4f>;            // current, sorted

@@ -1,7 +1,7 @@
 // Shared by the PBF passes (src/physics/pbf.ts, src/reference/pbf.ts): their uniforms, the
 // artificial pressure, and the walls' position projection.
 
-// Host layout: PBF_PARAMS in src/sim/uniforms.ts.
+// Host layout: PBF_PARAMS in src/sim/uniforms.ts, reflected from this declaration.
 struct PbfParams {
   epsilon: f32,                 // ε of λ_i = −C_i / (Σ |∇C|² + ε) [1/m²]
   artificialPressureScale: f32, // k / D_rest [m²]: s_corr = −scale (W/W(Δq))ⁿ
@@ -9,8 +9,6 @@ struct PbfParams {
   xsph: f32,                    // c of the XSPH smoothing
   decompression: f32,           // β ρ0 [kg/m³]: the most density the constraint takes back in a step
   vorticity: f32,               // ε of the vorticity confinement [m/s] (0: off)
-  _pad1: f32,
-  _pad2: f32,
 }
 
 // n of s_corr (ARTIFICIAL_PRESSURE_EXPONENT in src/physics/pbf.ts).

@@ -11,9 +11,6 @@
 
 struct ScanLevel {
   count: u32,   // values at this level
-  _pad0: u32,
-  _pad1: u32,
-  _pad2: u32,
 }
 
 override CHUNK: u32 = 128u;

@@ -1,6 +1,6 @@
 // Shared by the render passes: camera, G-buffer size and shading parameters.
 
-// Host layout: RENDER_PARAMS in src/render/uniforms.ts (tested against this declaration).
+// Host layout: RENDER_PARAMS in src/render/uniforms.ts (reflected from this declaration).
 struct RenderParams {
   view: mat4x4f,
   projection: mat4x4f,

@@ -1,12 +1,15 @@
 /**
- * Host-side layout of a WGSL struct in a uniform buffer, written once per struct and checked against
- * the WGSL declaration by tests (tests/unit/uniform-layouts.test.ts parses the shader's struct, and
- * tests/browser/uniform-layouts.test.ts reads every field back on the GPU).
+ * Host-side layout of a WGSL struct, reflected from the struct's one declaration — the WGSL's — so
+ * that a field is added, moved or retyped in one place. `reflectStruct(code, name)` reads the
+ * declaration from the shader source; tests check the offsets against the spec's table
+ * (tests/unit/uniform-layouts.test.ts) and read every field back on the GPU
+ * (tests/browser/uniform-layouts.test.ts).
  *
  * Offsets follow the WGSL alignment rules (WGSL spec, "Alignment and Size"): scalars align to 4,
  * vec2 to 8, vec3 and vec4 to 16 (a vec3 is 12 bytes, so a scalar may follow it in the same 16),
  * mat4x4f to 16 (64 bytes, column-major, as gl-matrix stores it), array<vec4f, N> to 16 (16N bytes);
- * the struct's size is rounded up to its largest alignment.
+ * the struct's size is rounded up to its largest alignment. The padding is implicit, as in WGSL:
+ * no struct declares pad fields, and `pack` leaves the gaps zero.
  */
 export type WgslScalarType = 'f32' | 'u32' | 'i32';
 export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f' | `array<vec4f, ${number}>`;
@@ -19,12 +22,13 @@ export interface FieldLayout {
   readonly scalar: WgslScalarType;
 }
 
-export interface StructLayout<Name extends string> {
+export interface StructLayout<Name extends string = string> {
   readonly name: string;
   readonly size: number;
   readonly fields: readonly FieldLayout[];
-  readonly byName: Readonly<Record<Name, FieldLayout>>;
-  /** Packs values into a new ArrayBuffer of `size` bytes. Every field must be given. */
+  /** The field called `name`; an error names the struct's fields when there is none. */
+  field(name: Name): FieldLayout;
+  /** Packs values into a new ArrayBuffer of `size` bytes. Every field must be given, and nothing else. */
   pack(values: Readonly<Record<Name, number | ArrayLike<number>>>): ArrayBuffer;
 }
 
@@ -60,13 +64,18 @@ export function structLayout<const Name extends string>(
     maxAlign = Math.max(maxAlign, shape.align);
   }
   const size = roundUp(offset, maxAlign);
-  const byName = Object.fromEntries(laidOut.map((f) => [f.name, f])) as Record<Name, FieldLayout>;
+  const byName = new Map(laidOut.map((f) => [f.name, f]));
   return {
     name,
     size,
     fields: laidOut,
-    byName,
+    field(fieldName) {
+      const found = byName.get(fieldName);
+      if (!found) throw new Error(`${name} has no field ${fieldName} (its fields: ${laidOut.map((f) => f.name).join(', ')})`);
+      return found;
+    },
     pack(values) {
+      for (const key of Object.keys(values)) if (!byName.has(key)) throw new Error(`${name} has no field ${key}`);
       const buffer = new ArrayBuffer(size);
       const view = new DataView(buffer);
       for (const field of laidOut) {
@@ -87,4 +96,52 @@ export function structLayout<const Name extends string>(
       return buffer;
     },
   };
+}
+
+/** One field of a WGSL struct declaration, its type spelled as the host layout spells it. */
+export interface WgslStructField {
+  readonly name: string;
+  readonly type: string;
+}
+
+/** The fields of `struct structName { … }` in a WGSL source, in order (comments ignored). */
+export function wgslStructFields(code: string, structName: string): WgslStructField[] {
+  const uncommented = code.replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+  const match = new RegExp(`\\bstruct\\s+${structName}\\s*\\{([^}]*)\\}`).exec(uncommented);
+  if (!match) throw new Error(`struct ${structName} is not declared in the shader`);
+  // Split on the commas between fields, not those inside array<T, N>.
+  return match[1]
+    .split(/,(?![^<]*>)/)
+    .map((f) => f.trim())
+    .filter((f) => f.length > 0)
+    .map((f) => {
+      // @align and @size would move the offsets the spec's rules give: the host does not lay them out.
+      if (f.startsWith('@')) throw new Error(`struct ${structName}: the host does not lay out attributes ("${f}")`);
+      const m = /^(\w+)\s*:\s*([\w<>, ]+)$/.exec(f);
+      if (!m) throw new Error(`cannot read field "${f}" of struct ${structName}`);
+      return { name: m[1], type: normaliseType(m[2]) };
+    });
+}
+
+/**
+ * vec3<f32> → vec3f, mat4x4<f32> → mat4x4f, atomic<u32> → u32 (the host sees its bits), so that
+ * every spelling maps to one WgslFieldType.
+ */
+function normaliseType(type: string): string {
+  const t = type.replace(/\s+/g, ' ').trim();
+  const vec = /^vec([234])<(f32|u32|i32)>$/.exec(t);
+  if (vec) return `vec${vec[1]}${vec[2][0]}`;
+  if (t === 'atomic<u32>' || t === 'atomic<i32>') return t.slice(7, 10);
+  return t === 'mat4x4<f32>' ? 'mat4x4f' : t;
+}
+
+const FIELD_TYPE = /^(f32|u32|i32|vec[234][fui]|mat4x4f|array<vec4f, \d+>)$/;
+
+/** The host layout of `struct structName` as the WGSL source declares it. */
+export function reflectStruct(code: string, structName: string): StructLayout {
+  const fields = wgslStructFields(code, structName).map(({ name, type }) => {
+    if (!FIELD_TYPE.test(type)) throw new Error(`struct ${structName}: the host cannot lay out ${name}: ${type}`);
+    return [name, type as WgslFieldType] as const;
+  });
+  return structLayout(structName, fields);
 }

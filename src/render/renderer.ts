@@ -16,7 +16,7 @@ import { InspectorPass } from './passes/inspector.ts';
 import { GridPass, type GridSource } from './passes/grid.ts';
 import { DensitySlicePass, type SliceSource } from './passes/density-slice.ts';
 import type { ParticleSource } from './types.ts';
-import { RENDER_PARAMS, type RenderParamValues } from './uniforms.ts';
+import { RENDER_PARAMS } from './uniforms.ts';
 
 /** How the raw depth is smoothed: curvature flow (van der Laan et al. 2009) or the narrow-range filter (Truong & Yuksel 2018). */
 export type SmoothingMethod = 'curvature-flow' | 'narrow-range';
@@ -443,7 +443,7 @@ export class Renderer {
     const inverseView = mat4.invert(mat4.create(), c.view);
     if (!inverseView) throw new Error('the view matrix is singular');
     const lightCamera = lightView(frame.domain);
-    const values: RenderParamValues = {
+    const values = {
         view: c.view,
         projection: c.projection,
         inverseProjection: c.inverseProjection,

@@ -11,6 +11,7 @@ import environment from '../../shaders/environment.wgsl?raw';
 import narrowRange from '../../shaders/narrow-range.wgsl?raw';
 import spray from '../../shaders/spray.wgsl?raw';
 import inspector from '../../shaders/inspector.wgsl?raw';
+import inspection from '../../shaders/inspection.wgsl?raw';
 import grid from '../../shaders/grid.wgsl?raw';
 import densitySlice from '../../shaders/density-slice.wgsl?raw';
 import kernelShapes from '../../shaders/kernel-shapes.wgsl?raw';
@@ -20,10 +21,11 @@ const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curva
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 
-/** Functions generated from TypeScript that a pass's WGSL calls. */
+/** What a pass's WGSL calls or reads beyond render-common.wgsl: functions generated from TypeScript, shared declarations. */
 const GENERATED: Partial<Record<RenderShaderName, string>> = {
   spheres: COLOR_MAP_WGSL,
-  inspector: ARROW_COLOR_WGSL,
+  // The overlay reads the struct the simulation's inspect pass writes (shaders/inspection.wgsl).
+  inspector: `${ARROW_COLOR_WGSL}${inspection}`,
   grid: COLOR_MAP_WGSL,
   // The slice sums the simulation's kernels (shaders/kernel-shapes.wgsl, shared with its passes).
   'density-slice': `${COLOR_MAP_WGSL}${kernelShapes}`,

@@ -16,6 +16,7 @@ import density from '../../shaders/density.wgsl?raw';
 import forces from '../../shaders/forces.wgsl?raw';
 import forceTerms from '../../shaders/force-terms.wgsl?raw';
 import inspect from '../../shaders/inspect.wgsl?raw';
+import inspection from '../../shaders/inspection.wgsl?raw';
 import timestep from '../../shaders/timestep.wgsl?raw';
 import ghostWalls from '../../shaders/ghost-walls.wgsl?raw';
 import ghostWallsOff from '../../shaders/ghost-walls-off.wgsl?raw';
@@ -66,7 +67,7 @@ export type SimShaderName = keyof typeof PASS_SOURCES;
 export const SIM_SHADER_NAMES = Object.keys(PASS_SOURCES) as SimShaderName[];
 
 /** The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their stub. */
-type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common' | 'pbf-common';
+type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common' | 'pbf-common' | 'inspection';
 
 const NEIGHBOUR_LOOP: readonly Part[] = ['common', 'neighbour-rows', 'walls'];
 const DFSPH_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'dfsph-common', 'neighbour-visit'];
@@ -79,7 +80,7 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
   'bitonic-sort': [],
   density: NEIGHBOUR_LOOP,
   forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'wall-contact'],
-  inspect: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms'],
+  inspect: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'inspection'],
   'dfsph-factor': DFSPH_LOOP,
   'dfsph-error': DFSPH_LOOP,
   'dfsph-apply': DFSPH_LOOP,
@@ -101,6 +102,7 @@ export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boo
     'wall-contact': wallContact,
     'dfsph-common': dfsphCommon,
     'pbf-common': pbfCommon,
+    inspection,
   };
   const parts = [dispatch, ...(PARTS[name] ?? ['common']).map((part) => sources[part])];
   return `${parts.join('\n')}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;

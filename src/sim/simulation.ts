@@ -830,7 +830,7 @@ export class Simulation {
    */
   private writeTimeStep(): void {
     const dt = this.params.timeStepping === 'fixed' ? this.params.timeStep : initialTimeStep(this.params);
-    this.device.queue.writeBuffer(this.stepState, STEP_STATE.byName.dt.offset, new Float32Array([dt]));
+    this.device.queue.writeBuffer(this.stepState, STEP_STATE.field('dt').offset, new Float32Array([dt]));
   }
 
   private uploadParticles(positions: Float32Array, velocities?: Float32Array): void {

@@ -30,8 +30,8 @@ export interface SolveStats {
 
 export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
   const view = new DataView(bytes);
-  const f = (name: keyof typeof STEP_STATE.byName) => view.getFloat32(STEP_STATE.byName[name].offset, true);
-  const u = (name: keyof typeof STEP_STATE.byName) => view.getUint32(STEP_STATE.byName[name].offset, true);
+  const f = (name: string) => view.getFloat32(STEP_STATE.field(name).offset, true);
+  const u = (name: string) => view.getUint32(STEP_STATE.field(name).offset, true);
   return {
     dt: f('dt'),
     time: f('time'),

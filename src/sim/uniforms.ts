@@ -1,4 +1,11 @@
-import { structLayout } from '../gpu/struct-layout.ts';
+import { reflectStruct } from '../gpu/struct-layout.ts';
+import commonWgsl from '../../shaders/common.wgsl?raw';
+import inspectionWgsl from '../../shaders/inspection.wgsl?raw';
+import dfsphCommonWgsl from '../../shaders/dfsph-common.wgsl?raw';
+import pbfCommonWgsl from '../../shaders/pbf-common.wgsl?raw';
+import ghostWallsWgsl from '../../shaders/ghost-walls.wgsl?raw';
+import prefixSumWgsl from '../../shaders/prefix-sum.wgsl?raw';
+import bitonicSortWgsl from '../../shaders/bitonic-sort.wgsl?raw';
 import { pbfConstants } from '../physics/pbf.ts';
 import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
@@ -8,143 +15,21 @@ import type { GridSpec } from '../physics/grid.ts';
 import { artificialViscosityScale } from '../physics/state-equation.ts';
 
 /** Host layout of `struct SimParams` in shaders/common.wgsl. */
-export const SIM_PARAMS = structLayout('SimParams', [
-  ['gridOrigin', 'vec3f'],
-  ['cellSize', 'f32'],
-  ['gridDims', 'vec3u'],
-  ['cellCount', 'u32'],
-  ['domainMin', 'vec3f'],
-  ['particleCount', 'u32'],
-  ['domainMax', 'vec3f'],
-  ['h', 'f32'],
-  ['gravity', 'vec3f'],
-  ['h2', 'f32'],
-  ['invH', 'f32'],
-  ['mass', 'f32'],
-  ['restDensity', 'f32'],
-  ['stiffness', 'f32'],
-  ['restPressure', 'f32'],
-  ['viscosity', 'f32'],
-  ['maxDt', 'f32'],
-  ['restitution', 'f32'],
-  ['poly6Scaled', 'f32'],
-  ['spikyGradScaled', 'f32'],
-  ['viscLaplacianScaled', 'f32'],
-  ['minPressure', 'f32'],
-  ['interactionPoint', 'vec3f'],
-  ['interactionRadius', 'f32'],
-  ['interactionVelocity', 'vec3f'],
-  ['interactionStrength', 'f32'],
-  ['pistonAmplitude', 'f32'],
-  ['pistonOmega', 'f32'],
-  ['soundSpeed', 'f32'],
-  ['kinematicViscosity', 'f32'],
-  ['artificialViscosity', 'f32'],
-  ['wallInset', 'f32'],
-  ['neighbourStride', 'u32'],
-  ['cubicScaled', 'f32'],
-]);
-
+export const SIM_PARAMS = reflectStruct(commonWgsl, 'SimParams');
 /** Host layout of `struct StepState` in shaders/common.wgsl (a storage buffer the host reads back). */
-export const STEP_STATE = structLayout('StepState', [
-  ['dt', 'f32'],
-  ['time', 'f32'],
-  ['timeCompensation', 'f32'],
-  ['pistonTime', 'f32'],
-  ['steps', 'u32'],
-  ['escaped', 'u32'],
-  ['nonFinite', 'u32'],
-  ['limitedBy', 'u32'],
-  ['divergenceIterations', 'u32'],
-  ['densityIterations', 'u32'],
-  ['divergenceError', 'f32'],
-  ['densityError', 'f32'],
-  ['divergenceIterationsTotal', 'u32'],
-  ['densityIterationsTotal', 'u32'],
-  ['divergenceUnconverged', 'u32'],
-  ['densityUnconverged', 'u32'],
-]);
-
-/**
- * Host layout of `struct Inspection` in shaders/inspect.wgsl: one particle's values from the last
- * step, written by the inspect pass (the host writes `id` and reads the rest back).
- */
-export const INSPECTION = structLayout('Inspection', [
-  ['id', 'u32'],
-  ['slot', 'u32'],
-  ['listed', 'u32'],
-  ['recorded', 'u32'],
-  ['voxel', 'vec3i'],
-  ['searchRadius', 'i32'],
-  ['gridOrigin', 'vec3f'],
-  ['cellSize', 'f32'],
-  ['position', 'vec3f'],
-  ['h', 'f32'],
-  ['velocity', 'vec3f'],
-  ['density', 'f32'],
-  ['pressureAcceleration', 'vec3f'],
-  ['pressure', 'f32'],
-  ['viscosityAcceleration', 'vec3f'],
-  ['dt', 'f32'],
-  ['artificialAcceleration', 'vec3f'],
-  ['solver', 'u32'],
-  ['gravity', 'vec3f'],
-  ['pushAcceleration', 'vec3f'],
-]);
-
+export const STEP_STATE = reflectStruct(commonWgsl, 'StepState');
+/** Host layout of `struct Inspection` in shaders/inspection.wgsl (the host writes `id` and reads the rest back). */
+export const INSPECTION = reflectStruct(inspectionWgsl, 'Inspection');
 /** Host layout of `struct DfsphParams` in shaders/dfsph-common.wgsl (DFSPH scenes only). */
-export const DFSPH_PARAMS = structLayout('DfsphParams', [
-  ['workgroups', 'vec2u'],
-  ['iterationLimit', 'vec2u'],
-  ['densityTolerance', 'f32'],
-  ['divergenceTolerance', 'f32'],
-  ['warmStartDensity', 'f32'],
-  ['surfaceDensity', 'f32'],
-  ['relaxation', 'f32'],
-  ['warmStartDivergence', 'f32'],
-  ['chebyshevRho', 'f32'],
-  ['neighbourBound', 'f32'],
-  ['decompression', 'f32'],
-  ['_pad0', 'f32'],
-  ['_pad1', 'f32'],
-]);
-
+export const DFSPH_PARAMS = reflectStruct(dfsphCommonWgsl, 'DfsphParams');
 /** Host layout of `struct PbfParams` in shaders/pbf-common.wgsl. */
-export const PBF_PARAMS = structLayout('PbfParams', [
-  ['epsilon', 'f32'],
-  ['artificialPressureScale', 'f32'],
-  ['inverseKernelAtDeltaQ', 'f32'],
-  ['xsph', 'f32'],
-  ['decompression', 'f32'],
-  ['vorticity', 'f32'],
-  ['_pad1', 'f32'],
-  ['_pad2', 'f32'],
-]);
-
+export const PBF_PARAMS = reflectStruct(pbfCommonWgsl, 'PbfParams');
 /** Host layout of `struct WallTable` in shaders/ghost-walls.wgsl. */
-export const WALL_TABLE = structLayout('WallTable', [
-  ['range', 'vec4f'],
-  ['density', 'array<vec4f, 16>'],
-  ['force', 'array<vec4f, 16>'],
-  ['quadrantDensity', 'array<vec4f, 1024>'],
-  ['quadrantForce', 'array<vec4f, 1024>'],
-]);
-
+export const WALL_TABLE = reflectStruct(ghostWallsWgsl, 'WallTable');
 /** Host layout of `struct ScanLevel` in shaders/prefix-sum.wgsl. */
-export const SCAN_LEVEL = structLayout('ScanLevel', [
-  ['count', 'u32'],
-  ['_pad0', 'u32'],
-  ['_pad1', 'u32'],
-  ['_pad2', 'u32'],
-]);
-
+export const SCAN_LEVEL = reflectStruct(prefixSumWgsl, 'ScanLevel');
 /** Host layout of `struct BitonicStage` in shaders/bitonic-sort.wgsl. */
-export const BITONIC_STAGE = structLayout('BitonicStage', [
-  ['j', 'u32'],
-  ['k', 'u32'],
-  ['_pad0', 'u32'],
-  ['_pad1', 'u32'],
-]);
+export const BITONIC_STAGE = reflectStruct(bitonicSortWgsl, 'BitonicStage');
 
 /**
  * The kernels' factors in terms of q = r/h, for float32: the paper's forms carry h⁹ and h⁶, which
@@ -277,8 +162,6 @@ export function packDfsphParams(
     chebyshevRho: CHEBYSHEV_RHO,
     neighbourBound: jacobiNeighbourBound(p.smoothingRadius, p.particleSpacing),
     decompression: DECOMPRESSION_PER_STEP * p.restDensity,
-    _pad0: 0,
-    _pad1: 0,
   });
 }
 
@@ -286,7 +169,7 @@ export function packDfsphParams(
 export function packPbfParams(p: SphParameters, c: DerivedConstants): ArrayBuffer {
   const settings = pbfSettings(p);
   const constants = pbfConstants(settings, p.particleSpacing, p.smoothingRadius, c.particleMass, p.restDensity);
-  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompression: DECOMPRESSION_PER_STEP * p.restDensity, vorticity: settings.vorticity, _pad1: 0, _pad2: 0 });
+  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompression: DECOMPRESSION_PER_STEP * p.restDensity, vorticity: settings.vorticity });
 }
 
 /** Every struct the host packs or decodes, with the shader file that declares it (checked by tests, as uniforms). */
@@ -298,5 +181,5 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: WALL_TABLE, shader: 'ghost-walls.wgsl' },
   { layout: DFSPH_PARAMS, shader: 'dfsph-common.wgsl' },
   { layout: PBF_PARAMS, shader: 'pbf-common.wgsl' },
-  { layout: INSPECTION, shader: 'inspect.wgsl' },
+  { layout: INSPECTION, shader: 'inspection.wgsl' },
 ] as const;

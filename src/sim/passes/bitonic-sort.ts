@@ -53,7 +53,7 @@ export class BitonicSortPass implements SimStage {
     const stages = bitonicStages(p.paddedCount);
     this.stageCount = stages.length;
     const data = new Uint8Array(Math.max(1, stages.length) * this.stride);
-    stages.forEach(({ j, k }, s) => data.set(new Uint8Array(BITONIC_STAGE.pack({ j, k, _pad0: 0, _pad1: 0 })), s * this.stride));
+    stages.forEach(({ j, k }, s) => data.set(new Uint8Array(BITONIC_STAGE.pack({ j, k })), s * this.stride));
     this.registry.destroy(this.stageUniforms);
     this.stageUniforms = this.registry.createWithData('bitonic stages', data, GPUBufferUsage.UNIFORM);
     this.writeKeys.bind({ params: r.params, positions: p.current.positions, keys: p.sortedKeys, values: p.sortedSource });

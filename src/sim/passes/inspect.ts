@@ -43,12 +43,12 @@ export interface Inspection {
 /** Decodes the inspection buffer and its neighbour list; null when the particle was not found. */
 export function decodeInspection(header: ArrayBuffer, neighbours: Uint32Array): Inspection | null {
   const view = new DataView(header);
-  const field = INSPECTION.byName;
-  const u = (name: keyof typeof field) => view.getUint32(field[name].offset, true);
-  const f = (name: keyof typeof field) => view.getFloat32(field[name].offset, true);
-  const v3 = (name: keyof typeof field, int = false): Vec3 => {
-    const at = field[name].offset;
-    const read = (k: number) => (int ? view.getInt32(at + 4 * k, true) : view.getFloat32(at + 4 * k, true));
+  const at = (name: string) => INSPECTION.field(name).offset;
+  const u = (name: string) => view.getUint32(at(name), true);
+  const f = (name: string) => view.getFloat32(at(name), true);
+  const v3 = (name: string, int = false): Vec3 => {
+    const start = at(name);
+    const read = (k: number) => (int ? view.getInt32(start + 4 * k, true) : view.getFloat32(start + 4 * k, true));
     return [read(0), read(1), read(2)];
   };
   if (u('slot') === NOT_FOUND) return null;
@@ -66,7 +66,7 @@ export function decodeInspection(header: ArrayBuffer, neighbours: Uint32Array): 
     id: u('id'),
     slot: u('slot'),
     voxel: v3('voxel', true),
-    searchRadius: view.getInt32(field.searchRadius.offset, true),
+    searchRadius: view.getInt32(at('searchRadius'), true),
     gridOrigin: v3('gridOrigin'),
     cellSize: f('cellSize'),
     h: f('h'),
@@ -134,8 +134,8 @@ export class InspectPass implements SimStage {
   /** Inspects particle `id` from the next encode on (nothing is found until then). */
   select(id: number): void {
     const header = new Uint32Array(INSPECTION.size / 4);
-    header[INSPECTION.byName.id.offset / 4] = id;
-    header[INSPECTION.byName.slot.offset / 4] = NOT_FOUND;
+    header[INSPECTION.field('id').offset / 4] = id;
+    header[INSPECTION.field('slot').offset / 4] = NOT_FOUND;
     this.device.queue.writeBuffer(this.buffer, 0, header);
   }
 

@@ -38,7 +38,7 @@ export class PrefixSumPass implements SimStage {
     for (const b of this.levelUniforms) this.registry.destroy(b);
     this.sizes = r.grid.scanSizes;
     this.levelUniforms = this.sizes.map((count, l) =>
-      this.registry.createWithData(`scan level ${l}`, SCAN_LEVEL.pack({ count, _pad0: 0, _pad1: 0, _pad2: 0 }), GPUBufferUsage.UNIFORM),
+      this.registry.createWithData(`scan level ${l}`, SCAN_LEVEL.pack({ count }), GPUBufferUsage.UNIFORM),
     );
     const groups = this.sizes.map((_, l) => ({ level: this.levelUniforms[l], data: l === 0 ? r.grid.cellStart : r.grid.scanTotals[l - 1], chunkTotals: r.grid.scanTotals[l] }));
     this.scan.bind(...groups);
