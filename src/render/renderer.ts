@@ -16,6 +16,7 @@ import { InspectorPass } from './passes/inspector.ts';
 import { GridPass, type GridSource } from './passes/grid.ts';
 import { DensitySlicePass, type SliceSource } from './passes/density-slice.ts';
 import type { ParticleSource } from './types.ts';
+import type { RenderFrame, RenderPass } from './frame.ts';
 import { RENDER_PARAMS } from './uniforms.ts';
 
 /** How the raw depth is smoothed: curvature flow (van der Laan et al. 2009) or the narrow-range filter (Truong & Yuksel 2018). */
@@ -262,26 +263,39 @@ export class Renderer {
     return this.settings;
   }
 
+  /**
+   * A frame's passes in order, each with the features that turn it on: the one list both
+   * `encode` and `passLabels` read. The overlays are built the first time they are shown.
+   */
+  private stages(): { readonly pass: RenderPass | undefined; readonly on: (n: RenderFeatures, coarse: boolean) => boolean }[] {
+    return [
+      { pass: this.rect, on: () => true },
+      { pass: this.spheres, on: () => true },
+      { pass: this.spheres.thickness, on: (n) => n.thickness },
+      { pass: this.spheres.lightThickness, on: (n) => n.shadow },
+      { pass: this.resample.downsample, on: (_, coarse) => coarse },
+      { pass: this.flow, on: (n) => n.flow },
+      { pass: this.resample.upsample, on: (_, coarse) => coarse },
+      { pass: this.narrowRange, on: (n) => n.narrowRange },
+      { pass: this.environment, on: (n) => n.environment },
+      { pass: this.shade, on: () => true },
+      { pass: this.shade.spray, on: (n) => n.spray },
+      { pass: this.slicePass, on: (n) => n.slice },
+      { pass: this.gridPass, on: (n) => n.grid },
+      { pass: this.inspector, on: (n) => n.inspector },
+    ];
+  }
+
+  /** The passes a frame of the current settings encodes, in order (with the last frame's flow plan). */
+  private framePasses(plan: FlowPlan): RenderPass[] {
+    const n = renderFeatures(this.settings);
+    const coarse = n.flow && plan.iterations > 0 && plan.scale < 1;
+    return this.stages().flatMap(({ pass, on }) => (pass && on(n, coarse) ? [pass] : []));
+  }
+
   /** Labels of the passes a frame encodes with the current settings, in order. */
   get passLabels(): string[] {
-    const n = renderFeatures(this.settings);
-    const coarse = n.flow && this.plan.scale < 1;
-    return [
-      'fluid-rect',
-      'spheres',
-      ...(n.thickness ? ['thickness'] : []),
-      ...(n.shadow ? ['light-thickness'] : []),
-      ...(coarse ? ['flow-downsample'] : []),
-      ...(n.flow ? ['curvature-flow'] : []),
-      ...(coarse ? ['flow-upsample'] : []),
-      ...(n.narrowRange ? ['narrow-range'] : []),
-      ...(n.environment ? ['environment'] : []),
-      'shade',
-      ...(n.spray ? ['spray'] : []),
-      ...(n.slice ? ['density slice'] : []),
-      ...(n.grid ? ['grid'] : []),
-      ...(n.inspector ? ['inspector'] : []),
-    ];
+    return this.framePasses(this.plan).map((pass) => pass.label);
   }
 
   /** New settings; builds the pipelines a new view or colour mode needs (once each). */
@@ -344,33 +358,26 @@ export class Renderer {
     // An unpruned frame's flow at zero strength stays on the G-buffer's grid (resampling is not zero strength).
     this.plan = s.smoothingIterations > 0 ? flowPlan(n.iterations, this.particleRadiusPixels(frame, g), s.flowRadiusPixels) : { scale: 1, iterations: n.iterations };
     this.writeUniforms(frame, g);
-    this.rect.encode(encoder, frame.particles.positions, frame.particles.count, profiler);
-    this.spheres.encodeGBuffer(encoder, g, frame.particles, s.colorMode, this.uniformGroup, profiler);
-    if (n.thickness) this.spheres.encodeThickness(encoder, 'thickness', g.thickness, frame.particles, this.uniformGroup, profiler);
-    if (n.shadow) this.spheres.encodeThickness(encoder, 'light-thickness', this.lightThickness, frame.particles, this.lightUniformGroup, profiler);
-    const { iterations } = this.plan;
-    const coarse = iterations > 0 && this.plan.scale < 1;
-    if (coarse) this.resample.encodeDown(encoder, this.rect.tiles, profiler);
-    this.flow.encode(encoder, iterations, coarse, this.rect.tiles, profiler);
-    this.smoothed = CurvatureFlowPass.result(g, iterations);
-    if (coarse) this.smoothed = this.resample.encodeUp(encoder, g, this.smoothed, this.rect.tiles, profiler);
-    if (n.narrowRange) this.smoothed = this.narrowRange.encode(encoder, g, this.rect.tiles, profiler);
-    const environment = this.environmentTexture!;
-    if (n.environment) this.environment.encode(encoder, environment, this.uniforms, this.lightThickness, n.shadow, { tank: s.showTank }, profiler);
-    this.shade.encode(
+    const passFrame: RenderFrame = {
       encoder,
       output,
-      s.view,
-      this.uniforms,
-      { rawDepth: g.rawDepth, smoothDepth: this.smoothed, color: g.color, thickness: g.thickness, rect: this.rect.rect, environment },
-      { tank: s.showTank, spray: n.spray ? frame.particles : undefined },
+      inputs: frame,
+      settings: s,
+      features: n,
+      plan: this.plan,
+      gbuffer: g,
+      uniforms: this.uniforms,
+      uniformGroup: this.uniformGroup,
+      lightUniformGroup: this.lightUniformGroup,
+      lightThickness: this.lightThickness,
+      environment: this.environmentTexture!,
+      rect: this.rect.rect,
+      tiles: this.rect.tiles,
+      smoothDepth: g.rawDepth,
       profiler,
-    );
-    if (n.slice && this.slicePass && frame.slice) this.slicePass.encode(encoder, output, this.uniformGroup, frame.slice, profiler);
-    if (n.grid && this.gridPass && frame.grid) this.gridPass.encode(encoder, output, this.uniformGroup, frame.grid, profiler);
-    const inspection = frame.particles.inspection;
-    if (n.inspector && this.inspector && inspection)
-      this.inspector.encode(encoder, output, this.uniformGroup, { inspection: inspection.buffer, neighbours: inspection.neighbours, capacity: inspection.capacity, positions: frame.particles.positions }, profiler);
+    };
+    for (const pass of this.framePasses(this.plan)) pass.encode(passFrame);
+    this.smoothed = passFrame.smoothDepth;
   }
 
   /**

@@ -1,10 +1,10 @@
 import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createComputePipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { FLOW_TILES_OFFSET } from './fluid-rect.ts';
+import type { RenderFrame } from '../frame.ts';
 
 /**
  * Curvature-flow smoothing of the raw depth: `iterations` explicit steps over the fluid's screen
@@ -44,8 +44,14 @@ export class CurvatureFlowPass {
     return iterations === 0 ? g.rawDepth : iterations % 2 === 1 ? g.flowA : g.flowB;
   }
 
-  /** `coarse`: the steps run on the coarser flow grid, starting from flowB. */
-  encode(encoder: GPUCommandEncoder, iterations: number, coarse: boolean, tiles: GPUBuffer, profiler?: GpuProfiler): void {
+  readonly label = 'curvature-flow';
+
+  /** The plan's steps; on a coarser grid than the G-buffer's they start from flowB (FlowResamplePass's downsample). */
+  encode(frame: RenderFrame): void {
+    const { encoder, plan, tiles, profiler } = frame;
+    const { iterations } = plan;
+    const coarse = plan.scale < 1;
+    frame.smoothDepth = CurvatureFlowPass.result(frame.gbuffer, iterations);
     if (iterations <= 0 || !this.groups) return;
     const pass = encoder.beginComputePass({ label: 'curvature-flow', timestampWrites: profiler?.passTimestamps('curvature-flow') });
     pass.setPipeline(this.pipeline);

@@ -1,12 +1,12 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { Box } from '../../physics/vec.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { DENSITY_SLICE } from '../uniforms.ts';
 import type { GridSource } from './grid.ts';
+import type { RenderFrame } from '../frame.ts';
 
 /** What the slice sums: the particles in the grid's sorted order, and the kernel they were summed with. */
 export interface SliceSource {
@@ -61,7 +61,12 @@ export class DensitySlicePass {
     return new DensitySlicePass(device, registry, dataLayout, pipeline);
   }
 
-  encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, source: SliceSource, profiler?: GpuProfiler): void {
+  readonly label = 'density slice';
+
+  /** Nothing while the positions are not in the offsets' order. */
+  encode({ encoder, output, uniformGroup: uniforms, inputs, profiler }: RenderFrame): void {
+    const source = inputs.slice;
+    if (!source) return;
     const { grid, domain } = source;
     this.device.queue.writeBuffer(
       this.uniform,

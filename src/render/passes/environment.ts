@@ -1,7 +1,7 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
+import type { RenderFrame } from '../frame.ts';
 
 /** Format of the environment texture the water refracts. */
 export const ENVIRONMENT_FORMAT: GPUTextureFormat = 'rgba8unorm';
@@ -62,8 +62,11 @@ export class EnvironmentPass {
     return new EnvironmentPass(device, layout, withShadow, withoutShadow, farGlass, sampler);
   }
 
-  /** `lightThickness`: the water's thickness along the light, read when `shadow` is on. */
-  encode(encoder: GPUCommandEncoder, target: GPUTexture, uniforms: GPUBuffer, lightThickness: GPUTexture, shadow: boolean, options: { tank: boolean }, profiler?: GpuProfiler): void {
+  readonly label = 'environment';
+
+  /** Into the frame's environment texture; the water's thickness along the light is read when the frame has a shadow. */
+  encode({ encoder, environment: target, uniforms, lightThickness, features, settings, profiler }: RenderFrame): void {
+    const shadow = features.shadow;
     if (!this.group || this.groupTexture !== lightThickness) {
       this.group = this.device.createBindGroup({
         label: 'environment',
@@ -84,7 +87,7 @@ export class EnvironmentPass {
     pass.setBindGroup(0, this.group);
     pass.setPipeline(shadow ? this.withShadow : this.withoutShadow);
     pass.draw(3);
-    if (options.tank) {
+    if (settings.showTank) {
       pass.setPipeline(this.farGlass);
       pass.draw(36);
     }

@@ -5,6 +5,7 @@ import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { FLOW_TILES_OFFSET, GBUFFER_TILES_OFFSET } from './fluid-rect.ts';
+import type { RenderPass } from '../frame.ts';
 
 /**
  * The curvature flow's coarser grid (shaders/flow-resample.wgsl): the raw depth down to the flow's
@@ -38,16 +39,21 @@ export class FlowResamplePass {
   }
 
   /** The raw depth onto the flow's grid, in flowB (where CurvatureFlowPass starts on a coarse grid). */
-  encodeDown(encoder: GPUCommandEncoder, tiles: GPUBuffer, profiler?: GpuProfiler): void {
-    this.dispatch(encoder, 'flow-downsample', this.down, this.groups?.down, tiles, FLOW_TILES_OFFSET, profiler);
-  }
+  readonly downsample: RenderPass = {
+    label: 'flow-downsample',
+    encode: ({ encoder, tiles, profiler }) => this.dispatch(encoder, 'flow-downsample', this.down, this.groups?.down, tiles, FLOW_TILES_OFFSET, profiler),
+  };
 
-  /** The flow's result (`from`) back onto the G-buffer, into the other flow texture, which it returns. */
-  encodeUp(encoder: GPUCommandEncoder, g: GBuffer, from: GPUTexture, tiles: GPUBuffer, profiler?: GpuProfiler): GPUTexture {
-    const fromA = from === g.flowA;
-    this.dispatch(encoder, 'flow-upsample', this.up, fromA ? this.groups?.upFromA : this.groups?.upFromB, tiles, GBUFFER_TILES_OFFSET, profiler);
-    return fromA ? g.flowB : g.flowA;
-  }
+  /** The flow's result back onto the G-buffer, into the other flow texture, which the frame then shades. */
+  readonly upsample: RenderPass = {
+    label: 'flow-upsample',
+    encode: (frame) => {
+      const g = frame.gbuffer;
+      const fromA = frame.smoothDepth === g.flowA;
+      this.dispatch(frame.encoder, 'flow-upsample', this.up, fromA ? this.groups?.upFromA : this.groups?.upFromB, frame.tiles, GBUFFER_TILES_OFFSET, frame.profiler);
+      frame.smoothDepth = fromA ? g.flowB : g.flowA;
+    },
+  };
 
   private dispatch(encoder: GPUCommandEncoder, label: string, pipeline: GPUComputePipeline, group: GPUBindGroup | undefined, tiles: GPUBuffer, offset: number, profiler?: GpuProfiler): void {
     if (!group) throw new Error('FlowResamplePass.bind() must be called before encoding');

@@ -1,8 +1,8 @@
 import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { computeBindGroupLayout, createComputePipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
+import type { RenderFrame } from '../frame.ts';
 
 const CHUNK = 64;
 const WORKGROUP_SIZE = 64;
@@ -51,7 +51,10 @@ export class FluidRectPass {
     return new FluidRectPass(device, registry, layout, reset, reduce, screen, uniforms);
   }
 
-  encode(encoder: GPUCommandEncoder, positions: GPUBuffer, count: number, profiler?: GpuProfiler): void {
+  readonly label = 'fluid-rect';
+
+  encode({ encoder, inputs, profiler }: RenderFrame): void {
+    const { positions, count } = inputs.particles;
     if (positions !== this.boundPositions) {
       this.group = this.device.createBindGroup({
         label: 'fluid-rect',

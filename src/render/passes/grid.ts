@@ -1,10 +1,10 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { GRID_VIEW } from '../uniforms.ts';
+import type { RenderFrame } from '../frame.ts';
 
 /** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */
 export interface GridSource {
@@ -54,7 +54,12 @@ export class GridPass {
     return new GridPass(device, registry, dataLayout, pipeline);
   }
 
-  encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, grid: GridSource, profiler?: GpuProfiler): void {
+  readonly label = 'grid';
+
+  /** Nothing while the frame's grid is incomplete (between a sort and its offsets). */
+  encode({ encoder, output, uniformGroup: uniforms, inputs, profiler }: RenderFrame): void {
+    const grid = inputs.grid;
+    if (!grid) return;
     this.device.queue.writeBuffer(this.view, 0, GRID_VIEW.pack({ origin: grid.origin, cellSize: grid.cellSize, dims: grid.dims, fullCount: GRID_FULL_COUNT }));
     if (this.group?.cellStart !== grid.cellStart)
       this.group = {

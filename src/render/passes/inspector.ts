@@ -1,9 +1,9 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { INSPECTOR_TERMS } from '../inspector-terms.ts';
+import type { RenderFrame } from '../frame.ts';
 
 /** Segments of each of the support sphere's three great circles. */
 const CIRCLE_SEGMENTS = 48;
@@ -59,7 +59,13 @@ export class InspectorPass {
     return new InspectorPass(device, dataLayout, markers, lines);
   }
 
-  encode(encoder: GPUCommandEncoder, output: GPUTextureView, uniforms: GPUBindGroup, source: InspectionSource, profiler?: GpuProfiler): void {
+  readonly label = 'inspector';
+
+  /** Nothing while no particle is inspected. */
+  encode({ encoder, output, uniformGroup: uniforms, inputs, profiler }: RenderFrame): void {
+    const inspection = inputs.particles.inspection;
+    if (!inspection) return;
+    const source: InspectionSource = { inspection: inspection.buffer, neighbours: inspection.neighbours, capacity: inspection.capacity, positions: inputs.particles.positions };
     const pass = encoder.beginRenderPass({
       label: 'inspector',
       colorAttachments: [{ view: output, loadOp: 'load', storeOp: 'store' }],

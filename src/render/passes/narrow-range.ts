@@ -1,10 +1,10 @@
 import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createComputePipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { GBUFFER_TILES_OFFSET } from './fluid-rect.ts';
+import type { RenderFrame } from '../frame.ts';
 
 /**
  * The narrow-range filter of the raw depth (shaders/narrow-range.wgsl): a horizontal pass into
@@ -36,8 +36,11 @@ export class NarrowRangePass {
     this.groups = { horizontal: group(g.rawDepth, g.flowA), vertical: group(g.flowA, g.flowB) };
   }
 
-  /** Filters the raw depth; returns the texture that holds the result. */
-  encode(encoder: GPUCommandEncoder, g: GBuffer, tiles: GPUBuffer, profiler?: GpuProfiler): GPUTexture {
+  readonly label = 'narrow-range';
+
+  /** Filters the raw depth; the frame shades the result. */
+  encode(frame: RenderFrame): void {
+    const { encoder, tiles, profiler } = frame;
     if (!this.groups) throw new Error('NarrowRangePass.bind() must be called before encoding');
     const pass = encoder.beginComputePass({ label: 'narrow-range', timestampWrites: profiler?.passTimestamps('narrow-range') });
     pass.setPipeline(this.horizontal);
@@ -47,6 +50,6 @@ export class NarrowRangePass {
     pass.setBindGroup(0, this.groups.vertical);
     pass.dispatchWorkgroupsIndirect(tiles, GBUFFER_TILES_OFFSET);
     pass.end();
-    return g.flowB;
+    frame.smoothDepth = frame.gbuffer.flowB;
   }
 }

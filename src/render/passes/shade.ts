@@ -1,9 +1,8 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
-import type { ParticleSource } from '../types.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 
 export type ViewMode = 'final' | 'spheres' | 'depth' | 'smoothed-depth' | 'normals' | 'thickness';
 export const VIEW_MODES: readonly ViewMode[] = ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'];
@@ -41,7 +40,7 @@ export class ShadePass {
     private readonly tank: GPURenderPipeline,
     private readonly copy: GPURenderPipeline,
     private readonly nearGlass: GPURenderPipeline,
-    private readonly spray: GPURenderPipeline,
+    private readonly sprayPipeline: GPURenderPipeline,
     private readonly sampler: GPUSampler,
   ) {}
 
@@ -123,15 +122,13 @@ export class ShadePass {
     this.fluidPipelines.set(view, pipeline);
   }
 
-  encode(
-    encoder: GPUCommandEncoder,
-    output: GPUTextureView,
-    view: ViewMode,
-    uniforms: GPUBuffer,
-    inputs: ShadeInputs,
-    options: { tank: boolean; spray?: ParticleSource },
-    profiler?: GpuProfiler,
-  ): void {
+  readonly label = 'shade';
+
+  encode(frame: RenderFrame): void {
+    const { encoder, output, uniforms, settings, gbuffer: g, profiler } = frame;
+    const view = settings.view;
+    const inputs: ShadeInputs = { rawDepth: g.rawDepth, smoothDepth: frame.smoothDepth, color: g.color, thickness: g.thickness, rect: frame.rect, environment: frame.environment };
+    const tank = settings.showTank;
     const pipeline = this.fluidPipelines.get(view);
     if (!pipeline) throw new Error(`view ${view} is not prepared`);
     if (!this.group || !this.groupKey || Object.entries(inputs).some(([k, v]) => this.groupKey![k as keyof ShadeInputs] !== v)) {
@@ -160,31 +157,32 @@ export class ShadePass {
     const final = view === 'final';
     pass.setPipeline(final ? this.copy : this.gradient);
     pass.draw(3);
-    if (options.tank && !final) {
+    if (tank && !final) {
       pass.setPipeline(this.tank);
       pass.draw(24);
     }
     pass.setPipeline(pipeline);
     pass.draw(4);
-    if (options.tank && final) {
+    if (tank && final) {
       pass.setPipeline(this.nearGlass);
       pass.draw(36);
       pass.setPipeline(this.tank);
       pass.draw(24);
     }
     pass.end();
-    if (options.spray) this.encodeSpray(encoder, output, options.spray, profiler);
   }
 
-  /** Spray and foam (shaders/spray.wgsl) over the finished image, its own pass. */
-  private encodeSpray(encoder: GPUCommandEncoder, output: GPUTextureView, particles: ParticleSource, profiler?: GpuProfiler): void {
+  /** Spray and foam (shaders/spray.wgsl) over the finished image, its own pass, after the shade pass (whose bind group it uses). */
+  readonly spray: RenderPass = { label: 'spray', encode: (frame) => this.encodeSpray(frame) };
+
+  private encodeSpray({ encoder, output, inputs: { particles }, profiler }: RenderFrame): void {
     const pass = encoder.beginRenderPass({
       label: 'spray',
       colorAttachments: [{ view: output, loadOp: 'load', storeOp: 'store' }],
       timestampWrites: profiler?.passTimestamps('spray'),
     });
     pass.setBindGroup(0, this.group!);
-    pass.setPipeline(this.spray);
+    pass.setPipeline(this.sprayPipeline);
     pass.setVertexBuffer(0, particles.positions);
     pass.setVertexBuffer(1, particles.velocities);
     pass.setVertexBuffer(2, particles.density);

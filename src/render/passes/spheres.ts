@@ -1,9 +1,9 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { GpuProfiler } from '../../gpu/profiler.ts';
 import { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
-import type { ParticleSource, SolverPressure } from '../types.ts';
+import type { SolverPressure } from '../types.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 
 /**
  * What colours the particles: uniform water, speed, acceleration, density deviation, pressure, or one of the
@@ -109,7 +109,12 @@ export class SpheresPass {
     this.gbufferPipelines.set(key, pipeline);
   }
 
-  encodeGBuffer(encoder: GPUCommandEncoder, g: GBuffer, particles: ParticleSource, mode: ColorMode, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
+  readonly label = 'spheres';
+
+  /** Depth and colour of the spheres into the G-buffer. */
+  encode({ encoder, gbuffer: g, inputs, settings, uniformGroup: uniforms, profiler }: RenderFrame): void {
+    const { particles } = inputs;
+    const mode = settings.colorMode;
     const solverPressure = mode === 'pressure' ? particles.solverPressure : undefined;
     const pipeline = this.gbufferPipelines.get(solverPressure ? `pressure-${solverPressure.layout}` : mode);
     if (!pipeline) throw new Error(`colour mode ${mode} is not prepared`);
@@ -144,7 +149,10 @@ export class SpheresPass {
    * The summed chord lengths into `target`, seen through the camera of `uniforms`: the view's
    * thickness ('thickness'), or the light's orthographic view for the floor's shadow ('light-thickness').
    */
-  encodeThickness(encoder: GPUCommandEncoder, label: string, target: GPUTexture, particles: ParticleSource, uniforms: GPUBindGroup, profiler?: GpuProfiler): void {
+  readonly thickness: RenderPass = { label: 'thickness', encode: (f) => this.encodeThickness(f, 'thickness', f.gbuffer.thickness, f.uniformGroup) };
+  readonly lightThickness: RenderPass = { label: 'light-thickness', encode: (f) => this.encodeThickness(f, 'light-thickness', f.lightThickness, f.lightUniformGroup) };
+
+  private encodeThickness({ encoder, inputs: { particles }, profiler }: RenderFrame, label: string, target: GPUTexture, uniforms: GPUBindGroup): void {
     const pass = encoder.beginRenderPass({
       label,
       colorAttachments: [{ view: target.createView(), loadOp: 'clear', storeOp: 'store', clearValue: [0, 0, 0, 0] }],
