@@ -135,6 +135,42 @@ describe('screen-space rendering properties', () => {
     expect(at(0.99)).toBeLessThan(10);
   });
 
+  // Stair steps: with one sample per pixel a silhouette pixel is either water or environment, so
+  // the step from the background to the water happens within one pixel boundary at full contrast.
+  // Anti-aliased, the outermost water pixel is only partly covered and lies between the two. The
+  // measure, over the outline (water pixels with a 4-neighbour of environment): the contrast of
+  // the outline pixel against the environment behind it, |C_edge − E|, over that of the water
+  // pixel one further in, |C_inner − E| (summed RGB; pairs with less than 60 of contrast skipped).
+  // Near 1 at a one-sample outline; the coverage ramp (shade.wgsl, silhouetteCoverage) lowers it
+  // by the edge pixel's coverage.
+  it('silhouettes at scale 1 are anti-aliased: the outline pixels lie between the water and the environment', async () => {
+    const [result] = await render({ width: 480, height: 360, steps: 100, withDepth: true, settings: { view: 'final', showTank: false, resolutionScale: 1 } }, [{}]);
+    const w = 480, h = 360;
+    const raw = floatsOf(result.rawDepth!);
+    const image = imageOf(result).data;
+    const environment = Buffer.from(result.environment!, 'base64');
+    const water = (x: number, y: number) => x >= 0 && y >= 0 && x < w && y < h && raw[y * w + x] > 0;
+    const contrast = (i: number, j: number) => [0, 1, 2].reduce((sum, c) => sum + Math.abs(image[4 * i + c] - environment[4 * j + c]), 0);
+    const ratios: number[] = [];
+    for (let y = 2; y < h - 2; y++)
+      for (let x = 2; x < w - 2; x++) {
+        if (!water(x, y)) continue;
+        for (const [dx, dy] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+          // Background on one side, two water pixels on the other.
+          if (water(x + dx, y + dy) || !water(x - dx, y - dy) || !water(x - 2 * dx, y - 2 * dy)) continue;
+          const edge = y * w + x, inner = (y - dy) * w + x - dx;
+          const full = contrast(inner, edge);
+          if (full >= 60) ratios.push(contrast(edge, edge) / full);
+          break;
+        }
+      }
+    ratios.sort((p, q) => p - q);
+    const median = ratios[Math.floor(ratios.length / 2)];
+    console.log(`silhouette: ${ratios.length} outline pixels, edge / inner contrast against the environment: median ${median.toFixed(3)}`);
+    expect(ratios.length).toBeGreaterThan(200);
+    expect(median).toBeLessThan(SILHOUETTE_CONTRAST_LIMIT);
+  });
+
   // A close-up, where a particle spans many G-buffer pixels and the flow runs on a grid several
   // times coarser (src/render/renderer.ts flowPlan): the upsampled depth must be smooth across the
   // coarse pixels. With bilinear weights its slope jumped at each of them and the shading showed
@@ -163,3 +199,11 @@ describe('screen-space rendering properties', () => {
  * cubic B-spline 38: the limit lies a factor of ~4 above the one and ~10 below the other.
  */
 const SPIKINESS_LIMIT = 150;
+
+/**
+ * See the silhouette test. Measured (SwiftShader, 2026-12-18, 314 outline pixels): 0.620 with the
+ * coverage ramp, 0.821 with the coverage forced to 1 (one sample per pixel; below 1 because the
+ * outermost pixels are shaded at grazing angles, nearer the sky's colour). The ramp's 3 × 3 tent
+ * covers a straight outline's pixel by 12/16: 0.75 × 0.82 ≈ 0.62. The limit lies between the two.
+ */
+const SILHOUETTE_CONTRAST_LIMIT = 0.72;
