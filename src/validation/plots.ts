@@ -45,7 +45,7 @@ export function settingLabel(r: RunResult): string {
   if (solverOfRun(r) === 'pbf') {
     const o = r.setting.overrides!;
     const vorticity = o.vorticity ?? PARAMS.vorticity.default;
-    return `PBF, ${o.pbfiter ?? PARAMS.pbfiter.default} it., dt ≤ ${formatMs(r.setting.maxDt ?? PARAMS.dt.default)} ms${vorticity > 0 ? `, vort. ${vorticity} m/s` : ', no vort.'}`;
+    return `PBF, ${o.pbfiter ?? PARAMS.pbfiter.default} it., dt ≤ ${formatMs(r.setting.maxDt ?? PARAMS.dt.default)} ms${vorticity > 0 ? `, vort. ${vorticity}` : ', no vort.'}`;
   }
   const dt = r.setting.dt === 'adaptive' ? 'adaptive dt' : `dt = ${r.setting.dt} s`;
   return `k = ${r.setting.k}, ${dt}${r.setting.sort === 'bitonic' ? ', bitonic' : ''}`;
