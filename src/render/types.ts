@@ -16,7 +16,7 @@ export interface ParticleSource {
   readonly neighbourList: GPUBuffer;
   readonly neighbourStride: number;
   readonly count: number;
-  /** While a particle is inspected: the inspection (shaders/inspect.wgsl), its neighbours' (slot, id), how many it holds. */
+  /** While a particle is inspected: the inspection (shaders/inspection.wgsl), its neighbours' (slot, id), how many it holds. */
   readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
   /**
    * The pressure an incompressible solver held, per particle in the same order: 'stiffness' is

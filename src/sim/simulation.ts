@@ -35,6 +35,7 @@ import { PbfVorticityPass } from './passes/pbf-vorticity.ts';
 import { DfsphBudget } from './dfsph-budget.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
 import { dfsphSettings, pbfSettings, solverOf } from '../physics/parameters.ts';
+import type { ParticleSource } from '../render/types.ts';
 
 export type { StepStateReadback };
 
@@ -79,28 +80,6 @@ export interface ParticleReadback {
   /** Density at the start of the last step. */
   readonly density: Float32Array;
   readonly step: StepStateReadback;
-}
-
-/**
- * The buffers the renderer reads (never writes): current positions, velocities, density, and the
- * last step's neighbour lists (in the same, sorted, order; `neighbourStride` u32 per particle, the
- * count first, at most `neighbourStride − 2` listed); while a particle is inspected, the
- * inspection (shaders/inspect.wgsl) and its neighbours' (slot, id).
- */
-export interface SimulationState {
-  readonly positions: GPUBuffer;
-  readonly velocities: GPUBuffer;
-  readonly density: GPUBuffer;
-  readonly neighbourList: GPUBuffer;
-  readonly neighbourStride: number;
-  readonly count: number;
-  readonly inspection?: { readonly buffer: GPUBuffer; readonly neighbours: GPUBuffer; readonly capacity: number };
-  /**
-   * The pressure an incompressible solver held, per particle in the same order: 'stiffness' is
-   * DFSPH's warm start, vec2f (divergence, density) S/dt, p = ρ² · y; 'pressure' is PBF's
-   * multipliers, vec4f (λ, ρ, Σλ, p [Pa]).
-   */
-  readonly solverPressure?: { readonly buffer: GPUBuffer; readonly layout: 'stiffness' | 'pressure' };
 }
 
 /** The grid's voxel offsets and geometry, with the positions in their order (Simulation.voxelOffsets). */
@@ -264,8 +243,12 @@ export class Simulation {
     return this.stepCount;
   }
 
-  /** The buffers the renderer reads (SimulationState). */
-  get state(): SimulationState {
+  /**
+   * The buffers the renderer reads (never writes; src/render/types.ts): current positions,
+   * velocities, density, the last step's neighbour lists in the same sorted order, the inspection
+   * while a particle is inspected, and an incompressible solver's pressure.
+   */
+  get state(): ParticleSource {
     // Between the reorder and the solver's last pass, the step's state is the sorted copy: the
     // passes in between read and write it in the sorted order, and `current` is still the last step's.
     const labels = this.midStepLabels;
