@@ -29,3 +29,49 @@ export function reflectBindings(code: string, group: number, source = 'shader'):
   });
   return found;
 }
+
+/** What a WGSL binding can be bound to: a buffer (whole), a texture (its default view), a view or a sampler. */
+export type NamedResource = GPUBuffer | GPUTexture | GPUTextureView | GPUSampler;
+
+const RESOURCE_DECLARATION = /@group\((\d+)\)\s*@binding\((\d+)\)\s*var(?:<[^>]*>)?\s+(\w+)\s*:/g;
+
+/** Every resource group `group` of a WGSL source declares — buffers, textures and samplers — in binding order. */
+export function reflectResources(code: string, group: number): { readonly binding: number; readonly name: string }[] {
+  const uncommented = code.replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+  const found: { binding: number; name: string }[] = [];
+  for (const m of uncommented.matchAll(RESOURCE_DECLARATION)) if (Number(m[1]) === group) found.push({ binding: Number(m[2]), name: m[3] });
+  return found.sort((a, b) => a.binding - b.binding);
+}
+
+function bindingResource(resource: NamedResource): GPUBindingResource {
+  if ('mapAsync' in resource) return { buffer: resource };
+  if ('createView' in resource) return resource.createView();
+  return resource;
+}
+
+/**
+ * A bind group whose entries are given by the names the WGSL declares (`resources.rawDepth` binds
+ * `var rawDepth: texture_2d<f32>` at whatever binding it is declared): two resources of the same
+ * type cannot be swapped by their order. A declared name with no resource, or a resource the
+ * shader does not declare, is an error naming the shader's bindings.
+ */
+export function bindGroupByName(
+  device: GPUDevice,
+  descriptor: { readonly label: string; readonly layout: GPUBindGroupLayout; readonly code: string; readonly group?: number },
+  resources: Readonly<Record<string, NamedResource>>,
+): GPUBindGroup {
+  const declared = reflectResources(descriptor.code, descriptor.group ?? 0);
+  const names = declared.map((d) => d.name);
+  const missing = names.filter((name) => !(name in resources));
+  const unknown = Object.keys(resources).filter((name) => !names.includes(name));
+  if (missing.length > 0 || unknown.length > 0)
+    throw new Error(
+      `${descriptor.label}: ${[missing.length ? `nothing bound to ${missing.join(', ')}` : '', unknown.length ? `no binding named ${unknown.join(', ')}` : ''].filter(Boolean).join('; ')} ` +
+        `(group ${descriptor.group ?? 0} declares ${names.join(', ')})`,
+    );
+  return device.createBindGroup({
+    label: descriptor.label,
+    layout: descriptor.layout,
+    entries: declared.map(({ binding, name }) => ({ binding, resource: bindingResource(resources[name]) })),
+  });
+}

@@ -20,6 +20,8 @@ import { ARROW_COLOR_WGSL } from './inspector-terms.ts';
 const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange, spray, inspector, grid, 'density-slice': densitySlice } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
+/** Every render pass's shader. */
+export const RENDER_SHADER_NAMES = Object.keys(PASS_SOURCES) as RenderShaderName[];
 
 /** What a pass's WGSL calls or reads beyond render-common.wgsl: functions generated from TypeScript, shared declarations. */
 const GENERATED: Partial<Record<RenderShaderName, string>> = {

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { reflectBindings } from '../../src/gpu/wgsl-bindings.ts';
+import { bindGroupByName, reflectBindings, reflectResources } from '../../src/gpu/wgsl-bindings.ts';
+import { RENDER_SHADER_NAMES, renderShaderSource } from '../../src/render/shaders.ts';
 import { SIM_SHADER_NAMES, simShaderSource } from '../../src/sim/shaders.ts';
 
 describe('bindings reflected from WGSL (the one declaration of each pass\'s bind group)', () => {
@@ -31,6 +32,51 @@ describe('bindings reflected from WGSL (the one declaration of each pass\'s bind
         const bindings = reflectBindings(simShaderSource(name, { ghostWalls }), 0, name);
         expect(bindings.length, name).toBeGreaterThan(1);
         expect(new Set(bindings.map((b) => b.name)).size, name).toBe(bindings.length);
+      }
+  });
+});
+
+describe('render bind groups bound by the names their WGSL declares', () => {
+  const code = `
+    @group(0) @binding(0) var<uniform> render: R;
+    @group(0) @binding(2) var linearSampler: sampler;
+    @group(0) @binding(1) var depthIn: texture_2d<f32>;
+    @group(0) @binding(3) var depthOut: texture_storage_2d<r32float, write>;
+    @group(1) @binding(0) var<storage, read> lists: array<u32>;`;
+  // A stand-in device that returns the descriptor it was given; a stand-in buffer, texture and sampler.
+  const device = { createBindGroup: (d: GPUBindGroupDescriptor) => d } as unknown as GPUDevice;
+  const layout = {} as GPUBindGroupLayout;
+  const buffer = { mapAsync: () => undefined } as unknown as GPUBuffer;
+  const view = { label: 'view' } as GPUTextureView;
+  const texture = { createView: () => view } as unknown as GPUTexture;
+  const sampler = { label: 'sampler' } as GPUSampler;
+
+  it('reads buffers, textures, storage textures and samplers, per group, in binding order', () => {
+    expect(reflectResources(code, 0)).toEqual([
+      { binding: 0, name: 'render' },
+      { binding: 1, name: 'depthIn' },
+      { binding: 2, name: 'linearSampler' },
+      { binding: 3, name: 'depthOut' },
+    ]);
+    expect(reflectResources(code, 1)).toEqual([{ binding: 0, name: 'lists' }]);
+  });
+
+  it('puts each resource at its declared binding: a buffer whole, a texture by its view', () => {
+    const d = bindGroupByName(device, { label: 'filter', layout, code }, { depthOut: texture, linearSampler: sampler, render: buffer, depthIn: view }) as unknown as GPUBindGroupDescriptor;
+    expect([...d.entries].map((e) => e.binding)).toEqual([0, 1, 2, 3]);
+    expect([...d.entries].map((e) => e.resource)).toEqual([{ buffer }, view, sampler, view]);
+  });
+
+  it('refuses a declared binding left unbound and a name the shader does not declare', () => {
+    expect(() => bindGroupByName(device, { label: 'filter', layout, code }, { render: buffer, depthIn: view, linearSampler: sampler })).toThrow(/filter: nothing bound to depthOut \(group 0 declares render, depthIn, linearSampler, depthOut\)/);
+    expect(() => bindGroupByName(device, { label: 'lists', layout, code, group: 1 }, { lists: buffer, list: buffer })).toThrow(/no binding named list/);
+  });
+
+  it('every render pass declares distinct names in each group', () => {
+    for (const name of RENDER_SHADER_NAMES)
+      for (const group of [0, 1]) {
+        const names = reflectResources(renderShaderSource(name), group).map((r) => r.name);
+        expect(new Set(names).size, `${name} group ${group}`).toBe(names.length);
       }
   });
 });

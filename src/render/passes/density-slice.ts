@@ -7,6 +7,7 @@ import { ALPHA_BLEND } from './environment.ts';
 import { DENSITY_SLICE } from '../uniforms.ts';
 import type { GridSource } from './grid.ts';
 import type { RenderFrame } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** What the slice sums: the particles in the grid's sorted order, and the kernel they were summed with. */
 export interface SliceSource {
@@ -89,15 +90,7 @@ export class DensitySlicePass {
     if (!this.group || this.group.key.some((b, k) => b !== key[k]))
       this.group = {
         key,
-        group: this.device.createBindGroup({
-          label: 'density slice',
-          layout: this.dataLayout,
-          entries: [
-            { binding: 0, resource: { buffer: this.uniform } },
-            { binding: 1, resource: { buffer: grid.cellStart } },
-            { binding: 2, resource: { buffer: source.positions } },
-          ],
-        }),
+        group: bindGroupByName(this.device, { label: 'density slice', layout: this.dataLayout, code: renderShaderSource('density-slice'), group: 1 }, { slice: this.uniform, cellStart: grid.cellStart, positions: source.positions }),
       };
     const pass = encoder.beginRenderPass({
       label: 'density slice',

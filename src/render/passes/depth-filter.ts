@@ -1,4 +1,6 @@
 import { cachedBindGroupLayout } from '../../gpu/pipeline-cache.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
+import { renderShaderSource } from '../shaders.ts';
 
 /**
  * The bindings every compute pass over a depth texture shares (curvature flow, its resampling,
@@ -19,22 +21,19 @@ export function depthFilterLayout(device: GPUDevice, label: string, withRawDepth
   });
 }
 
-/** A bind group of depthFilterLayout: `from` → `to` (and the raw depth where the layout has it). */
+/** A bind group of depthFilterLayout for the pass `shader`: `from` → `to` (and the raw depth where it reads it). */
 export function depthFilterGroup(
   device: GPUDevice,
   layout: GPUBindGroupLayout,
-  label: string,
+  shader: 'curvature-flow' | 'flow-resample' | 'narrow-range',
   resources: { uniforms: GPUBuffer; rect: GPUBuffer; from: GPUTexture; to: GPUTexture; rawDepth?: GPUTexture },
 ): GPUBindGroup {
-  return device.createBindGroup({
-    label: `${label} ${resources.from.label} → ${resources.to.label}`,
-    layout,
-    entries: [
-      { binding: 0, resource: { buffer: resources.uniforms } },
-      { binding: 1, resource: resources.from.createView() },
-      { binding: 2, resource: resources.to.createView() },
-      { binding: 3, resource: { buffer: resources.rect } },
-      ...(resources.rawDepth ? [{ binding: 4, resource: resources.rawDepth.createView() }] : []),
-    ],
+  const { uniforms, rect, from, to, rawDepth } = resources;
+  return bindGroupByName(device, { label: `${shader} ${from.label} → ${to.label}`, layout, code: renderShaderSource(shader) }, {
+    render: uniforms,
+    depthIn: from,
+    depthOut: to,
+    rect,
+    ...(rawDepth ? { rawDepth } : {}),
   });
 }

@@ -2,6 +2,7 @@ import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
 import type { RenderFrame } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** Format of the environment texture the water refracts. */
 export const ENVIRONMENT_FORMAT: GPUTextureFormat = 'rgba8unorm';
@@ -68,15 +69,7 @@ export class EnvironmentPass {
   encode({ encoder, environment: target, uniforms, lightThickness, features, settings, profiler }: RenderFrame): void {
     const shadow = features.shadow;
     if (!this.group || this.groupTexture !== lightThickness) {
-      this.group = this.device.createBindGroup({
-        label: 'environment',
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: uniforms } },
-          { binding: 1, resource: lightThickness.createView() },
-          { binding: 2, resource: this.sampler },
-        ],
-      });
+      this.group = bindGroupByName(this.device, { label: 'environment', layout: this.layout, code: renderShaderSource('environment') }, { render: uniforms, lightThickness, environmentSampler: this.sampler });
       this.groupTexture = lightThickness;
     }
     const pass = encoder.beginRenderPass({

@@ -3,6 +3,7 @@ import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { computeBindGroupLayout, createComputePipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
 import type { RenderFrame } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 const CHUNK = 64;
 const WORKGROUP_SIZE = 64;
@@ -56,10 +57,12 @@ export class FluidRectPass {
   encode({ encoder, inputs, profiler }: RenderFrame): void {
     const { positions, count } = inputs.particles;
     if (positions !== this.boundPositions) {
-      this.group = this.device.createBindGroup({
-        label: 'fluid-rect',
-        layout: this.layout,
-        entries: [this.uniforms, positions, this.bounds, this.rect, this.tiles].map((buffer, binding) => ({ binding, resource: { buffer } })),
+      this.group = bindGroupByName(this.device, { label: 'fluid-rect', layout: this.layout, code: renderShaderSource('fluid-rect') }, {
+        render: this.uniforms,
+        positions,
+        bounds: this.bounds,
+        rect: this.rect,
+        tiles: this.tiles,
       });
       this.boundPositions = positions;
     }

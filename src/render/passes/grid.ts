@@ -5,6 +5,7 @@ import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { GRID_VIEW } from '../uniforms.ts';
 import type { RenderFrame } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */
 export interface GridSource {
@@ -64,14 +65,7 @@ export class GridPass {
     if (this.group?.cellStart !== grid.cellStart)
       this.group = {
         cellStart: grid.cellStart,
-        group: this.device.createBindGroup({
-          label: 'grid overlay',
-          layout: this.dataLayout,
-          entries: [
-            { binding: 0, resource: { buffer: this.view } },
-            { binding: 1, resource: { buffer: grid.cellStart } },
-          ],
-        }),
+        group: bindGroupByName(this.device, { label: 'grid overlay', layout: this.dataLayout, code: renderShaderSource('grid'), group: 1 }, { grid: this.view, cellStart: grid.cellStart }),
       };
     const pass = encoder.beginRenderPass({
       label: 'grid',

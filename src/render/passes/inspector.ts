@@ -4,6 +4,7 @@ import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { INSPECTOR_TERMS } from '../inspector-terms.ts';
 import type { RenderFrame } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** Segments of each of the support sphere's three great circles. */
 const CIRCLE_SEGMENTS = 48;
@@ -84,10 +85,10 @@ export class InspectorPass {
   private dataGroup(s: InspectionSource): GPUBindGroup {
     const key = [s.inspection, s.neighbours, s.positions] as const;
     if (!this.group || this.group.key.some((b, k) => b !== key[k])) {
-      const group = this.device.createBindGroup({
-        label: 'inspector',
-        layout: this.dataLayout,
-        entries: key.map((buffer, binding) => ({ binding, resource: { buffer } })),
+      const group = bindGroupByName(this.device, { label: 'inspector', layout: this.dataLayout, code: renderShaderSource('inspector'), group: 1 }, {
+        inspection: s.inspection,
+        inspectedNeighbours: s.neighbours,
+        positions: s.positions,
       });
       this.group = { key, group };
     }

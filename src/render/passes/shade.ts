@@ -3,6 +3,7 @@ import { createRenderPipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import type { RenderFrame, RenderPass } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 export type ViewMode = 'final' | 'spheres' | 'depth' | 'smoothed-depth' | 'normals' | 'thickness';
 export const VIEW_MODES: readonly ViewMode[] = ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'];
@@ -132,19 +133,15 @@ export class ShadePass {
     const pipeline = this.fluidPipelines.get(view);
     if (!pipeline) throw new Error(`view ${view} is not prepared`);
     if (!this.group || !this.groupKey || Object.entries(inputs).some(([k, v]) => this.groupKey![k as keyof ShadeInputs] !== v)) {
-      this.group = this.device.createBindGroup({
-        label: 'shade',
-        layout: this.layout,
-        entries: [
-          { binding: 0, resource: { buffer: uniforms } },
-          { binding: 1, resource: inputs.rawDepth.createView() },
-          { binding: 2, resource: inputs.smoothDepth.createView() },
-          { binding: 3, resource: inputs.color.createView() },
-          { binding: 4, resource: inputs.thickness.createView() },
-          { binding: 5, resource: { buffer: inputs.rect } },
-          { binding: 6, resource: this.sampler },
-          { binding: 7, resource: inputs.environment.createView() },
-        ],
+      this.group = bindGroupByName(this.device, { label: 'shade', layout: this.layout, code: renderShaderSource('shade') }, {
+        render: uniforms,
+        rawDepth: inputs.rawDepth,
+        smoothDepth: inputs.smoothDepth,
+        colorTexture: inputs.color,
+        thicknessTexture: inputs.thickness,
+        rect: inputs.rect,
+        linearSampler: this.sampler,
+        environmentTexture: inputs.environment,
       });
       this.groupKey = { ...inputs };
     }

@@ -4,6 +4,7 @@ import { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import type { SolverPressure } from '../types.ts';
 import type { RenderFrame, RenderPass } from '../frame.ts';
+import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /**
  * What colours the particles: uniform water, speed, acceleration, density deviation, pressure, or one of the
@@ -141,7 +142,7 @@ export class SpheresPass {
   /** The neighbour lists' bind group, made again only when the simulation replaced the buffer. */
   private listsGroup(buffer: GPUBuffer): GPUBindGroup {
     if (this.lists?.buffer !== buffer)
-      this.lists = { buffer, group: this.device.createBindGroup({ label: 'spheres: neighbour lists', layout: this.listsLayout, entries: [{ binding: 0, resource: { buffer } }] }) };
+      this.lists = { buffer, group: bindGroupByName(this.device, { label: 'spheres: neighbour lists', layout: this.listsLayout, code: renderShaderSource('spheres'), group: 1 }, { neighbourList: buffer }) };
     return this.lists.group;
   }
 
