@@ -7,8 +7,6 @@ export const INSPECTOR_TERMS = [
   { key: 'push', label: 'push', color: [0.3, 0.95, 0.95] },
 ] as const;
 
-export type InspectorTerm = (typeof INSPECTOR_TERMS)[number]['key'];
-
 /** arrowColor(a) for the shader, from INSPECTOR_TERMS. */
 export const ARROW_COLOR_WGSL = `fn arrowColor(a: u32) -> vec3f {
   switch a {
