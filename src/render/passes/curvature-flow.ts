@@ -4,7 +4,7 @@ import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { FLOW_TILES_OFFSET } from './fluid-rect.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 
 /**
  * Curvature-flow smoothing of the raw depth: `iterations` explicit steps over the fluid's screen
@@ -13,7 +13,7 @@ import type { RenderFrame } from '../frame.ts';
  * coarser grid it reads flowB, where FlowResamplePass put the downsampled depth. No dispatch at all
  * when iterations is 0.
  */
-export class CurvatureFlowPass {
+export class CurvatureFlowPass implements RenderPass {
   private groups: { rawToA: GPUBindGroup; aToB: GPUBindGroup; bToA: GPUBindGroup } | undefined;
 
   private constructor(

@@ -6,7 +6,7 @@ import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { DENSITY_SLICE } from '../uniforms.ts';
 import type { GridSource } from './grid.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** What the slice sums: the particles in the grid's sorted order, and the kernel they were summed with. */
@@ -30,7 +30,7 @@ export const SLICE_RANGE = 0.05;
  * image: the SPH density evaluated at every pixel of the plane from the grid and the particles, on
  * the density colour map. Built the first time it is asked for.
  */
-export class DensitySlicePass {
+export class DensitySlicePass implements RenderPass {
   private readonly uniform: GPUBuffer;
   private group?: { key: readonly GPUBuffer[]; group: GPUBindGroup };
 

@@ -1,7 +1,7 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** Format of the environment texture the water refracts. */
@@ -18,7 +18,7 @@ export const ALPHA_BLEND: GPUBlendState = {
  * resolution: sky, tiled floor with the water's shadow (when the light-thickness map is drawn),
  * the tank's far walls as glass. Encoded in the final view only; the shading pass refracts it.
  */
-export class EnvironmentPass {
+export class EnvironmentPass implements RenderPass {
   private group?: GPUBindGroup;
   private groupTexture?: GPUTexture;
 

@@ -2,7 +2,7 @@ import { cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { computeBindGroupLayout, createComputePipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 const CHUNK = 64;
@@ -19,7 +19,7 @@ export const FLOW_TILES_OFFSET = DISPATCH_BYTES;
  * The fluid's screen rectangle, computed on the GPU each frame (shaders/fluid-rect.wgsl): the
  * curvature flow is dispatched indirectly over it and the shading quad covers only it.
  */
-export class FluidRectPass {
+export class FluidRectPass implements RenderPass {
   readonly rect: GPUBuffer;
   readonly tiles: GPUBuffer;
   private readonly bounds: GPUBuffer;

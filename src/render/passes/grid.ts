@@ -4,7 +4,7 @@ import { createRenderPipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { GRID_VIEW } from '../uniforms.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */
@@ -24,7 +24,7 @@ export const GRID_FULL_COUNT = 4;
  * The occupied voxels of the grid (shaders/grid.wgsl) over the finished image: one instanced wire
  * box per voxel, drawn where the voxel offsets give it particles. Built the first time it is asked for.
  */
-export class GridPass {
+export class GridPass implements RenderPass {
   private readonly view: GPUBuffer;
   private group?: { cellStart: GPUBuffer; group: GPUBindGroup };
 

@@ -3,7 +3,7 @@ import { createRenderPipeline } from '../../gpu/compute.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { INSPECTOR_TERMS } from '../inspector-terms.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
 /** Segments of each of the support sphere's three great circles. */
@@ -26,7 +26,7 @@ export interface InspectionSource {
  * accelerations as arrows — all placed on the GPU from the inspection buffer, so the overlay is
  * never a frame behind the particles. Built the first time a particle is inspected.
  */
-export class InspectorPass {
+export class InspectorPass implements RenderPass {
   private group?: { key: readonly GPUBuffer[]; group: GPUBindGroup };
 
   private constructor(

@@ -4,13 +4,13 @@ import type { GBuffer } from '../gbuffer.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { depthFilterGroup, depthFilterLayout } from './depth-filter.ts';
 import { GBUFFER_TILES_OFFSET } from './fluid-rect.ts';
-import type { RenderFrame } from '../frame.ts';
+import type { RenderFrame, RenderPass } from '../frame.ts';
 
 /**
  * The narrow-range filter of the raw depth (shaders/narrow-range.wgsl): a horizontal pass into
  * flowA, a vertical one into flowB, over the fluid's screen rectangle (indirect dispatch).
  */
-export class NarrowRangePass {
+export class NarrowRangePass implements RenderPass {
   private groups: { horizontal: GPUBindGroup; vertical: GPUBindGroup } | undefined;
 
   private constructor(

@@ -27,7 +27,7 @@ export interface ShadeInputs {
  * views: background gradient, tank edges, the fluid quad. One fluid pipeline per view, built on
  * first use.
  */
-export class ShadePass {
+export class ShadePass implements RenderPass {
   private readonly fluidPipelines = new Map<ViewMode, GPURenderPipeline>();
   private group?: GPUBindGroup;
   private groupKey?: ShadeInputs;

@@ -51,7 +51,7 @@ type PipelineKey = ColorMode | `pressure-${SolverPressure['layout']}`;
  * the neighbour mode reads the neighbour lists' counts as storage (group 1: their stride is a
  * uniform, not part of the pipeline).
  */
-export class SpheresPass {
+export class SpheresPass implements RenderPass {
   private readonly gbufferPipelines = new Map<PipelineKey, GPURenderPipeline>();
   private readonly listsLayout: GPUBindGroupLayout;
   private readonly listsPipelineLayout: GPUPipelineLayout;
