@@ -286,16 +286,15 @@ export class Renderer {
     ];
   }
 
-  /** The passes a frame of the current settings encodes, in order (with the last frame's flow plan). */
-  private framePasses(plan: FlowPlan): RenderPass[] {
-    const n = renderFeatures(this.settings);
+  /** The passes a frame of these features and this flow plan encodes, in order. */
+  private framePasses(n: RenderFeatures, plan: FlowPlan): RenderPass[] {
     const coarse = n.flow && plan.iterations > 0 && plan.scale < 1;
     return this.stages().flatMap(({ pass, on }) => (pass && on(n, coarse) ? [pass] : []));
   }
 
   /** Labels of the passes a frame encodes with the current settings, in order. */
   get passLabels(): string[] {
-    return this.framePasses(this.plan).map((pass) => pass.label);
+    return this.framePasses(renderFeatures(this.settings), this.plan).map((pass) => pass.label);
   }
 
   /** New settings; builds the pipelines a new view or colour mode needs (once each). */
@@ -376,7 +375,7 @@ export class Renderer {
       smoothDepth: g.rawDepth,
       profiler,
     };
-    for (const pass of this.framePasses(this.plan)) pass.encode(passFrame);
+    for (const pass of this.framePasses(n, this.plan)) pass.encode(passFrame);
     this.smoothed = passFrame.smoothDepth;
   }
 
