@@ -11,6 +11,8 @@
  * the struct's size is rounded up to its largest alignment. The padding is implicit, as in WGSL:
  * no struct declares pad fields, and `pack` leaves the gaps zero.
  */
+import { wgslCode } from './wgsl-bindings.ts';
+
 export type WgslScalarType = 'f32' | 'u32' | 'i32';
 export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f' | `array<vec4f, ${number}>`;
 
@@ -106,7 +108,7 @@ export interface WgslStructField {
 
 /** The fields of `struct structName { … }` in a WGSL source, in order (comments ignored). */
 export function wgslStructFields(code: string, structName: string): WgslStructField[] {
-  const uncommented = code.replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+  const uncommented = wgslCode(code);
   const match = new RegExp(`\\bstruct\\s+${structName}\\s*\\{([^}]*)\\}`).exec(uncommented);
   if (!match) throw new Error(`struct ${structName} is not declared in the shader`);
   // Split on the commas between fields, not those inside array<T, N>.

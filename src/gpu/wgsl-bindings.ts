@@ -11,12 +11,16 @@ export interface WgslBinding {
   readonly kind: 'uniform' | 'read-only-storage' | 'storage';
 }
 
+/** WGSL without its comments: a comment may quote a declaration, and only code counts. */
+export function wgslCode(code: string): string {
+  return code.replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+}
+
 const DECLARATION = /@group\((\d+)\)\s*@binding\((\d+)\)\s*var<\s*(uniform|storage)\s*(?:,\s*(read|read_write)\s*)?>\s*(\w+)\s*:/g;
 
 /** Group `group`'s buffer bindings in binding order; they must be numbered 0, 1, 2, … without gaps. */
 export function reflectBindings(code: string, group: number, source = 'shader'): WgslBinding[] {
-  // Comments may quote declarations; only code counts.
-  const uncommented = code.replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+  const uncommented = wgslCode(code);
   const found: WgslBinding[] = [];
   for (const m of uncommented.matchAll(DECLARATION)) {
     if (Number(m[1]) !== group) continue;
@@ -37,7 +41,7 @@ const RESOURCE_DECLARATION = /@group\((\d+)\)\s*@binding\((\d+)\)\s*var(?:<[^>]*
 
 /** Every resource group `group` of a WGSL source declares — buffers, textures and samplers — in binding order. */
 export function reflectResources(code: string, group: number): { readonly binding: number; readonly name: string }[] {
-  const uncommented = code.replace(/\/\/[^\n]*/g, '').replace(/\/\*[\s\S]*?\*\//g, '');
+  const uncommented = wgslCode(code);
   const found: { binding: number; name: string }[] = [];
   for (const m of uncommented.matchAll(RESOURCE_DECLARATION)) if (Number(m[1]) === group) found.push({ binding: Number(m[2]), name: m[3] });
   return found.sort((a, b) => a.binding - b.binding);
