@@ -19,7 +19,6 @@ struct SimParams {
   restDensity: f32,
   stiffness: f32,
   restPressure: f32,
-  viscosity: f32,
   maxDt: f32,               // fixed stepping: every step's dt; adaptive: the largest dt allowed
   restitution: f32,
   // The kernels in terms of q = r/h, which keeps float32 away from h⁹ ≈ 1e-20 (see kernelsForGpu).
@@ -38,7 +37,6 @@ struct SimParams {
   pistonOmega: f32,
   soundSpeed: f32,          // c = √k, of the equation of state (adaptive dt)
   kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
-  artificialViscosity: f32, // α c h of Monaghan's artificial viscosity
   wallInset: f32,           // walls keep particle centres this far from the tank's faces (s/2; 0 with DFSPH's ghost walls)
   neighbourStride: u32,     // u32s per particle in the neighbour list: a count, then up to stride − 1 indices
   cubicScaled: f32,         // 8 / (π h³):        W(r)   = cubicScaled · cubicShape(q)   (DFSPH)

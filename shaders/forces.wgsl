@@ -22,9 +22,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   if (i >= params.particleCount) { return; }
   let terms = accelerationsOf(i);
   // Summed in the order the reference sums them.
-  var a = terms.pressure + params.gravity;
-  if (ARTIFICIAL_VISCOSITY) { a += terms.artificial; }
-  if (VISCOSITY) { a += terms.viscosity; }
+  var a = terms.pressure + pairTermTotal(terms.pairTerms) + params.gravity;
   if (INTERACTION) { a += terms.push; }
   let dt = state.dt;
   let v = terms.v + a * dt;

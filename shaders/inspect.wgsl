@@ -11,9 +11,9 @@
 
 @group(0) @binding(4) var<storage, read> currentVelocities: array<vec4f>;  // after the step, sorted
 @group(0) @binding(5) var<storage, read> sortedIds: array<u32>;
-@group(0) @binding(8) var<storage, read_write> inspection: Inspection;
-@group(0) @binding(9) var<storage, read_write> inspectedNeighbours: array<vec2u>;  // (slot, id)
-@group(0) @binding(10) var<storage, read> startVelocities: array<vec4f>;  // the step's start, sorted
+@group(0) @binding(9) var<storage, read_write> inspection: Inspection;
+@group(0) @binding(10) var<storage, read_write> inspectedNeighbours: array<vec2u>;  // (slot, id)
+@group(0) @binding(11) var<storage, read> startVelocities: array<vec4f>;  // the step's start, sorted
 
 // PBF: the sorted velocities are the predicted ones, v* = v + dt (g + push).
 override PBF: bool = false;
@@ -38,18 +38,20 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   out.velocity = terms.v;
   out.density = terms.rho;
   out.pressure = terms.p;
-  out.pressureAcceleration = terms.pressure;
-  out.viscosityAcceleration = terms.viscosity;
-  out.artificialAcceleration = terms.artificial;
-  out.gravity = params.gravity;
-  out.pushAcceleration = terms.push;
   out.dt = dt;
   out.solver = select(select(1u, 0u, PRESSURE), 2u, PBF);
+  var pressure = terms.pressure;
   if (!PRESSURE) {
     // PBF's step starts from the predicted velocity, which has the external terms in it already.
-    let nonPressure = select(params.gravity + terms.viscosity + terms.artificial + terms.push, vec3f(0.0), PBF);
-    out.pressureAcceleration = (currentVelocities[i].xyz - startVelocities[i].xyz) / dt - nonPressure;
+    let nonPressure = select(params.gravity + pairTermTotal(terms.pairTerms) + terms.push, vec3f(0.0), PBF);
+    pressure = (currentVelocities[i].xyz - startVelocities[i].xyz) / dt - nonPressure;
   }
+  // In ACCELERATION_TERMS' order (src/physics/pair-terms): pressure, the pair terms, gravity, the push.
+  out.accelerations[0] = vec4f(pressure, 0.0);
+  var pairTermAccelerations = pairTermList(terms.pairTerms);
+  for (var k = 0u; k < PAIR_TERM_COUNT; k++) { out.accelerations[1u + k] = vec4f(pairTermAccelerations[k], 0.0); }
+  out.accelerations[PAIR_TERM_COUNT + 1u] = vec4f(params.gravity, 0.0);
+  out.accelerations[PAIR_TERM_COUNT + 2u] = vec4f(terms.push, 0.0);
   // The list holds the slots within h (itself left out); past its capacity it overflowed and the
   // loops walked the grid instead: the inspector then shows the count, not the set.
   let base = i * params.neighbourStride;

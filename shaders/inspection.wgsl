@@ -15,12 +15,10 @@ struct Inspection {
   h: f32,
   velocity: vec3f,              // at the step's start [m/s]
   density: f32,                 // [kg/m³]
-  pressureAcceleration: vec3f,  // [m/s²]
   pressure: f32,                // the equation of state's p [Pa] (WCSPH)
-  viscosityAcceleration: vec3f,
   dt: f32,                      // the next step's dt [s]
-  artificialAcceleration: vec3f,
   solver: u32,                  // 0 WCSPH, 1 DFSPH, 2 PBF
-  gravity: vec3f,
-  pushAcceleration: vec3f,
+  // Each term's acceleration [m/s²] (xyz), in the order of ACCELERATION_TERMS (src/physics/
+  // pair-terms): pressure, the pair terms, gravity, the push; room for 8.
+  accelerations: array<vec4f, 8>,
 }

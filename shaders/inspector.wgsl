@@ -56,6 +56,7 @@ fn fsMarker(in: MarkerOut) -> @location(0) vec4f {
 // ARROWS arrows of 3 segments (shaft and two barbs). The host sets both counts (INSPECTOR_LINES).
 override CIRCLE_SEGMENTS: u32;
 override ARROWS: u32;
+override GRAVITY_ARROW: u32;  // which of the arrows is gravity's
 const PI: f32 = 3.14159265;
 
 struct LineOut {
@@ -65,23 +66,17 @@ struct LineOut {
 
 // boxEdge: render-common.wgsl.
 
-// Arrow a's acceleration, in the order of INSPECTOR_TERMS (src/render/passes/inspector.ts).
+// Arrow a's acceleration, in the order of INSPECTOR_TERMS (src/render/inspector-terms.ts).
 fn arrowTerm(a: u32) -> vec3f {
-  switch a {
-    case 0u: { return inspection.pressureAcceleration; }
-    case 1u: { return inspection.viscosityAcceleration; }
-    case 2u: { return inspection.artificialAcceleration; }
-    case 3u: { return inspection.gravity; }
-    default: { return inspection.pushAcceleration; }
-  }
+  return inspection.accelerations[a].xyz;
 }
 
-// arrowColor(a): prepended from INSPECTOR_TERMS (src/render/passes/inspector.ts), the panel's colours.
+// arrowColor(a): prepended from INSPECTOR_TERMS (src/render/inspector-terms.ts), the panel's colours.
 
 // One h of arrow per |g| (per 9.81 m/s² without gravity), at most ARROW_CAP h long:
 // the panel gives the values, the arrows their directions and rough sizes.
 fn arrowScale() -> f32 {
-  let g = length(inspection.gravity);
+  let g = length(inspection.accelerations[GRAVITY_ARROW].xyz);
   return inspection.h / select(9.81, g, g > 0.0);
 }
 

@@ -1,11 +1,12 @@
 import type { SceneDescriptor } from '../scenes/types.ts';
 import type { ParamKey, ParamValues } from './schema.ts';
+import { pairTermOfKey } from '../physics/pair-terms/index.ts';
 
 /**
  * Whether a control acts on the current scene and view (the panel hides the others): the push only
  * where the scene offers it, the colour only in views that show it, the smoothing only in views
- * that use the smoothed depth, the absorption only in the final view, each solver's settings only
- * with that solver, the voxel index only with the bitonic sort (the counting sort's scan is its index).
+ * that use the smoothed depth, the absorption only in the final view, each solver's settings and
+ * pair terms only with that solver, the voxel index only with the bitonic sort (the counting sort's scan is its index).
  */
 export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescriptor): boolean {
   switch (key) {
@@ -38,14 +39,10 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'xsph':
     case 'vorticity':
       return v.solver === 'pbf';
-    case 'viscosity':
-      // PBF smooths velocities with XSPH instead of Müller's viscosity term.
-      return v.solver !== 'pbf';
-    case 'av':
-      return v.solver !== 'pbf';
     case 'index':
       return v.sort === 'bitonic';
     default:
-      return true;
+      // A pair term's coefficient, only with the solvers that add it.
+      return pairTermOfKey(key)?.solvers.includes(v.solver) ?? true;
   }
 }

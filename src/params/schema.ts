@@ -7,6 +7,7 @@ import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '..
 import { DFSPH_DEFAULTS } from '../physics/dfsph.ts';
 import { PBF_CFL_FACTOR, PBF_DEFAULTS, PBF_FORCE_FACTOR } from '../physics/pbf.ts';
 import { SOLVERS, type Solver } from '../physics/solvers.ts';
+import { PAIR_TERMS, type PairTermKey, type PairTermValues } from '../physics/pair-terms/index.ts';
 import { formatNumber } from './format.ts';
 
 /**
@@ -14,7 +15,7 @@ import { formatNumber } from './format.ts';
  * The UI panel, URL parsing and validation, the custom element's attributes, the README's table and
  * every error message are generated from it; nothing repeats a range or a default by hand.
  */
-export interface ParamValues {
+export interface ParamValues extends PairTermValues {
   scene: SceneId;
   particles: number;
   seed: number;
@@ -31,8 +32,6 @@ export interface ParamValues {
   vorticity: number;
   k: number;
   p0: number;
-  viscosity: number;
-  av: number;
   gravity: number;
   restitution: number;
   clamp: boolean;
@@ -97,6 +96,13 @@ export type ParamSpec = NumberSpec | EnumSpec<string> | BooleanSpec;
 
 export const SCENE_IDS: readonly SceneId[] = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank'];
 
+/** Each pairwise force term's control, as its descriptor states it (src/physics/pair-terms). */
+function pairTermSpecs(): Record<PairTermKey, NumberSpec> {
+  const specs = {} as Record<PairTermKey, NumberSpec>;
+  for (const { param } of PAIR_TERMS) specs[param.key] = { kind: 'number', ...param, group: 'fluid', effect: 'physics' };
+  return specs;
+}
+
 export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   scene: { kind: 'enum', options: SCENE_IDS, default: 'dam-break', label: 'scene', help: 'Which setup to simulate.', group: 'scene', effect: 'reset' },
   particles: {
@@ -151,15 +157,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     label: 'stiffness k', help: 'p = p0 + k(ρ − ρ0): the equation of state\'s speed of sound is √k, the symmetrised pressure force\'s √(k/2). Stiffer is less compressible and needs a smaller dt.', group: 'fluid', effect: 'physics',
   },
   p0: { kind: 'number', unit: 'Pa', default: 0, min: -1e6, max: 1e6, step: 1, label: 'rest pressure p0', help: 'Pressure at rest density.', group: 'fluid', effect: 'physics' },
-  viscosity: {
-    kind: 'number', unit: 'Pa·s', default: 0.2, min: 0, max: 1000, step: 0.01,
-    label: 'viscosity μ', help: 'Dynamic viscosity (Müller et al. 2003). 0 turns the viscosity term off.', group: 'fluid', effect: 'physics',
-  },
-  av: {
-    kind: 'number', unit: '', default: 0.02, min: 0, max: 1, step: 0.005,
-    label: 'artificial viscosity α', help: "Monaghan's artificial viscosity between approaching particles; keeps the scheme from gaining energy when μ is small (0: off).",
-    group: 'fluid', effect: 'physics',
-  },
+  ...pairTermSpecs(),
   gravity: { kind: 'number', unit: 'm/s²', default: 9.81, min: -100, max: 100, step: 0.01, label: 'gravity g', help: 'Downward acceleration.', group: 'fluid', effect: 'physics' },
   restitution: {
     kind: 'number', unit: '', default: 0.3, min: 0, max: 1, step: 0.01,

@@ -5,12 +5,15 @@ import { wallTable, type WallTable } from './walls.ts';
 import { DFSPH_DEFAULTS, type DfsphSettings } from './dfsph.ts';
 import { SOLVERS, type Solver } from './solvers.ts';
 import { PBF_DEFAULTS, type PbfSettings } from './pbf.ts';
+import { PAIR_TERMS, type PairTerm, type PairTermCoefficients } from './pair-terms/index.ts';
 
 /**
  * The physical parameters of one SPH run, in SI units. This is what the CPU reference and the GPU
- * step both consume; the UI/URL schema (src/params) maps user-facing controls onto it.
+ * step both consume; the UI/URL schema (src/params) maps user-facing controls onto it. The pairwise
+ * force terms' coefficients (viscosity μ, artificial viscosity α, …) are fields named by their
+ * descriptors in ./pair-terms.
  */
-export interface SphParameters {
+export interface SphParameters extends PairTermCoefficients {
   /** Smoothing radius h [m]: kernel support, and the grid's voxel size. */
   readonly smoothingRadius: number;
   /** Initial lattice spacing s [m] of the fluid blocks; fixes the particle mass (see particleMass). */
@@ -29,16 +32,6 @@ export interface SphParameters {
    * Off, the equation of state is exactly Harada et al.'s.
    */
   readonly clampNegativePressure: boolean;
-  /** Dynamic viscosity μ [Pa·s] (Müller et al. 2003, eq. 14). */
-  readonly viscosity: number;
-  /**
-   * Monaghan's artificial viscosity α (Monaghan 1992, eq. 4.1), acting only between approaching
-   * particles. Müller's scheme computes density with poly6 but the pressure force with the spiky
-   * gradient; the two do not derive from one energy, and without any dissipation an inviscid flow
-   * gains energy (measured: +85 % of the released potential energy in 0.08 s of a dam break, at
-   * any dt). α ≈ 0.02 is enough to make it dissipative again; 0 switches it off.
-   */
-  readonly artificialViscosity: number;
   /** Gravity [m/s²]. */
   readonly gravity: Vec3;
   /** Time step dt [s] with fixed stepping; the largest dt with adaptive stepping. */
@@ -89,13 +82,21 @@ export function pbfSettings(p: SphParameters): PbfSettings {
   return p.pbf ?? PBF_DEFAULTS;
 }
 
-/**
- * Whether the solver applies the dynamic viscosity μ (Müller's viscosity term). PBF smooths
- * velocities with XSPH instead (its own c, unconditionally stable), so μ and its time-step limit
- * do not apply to it.
- */
-export function usesViscosity(p: SphParameters): boolean {
-  return solverOf(p) !== 'pbf';
+/** Whether the solver adds the pair term (PBF, for one, smooths velocities with XSPH instead of μ). */
+export function pairTermApplies(term: PairTerm, p: SphParameters): boolean {
+  return term.solvers.includes(solverOf(p));
+}
+
+/** Whether the step computes the pair term: its solver adds it and its coefficient is not zero. */
+export function pairTermActive(term: PairTerm, p: SphParameters): boolean {
+  return pairTermApplies(term, p) && pairTermCoefficient(term, p) !== 0;
+}
+
+/** The term's coefficient: the SphParameters field its id names. */
+export function pairTermCoefficient(term: PairTerm, p: SphParameters): number {
+  const value = (p as unknown as Readonly<Record<string, unknown>>)[term.id];
+  if (typeof value !== 'number') throw new Error(`the parameters have no coefficient for the pair term ${term.id}`);
+  return value;
 }
 
 /**
@@ -165,10 +166,10 @@ export function validateParameters(p: SphParameters): void {
     const v = p[key] as number;
     if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a positive finite number, got ${v}`);
   }
-  const nonNegative: (keyof SphParameters)[] = ['stiffness', 'viscosity', 'artificialViscosity'];
-  for (const key of nonNegative) {
-    const v = p[key] as number;
-    if (!(v >= 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a finite number ≥ 0, got ${v}`);
+  if (!(p.stiffness >= 0) || !Number.isFinite(p.stiffness)) throw new RangeError(`stiffness must be a finite number ≥ 0, got ${p.stiffness}`);
+  for (const { id, param } of PAIR_TERMS) {
+    const v = p[id];
+    if (!(v >= param.min) || !Number.isFinite(v)) throw new RangeError(`${id} must be a finite number ≥ ${param.min}, got ${v}`);
   }
   if (!Number.isFinite(p.restPressure)) throw new RangeError(`restPressure must be finite, got ${p.restPressure}`);
   if (p.timeStepping !== 'fixed' && p.timeStepping !== 'adaptive') throw new RangeError(`timeStepping must be 'fixed' or 'adaptive', got ${String(p.timeStepping)}`);

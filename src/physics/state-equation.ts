@@ -8,8 +8,3 @@ export function equationOfState(rho: number, p: SphParameters): number {
   const pressure = p.restPressure + p.stiffness * (rho - p.restDensity);
   return p.clampNegativePressure ? Math.max(pressure, 0) : pressure;
 }
-
-/** Monaghan's artificial viscosity scale α c h, with the equation of state's speed of sound c = √k. */
-export function artificialViscosityScale(p: SphParameters): number {
-  return p.artificialViscosity * Math.sqrt(p.stiffness) * p.smoothingRadius;
-}

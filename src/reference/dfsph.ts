@@ -2,7 +2,7 @@ import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { chebyshevWeight, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
-import { applyWalls, computeAccelerations, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
+import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
 
 /**
  * The float64 reference of the DFSPH step (Bender & Koschier, SCA 2015 and IEEE TVCG 2017), pass
@@ -62,7 +62,7 @@ export interface DfsphStepRecord {
   readonly densitySolve: SolveRecord;
   /** Velocities after the divergence solve, xyz per particle. */
   readonly divergenceFreeVelocity: Float64Array;
-  /** Viscosity, artificial viscosity and gravity, xyz per particle. */
+  /** The pair terms (viscosity, artificial viscosity, …) and gravity, xyz per particle. */
   readonly nonPressureAcceleration: Float64Array;
   readonly wallContacts: number;
 }
@@ -208,7 +208,7 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   const forces = computeAccelerations(state, density, new Float64Array(count), neighbors, p, c);
   const nonPressureAcceleration = new Float64Array(3 * count);
   for (let k = 0; k < 3 * count; k++) {
-    nonPressureAcceleration[k] = forces.viscosity[k] + forces.artificial[k] + p.gravity[k % 3];
+    nonPressureAcceleration[k] = pairTermTotal(forces.pairTerms, k) + p.gravity[k % 3];
     v[k] += dt * nonPressureAcceleration[k];
   }
   const densityRecord = solve(ctx, 'density', v, densityStiffness);

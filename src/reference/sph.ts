@@ -1,9 +1,10 @@
-import { spikyGradFactor, viscosityLaplacian } from '../physics/kernels.ts';
+import { spikyGradFactor } from '../physics/kernels.ts';
 import { ghostTerms, type WallDistance } from '../physics/walls.ts';
-import { deriveConstants, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { deriveConstants, pairTermActive, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { PAIR_TERMS, type PairTermId, type ReferencePair, type ReferenceState } from '../physics/pair-terms/index.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
-import { artificialViscosityScale, equationOfState } from '../physics/state-equation.ts';
+import { equationOfState } from '../physics/state-equation.ts';
 
 /**
  * The CPU reference SPH step in float64: the ground truth the GPU step is tested against, and the
@@ -14,10 +15,9 @@ import { artificialViscosityScale, equationOfState } from '../physics/state-equa
  *   density     ρ_i = Σ_j m_j W_poly6(r_ij)                                  (self included)
  *   pressure    p_i = p0 + k (ρ_i − ρ0)
  *   pressure    a_i = −(1/ρ_i) Σ_j m_j (p_i + p_j) / (2 ρ_j) ∇W_spiky(r_ij)
- *   viscosity   a_i = (μ/ρ_i) Σ_j m_j (v_j − v_i) / ρ_j ∇²W_visc(r_ij)
- *   artificial  a_i = −Σ_j m_j Π_ij ∇W_spiky(r_ij),  Π_ij = −α c h (v_ij·r_ij) / ((r² + 0.01h²) ρ̄_ij)
- *               for approaching pairs (v_ij·r_ij < 0), else 0  (Monaghan 1992; c = √k)
- *   total       a_i = pressure + viscosity + artificial + g
+ *   pair terms  a_i = s_i Σ_j f(i, j), each term's own (src/physics/pair-terms: Müller's viscosity,
+ *               Monaghan's artificial viscosity, …)
+ *   total       a_i = pressure + the pair terms + g
  *   integrate   v ← v + a dt,  x ← x + v dt                   (semi-implicit Euler)
  */
 
@@ -37,15 +37,16 @@ export interface StepRecord {
   readonly pressure: Float64Array;
   /** Acceleration from the pressure term alone, xyz per particle. */
   readonly pressureAcceleration: Float64Array;
-  /** Acceleration from the viscosity term alone, xyz per particle. */
-  readonly viscosityAcceleration: Float64Array;
-  /** Acceleration from the artificial viscosity alone, xyz per particle. */
-  readonly artificialAcceleration: Float64Array;
-  /** Total acceleration (pressure + viscosity + gravity), xyz per particle. */
+  /** Each pair term's acceleration alone, xyz per particle (zero where the step leaves it out). */
+  readonly pairTermAccelerations: PairTermAccelerations;
+  /** Total acceleration (pressure + pair terms + gravity + push), xyz per particle. */
   readonly acceleration: Float64Array;
   /** How many particles the walls put back this step (a component is counted once per axis). */
   readonly wallContacts: number;
 }
+
+/** Each pair term's acceleration, xyz per particle, by the term's id. */
+export type PairTermAccelerations = Readonly<Record<PairTermId, Float64Array>>;
 
 export function createState(positions: ArrayLike<number>, velocities?: ArrayLike<number>): ParticleState {
   const count = positions.length / 3;
@@ -99,7 +100,7 @@ export function computePressure(density: Float64Array, p: SphParameters): Float6
 }
 
 /**
- * Pressure and viscosity accelerations.
+ * The pressure and pair-term accelerations.
  *
  * Which density divides which term, and why:
  * - Inside each sum, m_j/ρ_j is the volume of neighbour j: the SPH estimate of a field's gradient
@@ -116,16 +117,20 @@ export function computeAccelerations(
   neighbors: NeighborLists,
   p: SphParameters,
   c: DerivedConstants,
-): { pressure: Float64Array; viscosity: Float64Array; artificial: Float64Array } {
+): { pressure: Float64Array; pairTerms: PairTermAccelerations } {
   const { position: x, velocity: v, count } = state;
   const m = c.particleMass;
   const walls = c.walls ? wallPlanes(p, state.time) : [];
   const aPressure = new Float64Array(3 * count);
-  const aViscosity = new Float64Array(3 * count);
-  const aArtificial = new Float64Array(3 * count);
-  const alphaCH = artificialViscosityScale(p);
+  const pairTerms = {} as Record<PairTermId, Float64Array>;
+  for (const term of PAIR_TERMS) pairTerms[term.id] = new Float64Array(3 * count);
+  const active = PAIR_TERMS.filter((term) => pairTermActive(term, p)).map((term) => ({ out: pairTerms[term.id], ...term.reference(p, c) }));
+  const termState: ReferenceState = { velocity: v, density, mass: m, kernel: c.kernel };
+  const pair: ReferencePair = { i: 0, j: 0, dx: 0, dy: 0, dz: 0, r: 0 };
+  const sums = active.map(() => new Float64Array(3));
   for (let i = 0; i < count; i++) {
-    let px = 0, py = 0, pz = 0, vx = 0, vy = 0, vz = 0, ax = 0, ay = 0, az = 0;
+    let px = 0, py = 0, pz = 0;
+    for (const sum of sums) sum.fill(0);
     for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
       const j = neighbors.indices[s];
       if (j === i) continue;
@@ -134,14 +139,8 @@ export function computeAccelerations(
       // −m_j (p_i + p_j)/(2ρ_j) ∇W(r⃗_ij), with ∇W = g·r⃗_ij (g < 0: the gradient points from i to j).
       const fp = (-m * (pressure[i] + pressure[j]) / (2 * density[j])) * spikyGradFactor(r, c.kernel);
       px += fp * dx; py += fp * dy; pz += fp * dz;
-      const approach = (v[3 * i] - v[3 * j]) * dx + (v[3 * i + 1] - v[3 * j + 1]) * dy + (v[3 * i + 2] - v[3 * j + 2]) * dz;
-      if (alphaCH > 0 && approach < 0) {
-        const pi = (-alphaCH * approach) / ((r * r + 0.01 * c.kernel.h2) * 0.5 * (density[i] + density[j]));
-        const fa = -m * pi * spikyGradFactor(r, c.kernel);
-        ax += fa * dx; ay += fa * dy; az += fa * dz;
-      }
-      const fv = (m / density[j]) * viscosityLaplacian(r, c.kernel);
-      vx += fv * (v[3 * j] - v[3 * i]); vy += fv * (v[3 * j + 1] - v[3 * i + 1]); vz += fv * (v[3 * j + 2] - v[3 * i + 2]);
+      pair.i = i; pair.j = j; pair.dx = dx; pair.dy = dy; pair.dz = dz; pair.r = r;
+      active.forEach((term, t) => term.addPair(pair, termState, sums[t]));
     }
     const invRho = 1 / density[i];
     aPressure[3 * i] = px * invRho; aPressure[3 * i + 1] = py * invRho; aPressure[3 * i + 2] = pz * invRho;
@@ -150,11 +149,19 @@ export function computeAccelerations(
       const f = ghostTerms(c.walls!, wallDistances(walls, x, i)).force;
       for (let a = 0; a < 3; a++) aPressure[3 * i + a] += -m * pressure[i] * invRho * invRho * f[a];
     }
-    const mu = p.viscosity * invRho;
-    aViscosity[3 * i] = vx * mu; aViscosity[3 * i + 1] = vy * mu; aViscosity[3 * i + 2] = vz * mu;
-    aArtificial[3 * i] = ax; aArtificial[3 * i + 1] = ay; aArtificial[3 * i + 2] = az;
+    active.forEach((term, t) => {
+      const scale = term.scale(i, termState);
+      for (let a = 0; a < 3; a++) term.out[3 * i + a] = scale * sums[t][a];
+    });
   }
-  return { pressure: aPressure, viscosity: aViscosity, artificial: aArtificial };
+  return { pressure: aPressure, pairTerms };
+}
+
+/** The pair terms' accelerations summed at component k (3i + axis). */
+export function pairTermTotal(terms: PairTermAccelerations, k: number): number {
+  let total = 0;
+  for (const term of PAIR_TERMS) total += terms[term.id][k];
+  return total;
 }
 
 /** Semi-implicit (symplectic) Euler: the new velocity moves the particle. */
@@ -209,7 +216,7 @@ export function referenceStep(state: ParticleState, p: SphParameters, c: Derived
   for (let i = 0; i < state.count; i++)
     for (let a = 0; a < 3; a++) {
       const k = 3 * i + a;
-      acceleration[k] += forces.pressure[k] + forces.viscosity[k] + forces.artificial[k] + p.gravity[a];
+      acceleration[k] += forces.pressure[k] + pairTermTotal(forces.pairTerms, k) + p.gravity[a];
     }
   integrate(state, acceleration, p.timeStep);
   state.time += p.timeStep;
@@ -218,8 +225,7 @@ export function referenceStep(state: ParticleState, p: SphParameters, c: Derived
     density,
     pressure,
     pressureAcceleration: forces.pressure,
-    viscosityAcceleration: forces.viscosity,
-    artificialAcceleration: forces.artificial,
+    pairTermAccelerations: forces.pairTerms,
     acceleration,
     wallContacts,
   };

@@ -1,5 +1,6 @@
 import { fillShapes, latticeCount, shapeVolume } from '../physics/fill.ts';
 import type { SphParameters } from '../physics/parameters.ts';
+import { PAIR_TERMS, type PairTermCoefficients, type PairTermId } from '../physics/pair-terms/index.ts';
 import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { PARAMS, schemaDefaults, type ParamValues } from '../params/schema.ts';
 import { SCENES } from './catalog.ts';
@@ -85,6 +86,13 @@ export function spacingFor(scene: SceneDescriptor, particles: number): number {
   return best;
 }
 
+/** Each pair term's coefficient from its control (src/physics/pair-terms). */
+function pairTermCoefficients(v: ParamValues): PairTermCoefficients {
+  const out = {} as Record<PairTermId, number>;
+  for (const { id, param } of PAIR_TERMS) out[id] = v[param.key];
+  return out;
+}
+
 /** The physical parameters of a scene at the given control values. */
 export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParameters {
   const spacing = spacingFor(scene, v.particles);
@@ -95,8 +103,7 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     stiffness: v.k,
     restPressure: v.p0,
     clampNegativePressure: v.clamp,
-    viscosity: v.viscosity,
-    artificialViscosity: v.av,
+    ...pairTermCoefficients(v),
     gravity: [0, -v.gravity, 0],
     timeStep: v.dt,
     wallRestitution: v.restitution,

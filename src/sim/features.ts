@@ -1,4 +1,5 @@
-import { pbfSettings, solverOf, usesViscosity, type SphParameters } from '../physics/parameters.ts';
+import { pairTermActive, pbfSettings, solverOf, type SphParameters } from '../physics/parameters.ts';
+import { PAIR_TERMS, type PairTermId } from '../physics/pair-terms/index.ts';
 import type { Solver } from '../physics/solvers.ts';
 
 /**
@@ -8,8 +9,8 @@ import type { Solver } from '../physics/solvers.ts';
 export interface StepFeatures {
   /** The pressure solver whose passes follow the shared grid, sort and neighbour search. */
   readonly solver: Solver;
-  /** The viscosity sum (off when μ = 0, and with PBF, which applies XSPH instead). */
-  readonly viscosity: boolean;
+  /** Each pair term (src/physics/pair-terms): on where its solver adds it and its coefficient is not 0. */
+  readonly pairTerms: Readonly<Record<PairTermId, boolean>>;
   /** The user's push. */
   readonly interaction: boolean;
   /** A moving x = min wall. */
@@ -18,8 +19,6 @@ export interface StepFeatures {
   readonly ghostWalls: boolean;
   /** dt chosen on the GPU each step (the timestep pass reduces |v| and |a|). */
   readonly adaptive: boolean;
-  /** Monaghan's artificial viscosity (off when α = 0; WCSPH and DFSPH only). */
-  readonly artificialViscosity: boolean;
   /** PBF: the XSPH velocity smoothing (off when c = 0). */
   readonly xsph: boolean;
   /** PBF: the artificial pressure s_corr (off when k = 0). */
@@ -33,14 +32,26 @@ export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatur
   const pbf = solver === 'pbf' ? pbfSettings(p) : undefined;
   return {
     solver,
-    viscosity: usesViscosity(p) && p.viscosity > 0,
+    pairTerms: pairTermsActive(p),
     interaction,
     piston: p.piston !== undefined && p.piston.amplitude > 0,
     ghostWalls: p.wallModel === 'ghost',
     adaptive: p.timeStepping === 'adaptive',
-    artificialViscosity: solver !== 'pbf' && p.artificialViscosity > 0,
     xsph: pbf !== undefined && pbf.xsph > 0,
     artificialPressure: pbf !== undefined && pbf.artificialPressure > 0,
     vorticity: pbf !== undefined && pbf.vorticity > 0,
   };
+}
+
+function pairTermsActive(p: SphParameters): Record<PairTermId, boolean> {
+  const on = {} as Record<PairTermId, boolean>;
+  for (const term of PAIR_TERMS) on[term.id] = pairTermActive(term, p);
+  return on;
+}
+
+/** Every term and pass the solver has, whatever the parameters (a step built without pruning). */
+export function everyFeature(derived: StepFeatures): StepFeatures {
+  const pairTerms = {} as Record<PairTermId, boolean>;
+  for (const term of PAIR_TERMS) pairTerms[term.id] = true;
+  return { ...derived, pairTerms, interaction: true, piston: true, ghostWalls: true, xsph: true, artificialPressure: true, vorticity: true };
 }

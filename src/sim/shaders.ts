@@ -1,6 +1,7 @@
 /**
  * WGSL sources of the simulation passes. WGSL has no #include: each pass is compiled as
- * dispatch.wgsl, then common.wgsl (the SPH passes, which bind SimParams), then its own file.
+ * dispatch.wgsl, then common.wgsl (the SPH passes, which bind SimParams), then its own file; the
+ * force terms come with the pair terms' code (src/sim/pair-terms.ts).
  */
 import dispatch from '../../shaders/dispatch.wgsl?raw';
 import common from '../../shaders/common.wgsl?raw';
@@ -36,6 +37,7 @@ import pbfLambda from '../../shaders/pbf-lambda.wgsl?raw';
 import pbfCorrect from '../../shaders/pbf-correct.wgsl?raw';
 import pbfVelocity from '../../shaders/pbf-velocity.wgsl?raw';
 import pbfVorticity from '../../shaders/pbf-vorticity.wgsl?raw';
+import { pairTermsWgsl } from './pair-terms.ts';
 
 const PASS_SOURCES = {
   'grid-insert': gridInsert,
@@ -98,7 +100,7 @@ export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boo
     'neighbour-rows': neighbourRows,
     walls: options.ghostWalls ? ghostWalls : ghostWallsOff,
     'neighbour-visit': neighbourVisit,
-    'force-terms': forceTerms,
+    'force-terms': `${pairTermsWgsl()}\n${forceTerms}`,
     'wall-contact': wallContact,
     'dfsph-common': dfsphCommon,
     'pbf-common': pbfCommon,

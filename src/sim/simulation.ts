@@ -6,7 +6,8 @@ import { CELLS_PER_H } from './constants.ts';
 import { gridForDomain, type GridSpec } from '../physics/grid.ts';
 import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, WALL_TABLE, neighbourCapacity, neighbourStride, packDfsphParams, packPbfParams, packSimParams, packWallTable, type Interaction } from './uniforms.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
-import { stepFeatures, type StepFeatures } from './features.ts';
+import { PAIR_TERM_PARAMS, packPairTermParams } from './pair-terms.ts';
+import { everyFeature, stepFeatures, type StepFeatures } from './features.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
 import { GridBuffers, ParticleBuffers } from './resources.ts';
 import type { SimResources, SimStage } from './stage.ts';
@@ -143,6 +144,7 @@ function zeroWallTable(): ArrayBuffer {
 export class Simulation {
   readonly buffers: BufferRegistry;
   private readonly paramsBuffer: GPUBuffer;
+  private readonly pairTermsBuffer: GPUBuffer;
   private readonly stepState: GPUBuffer;
   private wallsBuffer?: GPUBuffer;
   /** DFSPH's buffers, while the solver is DFSPH. */
@@ -200,6 +202,7 @@ export class Simulation {
     const count = setup.positions.length / 3;
     checkCapacity(device.limits, count, this.gpuGrid.cellCount, this.listStride(setup.params));
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    this.pairTermsBuffer = this.buffers.create({ label: 'pair-term params', size: PAIR_TERM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.stepState = this.buffers.create({ label: 'step state', size: STEP_STATE.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
 
     this.particles = new ParticleBuffers(this.buffers, count, this.listStride(setup.params));
@@ -278,7 +281,7 @@ export class Simulation {
   get features(): StepFeatures {
     const derived = stepFeatures(this.params, this.interactionCompiled);
     if (this.prune) return derived;
-    return { solver: derived.solver, viscosity: true, interaction: true, piston: true, ghostWalls: true, artificialViscosity: true, xsph: true, artificialPressure: true, vorticity: true, adaptive: derived.adaptive };
+    return everyFeature(derived);
   }
 
   /**
@@ -671,7 +674,7 @@ export class Simulation {
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid, dfsph: this.dfsph, pbf: this.pbf };
+    return { params: this.paramsBuffer, pairTerms: this.pairTermsBuffer, stepState: this.stepState, walls: this.wallsBuffer, particles: this.particles, grid: this.grid, dfsph: this.dfsph, pbf: this.pbf };
   }
 
   /** Selects (compiling on first use) the variants of every pass for the current features. */
@@ -787,6 +790,7 @@ export class Simulation {
 
   private writeParams(): void {
     this.device.queue.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction, this.particles.neighbourStride));
+    this.device.queue.writeBuffer(this.pairTermsBuffer, 0, packPairTermParams(this.params, this.constants));
     if (this.dfsph) {
       const limits = this.device.limits;
       this.device.queue.writeBuffer(this.dfsph.params, 0, packDfsphParams(this.params, this.particles.count, WORKGROUP_SIZE, limits.maxComputeWorkgroupsPerDimension, this.budget.limits));

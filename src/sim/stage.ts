@@ -6,6 +6,8 @@ import type { PbfBuffers } from './pbf-buffers.ts';
 /** What the passes bind to: the uniform parameters and the current particle and grid buffers. */
 export interface SimResources {
   readonly params: GPUBuffer;
+  /** PairTermParams (src/sim/pair-terms.ts): the pairwise force terms' coefficients. */
+  readonly pairTerms: GPUBuffer;
   /** StepState (shaders/common.wgsl): what the step keeps on the GPU between steps. */
   readonly stepState: GPUBuffer;
   /** WallTable (shaders/ghost-walls.wgsl), a uniform buffer; only while ghost walls are in use. */

@@ -1,4 +1,5 @@
-import { reflectStruct } from '../gpu/struct-layout.ts';
+import { reflectStruct, type StructLayout } from '../gpu/struct-layout.ts';
+import { PAIR_TERM_PARAMS, pairTermsWgsl } from './pair-terms.ts';
 import commonWgsl from '../../shaders/common.wgsl?raw';
 import inspectionWgsl from '../../shaders/inspection.wgsl?raw';
 import dfsphCommonWgsl from '../../shaders/dfsph-common.wgsl?raw';
@@ -12,7 +13,6 @@ import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
 import { CHEBYSHEV_RHO, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
-import { artificialViscosityScale } from '../physics/state-equation.ts';
 
 /** Host layout of `struct SimParams` in shaders/common.wgsl. */
 export const SIM_PARAMS = reflectStruct(commonWgsl, 'SimParams');
@@ -116,7 +116,6 @@ export function packSimParams(
     restDensity: p.restDensity,
     stiffness: p.stiffness,
     restPressure: p.restPressure,
-    viscosity: p.viscosity,
     maxDt: p.timeStep,
     restitution: p.wallRestitution,
     ...kernelsForGpu(h),
@@ -129,7 +128,6 @@ export function packSimParams(
     pistonOmega: p.piston ? (2 * Math.PI) / p.piston.period : 0,
     soundSpeed: soundSpeed(p),
     kinematicViscosity: kinematicViscosity(p),
-    artificialViscosity: artificialViscosityScale(p),
     wallInset: wallInset(p),
     neighbourStride: stride,
   });
@@ -172,7 +170,7 @@ export function packPbfParams(p: SphParameters, c: DerivedConstants): ArrayBuffe
   return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompression: DECOMPRESSION_PER_STEP * p.restDensity, vorticity: settings.vorticity });
 }
 
-/** Every struct the host packs or decodes, with the shader file that declares it (checked by tests, as uniforms). */
+/** Every struct the host packs or decodes, with the shader file that declares it, or the generated source (checked by tests, as uniforms). */
 export const SIM_UNIFORM_STRUCTS = [
   { layout: SIM_PARAMS, shader: 'common.wgsl' },
   { layout: SCAN_LEVEL, shader: 'prefix-sum.wgsl' },
@@ -182,4 +180,6 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: DFSPH_PARAMS, shader: 'dfsph-common.wgsl' },
   { layout: PBF_PARAMS, shader: 'pbf-common.wgsl' },
   { layout: INSPECTION, shader: 'inspection.wgsl' },
-] as const;
+  // Generated from the pair terms' descriptors: the source is the generated code, not a file.
+  { layout: PAIR_TERM_PARAMS, shader: 'src/sim/pair-terms.ts', source: pairTermsWgsl() },
+] as const satisfies readonly { layout: StructLayout; shader: string; source?: string }[];

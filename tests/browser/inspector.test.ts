@@ -1,6 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness/page.ts';
 import type { InspectedParticle } from './fixtures/inspector.ts';
+import { PAIR_TERMS } from '../../src/physics/pair-terms/index.ts';
+
+/** Pressure and every pair term: what the reference computes term by term. */
+const COMPARED_TERMS = ['pressure', ...PAIR_TERMS.map((t) => t.id)] as const;
 import type { Inspection } from '../../src/sim/simulation.ts';
 import { decodePng, type Image } from './harness/png.ts';
 
@@ -29,7 +33,7 @@ describe('particle inspector', () => {
       for (const off of r.borderline) expect(off).toBeLessThan(1e-5);
       expect(r.densityRel).toBeLessThan(1e-4);
       expect(r.pressureRel).toBeLessThan(1e-3);
-      for (const term of ['pressure', 'viscosity', 'artificial'] as const) expect(r.accelerationRel[term], `particle ${r.id}: ${term}`).toBeLessThan(1e-3);
+      for (const term of COMPARED_TERMS) expect(r.accelerationRel[term], `particle ${r.id}: ${term}`).toBeLessThan(1e-3);
     }
     // The sort moved them: their slots are not their fill order.
     expect(results.filter((r) => r.slot !== r.id).length).toBeGreaterThanOrEqual(3);
@@ -37,7 +41,7 @@ describe('particle inspector', () => {
     expect(results.filter((r) => r.wallDistance < 0.00714).length).toBeGreaterThanOrEqual(2);
     expect(results.filter((r) => r.pressure > 0).length).toBeGreaterThanOrEqual(2);
     // The terms are not trivially zero: each is active on most of these particles.
-    for (const term of ['pressure', 'viscosity', 'artificial'] as const) expect(results.filter((r) => r.accelerationScale[term] > 0.01).length).toBeGreaterThanOrEqual(3);
+    for (const term of COMPARED_TERMS) expect(results.filter((r) => r.accelerationScale[term] > 0.01).length).toBeGreaterThanOrEqual(3);
   });
 });
 

@@ -3,6 +3,7 @@ import { usePage } from './harness/page.ts';
 import type { FrameRecord } from './fixtures/pruning.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
 import type { ParamValues } from '../../src/params/schema.ts';
+import { PAIR_TERMS, pairTermFlag } from '../../src/physics/pair-terms/index.ts';
 
 const FIXTURE = '/tests/browser/fixtures/pruning.ts';
 const flag = (on: boolean) => (on ? 1 : 0);
@@ -21,8 +22,7 @@ function checkAgainstDeclaration(r: FrameRecord): void {
   expect(forces.length > 0).toBe(f.solver !== 'pbf');
   for (const label of forces) {
     const expected: [string, boolean][] = [
-      ['VISCOSITY', f.viscosity],
-      ['ARTIFICIAL_VISCOSITY', f.artificialViscosity],
+      ...PAIR_TERMS.map((t): [string, boolean] => [pairTermFlag(t.id), f.pairTerms[t.id]]),
       ['PISTON', f.piston],
       ['GHOST_WALLS', f.ghostWalls],
       ['INTERACTION', f.interaction],

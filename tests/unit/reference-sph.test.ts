@@ -33,7 +33,7 @@ describe('CPU reference SPH', () => {
     // Stiff, with p0 > 0: large pressures make a missing symmetrisation show up.
     const pressure = computePressure(density, { ...params, stiffness: 1000, restPressure: 50, clampNegativePressure: false });
     const a = computeAccelerations(state, density, pressure, neighbors, { ...params, artificialViscosity: 0.1 }, c);
-    for (const acc of [a.pressure, a.viscosity, a.artificial]) {
+    for (const acc of [a.pressure, ...Object.values(a.pairTerms)]) {
       const total = [0, 0, 0];
       let magnitude = 0;
       for (let i = 0; i < state.count; i++) {

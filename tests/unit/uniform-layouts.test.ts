@@ -11,14 +11,16 @@ const SPEC: Record<string, { align: number; size: number }> = {
   vec3f: { align: 16, size: 12 }, vec3u: { align: 16, size: 12 }, vec3i: { align: 16, size: 12 },
   vec4f: { align: 16, size: 16 }, vec4u: { align: 16, size: 16 }, vec4i: { align: 16, size: 16 },
   mat4x4f: { align: 16, size: 64 },
+  'array<vec4f, 8>': { align: 16, size: 128 },
   'array<vec4f, 16>': { align: 16, size: 256 },
   'array<vec4f, 1024>': { align: 16, size: 16384 },
 };
 
 describe('host struct layouts, reflected from their WGSL declarations, follow the spec', () => {
-  for (const { layout, shader } of [...SIM_UNIFORM_STRUCTS, ...RENDER_UNIFORM_STRUCTS]) {
+  for (const entry of [...SIM_UNIFORM_STRUCTS, ...RENDER_UNIFORM_STRUCTS]) {
+    const { layout, shader } = entry;
     it(`${layout.name} (${shader})`, () => {
-      const source = readFileSync(new URL(`../../shaders/${shader}`, import.meta.url), 'utf8');
+      const source = 'source' in entry ? entry.source : readFileSync(new URL(`../../shaders/${shader}`, import.meta.url), 'utf8');
       const wgsl = wgslStructFields(source, layout.name);
       expect(layout.fields.map((f) => `${f.name}: ${f.type}`)).toEqual(wgsl.map((f) => `${f.name}: ${f.type}`));
       expect(wgsl.some((f) => f.name.startsWith('_pad')), 'padding is implicit').toBe(false);

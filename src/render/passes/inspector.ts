@@ -41,7 +41,7 @@ export class InspectorPass implements RenderPass {
     const dataLayout = cachedBindGroupLayout(device, { label: 'inspector', entries: [storage(0), storage(1), storage(2)] });
     const layout = cachedPipelineLayout(device, { label: 'inspector', bindGroupLayouts: [uniformLayout, dataLayout] });
     const code = renderShaderSource('inspector');
-    const constants = { CIRCLE_SEGMENTS, ARROWS: INSPECTOR_TERMS.length };
+    const constants = { CIRCLE_SEGMENTS, ARROWS: INSPECTOR_TERMS.length, GRAVITY_ARROW: INSPECTOR_TERMS.findIndex((t) => t.key === 'gravity') };
     const target: GPUColorTargetState = { format, blend: ALPHA_BLEND };
     const [markers, lines] = await Promise.all([
       createRenderPipeline(device, 'inspector markers', code, (module) => ({

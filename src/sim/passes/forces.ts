@@ -1,26 +1,26 @@
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
+import { pairTermFlags } from '../pair-terms.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-/** The override constants of shaders/force-terms.wgsl: which terms the features compile in. */
-export type ForceTermFlags = { VISCOSITY: boolean; INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; ARTIFICIAL_VISCOSITY: boolean; PRESSURE: boolean };
+/** The override constants of shaders/force-terms.wgsl (and each pair term's): which terms the features compile in. */
+export type ForceTermFlags = { INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; PRESSURE: boolean } & Record<string, boolean>;
 type ForceFlags = ForceTermFlags & { INTEGRATE: boolean };
 
 /** The force terms a step with these features computes (the force pass's and the inspector's). */
 export function forceTermFlags(f: StepFeatures): ForceTermFlags {
   return {
-    VISCOSITY: f.viscosity,
+    ...pairTermFlags(f.pairTerms),
     INTERACTION: f.interaction,
     PISTON: f.piston,
     GHOST_WALLS: f.ghostWalls,
-    ARTIFICIAL_VISCOSITY: f.artificialViscosity,
     PRESSURE: f.solver === 'wcsph',
   };
 }
 
 /**
- * 3.0 Forces (pressure, viscosity, gravity, ghost walls, the user's push), then integration and
+ * 3.0 Forces (pressure, the pair terms, gravity, ghost walls, the user's push), then integration and
  * walls, in one pass as in the slides' "force update": the new state is written to `current` in
  * sorted order, so no separate acceleration buffer or integration pass is needed. The sorted ids
  * are then copied to `current` as well, which keeps the ids out of the (binding-limited) shader.
@@ -55,7 +55,7 @@ export class ForcesPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const { current, packedPositions, packedVelocities, neighbourList } = r.particles;
-    this.kernels.bind({ params: r.params, packedPositions, packedVelocities, cellStart: r.grid.cellStart, positionsOut: current.positions, velocitiesOut: current.velocities, state: r.stepState, neighbourList });
+    this.kernels.bind({ params: r.params, pairTerms: r.pairTerms, packedPositions, packedVelocities, cellStart: r.grid.cellStart, positionsOut: current.positions, velocitiesOut: current.velocities, state: r.stepState, neighbourList });
     this.kernels.bindWalls(r.walls);
   }
 

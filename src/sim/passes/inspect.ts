@@ -1,4 +1,5 @@
 import { SOLVERS, type Solver } from '../../physics/solvers.ts';
+import { ACCELERATION_TERMS, type AccelerationTerm } from '../../physics/pair-terms/index.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import type { StepFeatures } from '../features.ts';
 import { INSPECTION } from '../uniforms.ts';
@@ -9,6 +10,11 @@ import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
 const NOT_FOUND = 0xffffffff;
 type Vec3 = [number, number, number];
+
+// Inspection.accelerations holds ACCELERATION_TERMS in order (shaders/inspect.wgsl).
+const ACCELERATION_SLOTS = INSPECTION.field('accelerations').components / 4;
+if (ACCELERATION_TERMS.length > ACCELERATION_SLOTS)
+  throw new Error(`the inspector holds ${ACCELERATION_SLOTS} accelerations (shaders/inspection.wgsl), the step has ${ACCELERATION_TERMS.length} terms`);
 
 /** One particle's values in the last step (shaders/inspect.wgsl's Inspection), read back. */
 export interface Inspection {
@@ -31,7 +37,7 @@ export interface Inspection {
   /** The equation of state's p [Pa] (WCSPH; null with DFSPH, whose pressure is the solves'). */
   readonly pressure: number | null;
   /** Each term's acceleration [m/s²]; DFSPH's pressure is what its two solves did over the step. */
-  readonly accelerations: { readonly pressure: Vec3; readonly viscosity: Vec3; readonly artificial: Vec3; readonly gravity: Vec3; readonly push: Vec3 };
+  readonly accelerations: Readonly<Record<AccelerationTerm, Vec3>>;
   /** Neighbours within h the density pass found; more than `neighbours` holds where the list overflowed. */
   readonly neighbourCount: number;
   /** The neighbours' ids (and their slots), as listed; empty where the list overflowed. */
@@ -46,11 +52,11 @@ export function decodeInspection(header: ArrayBuffer, neighbours: Uint32Array): 
   const at = (name: string) => INSPECTION.field(name).offset;
   const u = (name: string) => view.getUint32(at(name), true);
   const f = (name: string) => view.getFloat32(at(name), true);
-  const v3 = (name: string, int = false): Vec3 => {
-    const start = at(name);
+  const v3At = (start: number, int = false): Vec3 => {
     const read = (k: number) => (int ? view.getInt32(start + 4 * k, true) : view.getFloat32(start + 4 * k, true));
     return [read(0), read(1), read(2)];
   };
+  const v3 = (name: string, int = false): Vec3 => v3At(at(name), int);
   if (u('slot') === NOT_FOUND) return null;
   const listed = u('listed');
   const recorded = u('recorded');
@@ -74,13 +80,7 @@ export function decodeInspection(header: ArrayBuffer, neighbours: Uint32Array): 
     velocity: v3('velocity'),
     density: f('density'),
     pressure: solver === 'wcsph' ? f('pressure') : null,
-    accelerations: {
-      pressure: v3('pressureAcceleration'),
-      viscosity: v3('viscosityAcceleration'),
-      artificial: v3('artificialAcceleration'),
-      gravity: v3('gravity'),
-      push: v3('pushAcceleration'),
-    },
+    accelerations: Object.fromEntries(ACCELERATION_TERMS.map((term, k) => [term, v3At(at('accelerations') + 16 * k)])) as Record<AccelerationTerm, Vec3>,
     neighbourCount: listed,
     neighbours: ids,
     neighbourSlots: slots,
@@ -142,7 +142,7 @@ export class InspectPass implements SimStage {
   bind(r: SimResources): void {
     this.resources = r;
     const p = r.particles;
-    this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, packedVelocities: p.packedVelocities, cellStart: r.grid.cellStart, currentVelocities: p.current.velocities, sortedIds: p.sorted.ids, state: r.stepState, neighbourList: p.neighbourList, inspection: this.buffer, inspectedNeighbours: this.neighbours, startVelocities: p.sorted.velocities });
+    this.kernels.bind({ params: r.params, pairTerms: r.pairTerms, packedPositions: p.packedPositions, packedVelocities: p.packedVelocities, cellStart: r.grid.cellStart, currentVelocities: p.current.velocities, sortedIds: p.sorted.ids, state: r.stepState, neighbourList: p.neighbourList, inspection: this.buffer, inspectedNeighbours: this.neighbours, startVelocities: p.sorted.velocities });
     this.kernels.bindWalls(r.walls);
   }
 
