@@ -92,11 +92,10 @@ export function pairTermActive(term: PairTerm, p: SphParameters): boolean {
   return pairTermApplies(term, p) && pairTermCoefficient(term, p) !== 0;
 }
 
-/** The term's coefficient: the SphParameters field its id names. */
+/** The term's coefficient: the SphParameters field its id names (0, off, where the parameters leave it out). */
 export function pairTermCoefficient(term: PairTerm, p: SphParameters): number {
-  const value = (p as unknown as Readonly<Record<string, unknown>>)[term.id];
-  if (typeof value !== 'number') throw new Error(`the parameters have no coefficient for the pair term ${term.id}`);
-  return value;
+  const value = (p as unknown as Readonly<Record<string, number | undefined>>)[term.id];
+  return value ?? 0;
 }
 
 /**
@@ -167,9 +166,9 @@ export function validateParameters(p: SphParameters): void {
     if (!(v > 0) || !Number.isFinite(v)) throw new RangeError(`${key} must be a positive finite number, got ${v}`);
   }
   if (!(p.stiffness >= 0) || !Number.isFinite(p.stiffness)) throw new RangeError(`stiffness must be a finite number ≥ 0, got ${p.stiffness}`);
-  for (const { id, param } of PAIR_TERMS) {
-    const v = p[id];
-    if (!(v >= param.min) || !Number.isFinite(v)) throw new RangeError(`${id} must be a finite number ≥ ${param.min}, got ${v}`);
+  for (const term of PAIR_TERMS) {
+    const v = pairTermCoefficient(term, p);
+    if (!(v >= term.param.min) || !Number.isFinite(v)) throw new RangeError(`${term.id} must be a finite number ≥ ${term.param.min}, got ${v}`);
   }
   if (!Number.isFinite(p.restPressure)) throw new RangeError(`restPressure must be finite, got ${p.restPressure}`);
   if (p.timeStepping !== 'fixed' && p.timeStepping !== 'adaptive') throw new RangeError(`timeStepping must be 'fixed' or 'adaptive', got ${String(p.timeStepping)}`);

@@ -1,4 +1,4 @@
-import { pairTermApplies, solverOf, type SphParameters } from './parameters.ts';
+import { pairTermApplies, pairTermCoefficient, solverOf, type SphParameters } from './parameters.ts';
 import { VISCOSITY } from './pair-terms/viscosity.ts';
 import { PBF_CFL_FACTOR, PBF_FORCE_FACTOR } from './pbf.ts';
 
@@ -68,7 +68,7 @@ export function soundSpeed(p: SphParameters): number {
 
 /** ν = μ/ρ0 of the viscosity term the solver applies (0 where it applies none: PBF). */
 export function kinematicViscosity(p: SphParameters): number {
-  return pairTermApplies(VISCOSITY, p) ? p.viscosity / p.restDensity : 0;
+  return pairTermApplies(VISCOSITY, p) ? pairTermCoefficient(VISCOSITY, p) / p.restDensity : 0;
 }
 
 export function adaptiveTimeStep(p: SphParameters, maxSpeed: number, maxAcceleration: number): { dt: number; limitedBy: TimeStepLimit } {

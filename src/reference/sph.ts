@@ -1,6 +1,6 @@
 import { spikyGradFactor } from '../physics/kernels.ts';
 import { ghostTerms, type WallDistance } from '../physics/walls.ts';
-import { deriveConstants, pairTermActive, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { deriveConstants, pairTermActive, pairTermCoefficient, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { PAIR_TERMS, type PairTermId, type ReferencePair, type ReferenceState } from '../physics/pair-terms/index.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
@@ -124,7 +124,7 @@ export function computeAccelerations(
   const aPressure = new Float64Array(3 * count);
   const pairTerms = {} as Record<PairTermId, Float64Array>;
   for (const term of PAIR_TERMS) pairTerms[term.id] = new Float64Array(3 * count);
-  const active = PAIR_TERMS.filter((term) => pairTermActive(term, p)).map((term) => ({ out: pairTerms[term.id], ...term.reference(p, c) }));
+  const active = PAIR_TERMS.filter((term) => pairTermActive(term, p)).map((term) => ({ out: pairTerms[term.id], ...term.reference(pairTermCoefficient(term, p), p, c) }));
   const termState: ReferenceState = { velocity: v, density, mass: m, kernel: c.kernel };
   const pair: ReferencePair = { i: 0, j: 0, dx: 0, dy: 0, dz: 0, r: 0 };
   const sums = active.map(() => new Float64Array(3));

@@ -12,7 +12,7 @@ import viscosityWgsl from '../../shaders/pair-terms/viscosity.wgsl?raw';
 import artificialViscosityWgsl from '../../shaders/pair-terms/artificial-viscosity.wgsl?raw';
 import { reflectStruct } from '../gpu/struct-layout.ts';
 import { PAIR_TERMS, pairTermFlag, type PairTerm, type PairTermId } from '../physics/pair-terms/index.ts';
-import { pairTermActive, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { pairTermActive, pairTermCoefficient, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 
 /** Each term's WGSL file, by id (a term without one does not type-check). */
 const PAIR_TERM_WGSL: Readonly<Record<PairTermId, string>> = {
@@ -98,8 +98,8 @@ export const PAIR_TERM_PARAMS = reflectStruct(pairTermsWgsl(), 'PairTermParams')
 export function packPairTermParams(p: SphParameters, c: DerivedConstants): ArrayBuffer {
   const values: Record<string, number> = {};
   for (const { term } of GPU_PAIR_TERMS) {
-    const active = pairTermActive(term, p);
-    for (const [name, value] of Object.entries(term.uniforms)) values[name] = active ? value(p, c) : 0;
+    const coefficient = pairTermActive(term, p) ? pairTermCoefficient(term, p) : 0;
+    for (const [name, value] of Object.entries(term.uniforms)) values[name] = coefficient === 0 ? 0 : value(coefficient, p, c);
   }
   // WGSL has no empty struct: without uniforms PairTermParams holds a placeholder.
   if (Object.keys(values).length === 0) values.unused = 0;

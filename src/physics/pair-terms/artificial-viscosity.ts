@@ -3,8 +3,8 @@ import type { SphParameters } from '../parameters.ts';
 import type { PairTerm } from './pair-term.ts';
 
 /** α c h, with the equation of state's speed of sound c = √k (DFSPH keeps k for this alone). */
-export function artificialViscosityScale(p: SphParameters): number {
-  return p.artificialViscosity * Math.sqrt(p.stiffness) * p.smoothingRadius;
+function artificialViscosityScale(alpha: number, p: SphParameters): number {
+  return alpha * Math.sqrt(p.stiffness) * p.smoothingRadius;
 }
 
 /**
@@ -25,8 +25,8 @@ export const ARTIFICIAL_VISCOSITY: PairTerm<'artificialViscosity', 'av'> = {
   },
   solvers: ['wcsph', 'dfsph'],
   uniforms: { artificialViscosity: artificialViscosityScale },
-  reference: (p) => {
-    const alphaCH = artificialViscosityScale(p);
+  reference: (alpha, p) => {
+    const alphaCH = artificialViscosityScale(alpha, p);
     return {
       addPair({ i, j, dx, dy, dz, r }, s, sum) {
         const v = s.velocity;

@@ -13,8 +13,8 @@ export type PairTermDescriptor = (typeof PAIR_TERMS)[number];
 export type PairTermId = PairTermDescriptor['id'];
 export type PairTermKey = PairTermDescriptor['param']['key'];
 
-/** One coefficient per term, by id: the part of SphParameters the terms own. */
-export type PairTermCoefficients = { readonly [T in PairTermDescriptor as T['id']]: number };
+/** One coefficient per term, by id: the part of SphParameters the terms own (a term left out is off). */
+export type PairTermCoefficients = { readonly [T in PairTermDescriptor as T['id']]?: number };
 /** One control value per term, by its key: the part of the schema's values the terms own. */
 export type PairTermValues = { [T in PairTermDescriptor as T['param']['key']]: number };
 

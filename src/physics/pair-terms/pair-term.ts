@@ -30,10 +30,10 @@ export interface PairTerm<Id extends string = string, Key extends string = strin
   readonly param: PairTermParam<Key>;
   /** The solvers that add it (the others leave it out and hide its control). */
   readonly solvers: readonly Solver[];
-  /** The values the WGSL reads as pairTerms.<name> (f32), each from the parameters. */
-  readonly uniforms: Readonly<Record<string, (p: SphParameters, c: DerivedConstants) => number>>;
+  /** The values the WGSL reads as pairTerms.<name> (f32), each from the term's coefficient and the parameters. */
+  readonly uniforms: Readonly<Record<string, (coefficient: number, p: SphParameters, c: DerivedConstants) => number>>;
   /** The float64 form of the same sum, for src/reference/sph.ts. */
-  reference(p: SphParameters, c: DerivedConstants): ReferencePairTerm;
+  reference(coefficient: number, p: SphParameters, c: DerivedConstants): ReferencePairTerm;
 }
 
 export interface PairTermParam<Key extends string = string> {

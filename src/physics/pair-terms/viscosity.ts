@@ -16,12 +16,12 @@ export const VISCOSITY: PairTerm<'viscosity', 'viscosity'> = {
     label: 'viscosity μ', help: 'Dynamic viscosity (Müller et al. 2003). 0 turns the viscosity term off.',
   },
   solvers: ['wcsph', 'dfsph'],
-  uniforms: { viscosity: (p) => p.viscosity },
-  reference: (p) => ({
+  uniforms: { viscosity: (mu) => mu },
+  reference: (mu) => ({
     addPair({ i, j, r }, s, sum) {
       const f = (s.mass / s.density[j]) * viscosityLaplacian(r, s.kernel);
       for (let a = 0; a < 3; a++) sum[a] += f * (s.velocity[3 * j + a] - s.velocity[3 * i + a]);
     },
-    scale: (i, s) => p.viscosity / s.density[i],
+    scale: (i, s) => mu / s.density[i],
   }),
 };
