@@ -10,6 +10,7 @@
  */
 import viscosityWgsl from '../../shaders/pair-terms/viscosity.wgsl?raw';
 import artificialViscosityWgsl from '../../shaders/pair-terms/artificial-viscosity.wgsl?raw';
+import surfaceTensionWgsl from '../../shaders/pair-terms/surface-tension.wgsl?raw';
 import { reflectStruct } from '../gpu/struct-layout.ts';
 import { PAIR_TERMS, pairTermFlag, type PairTerm, type PairTermId } from '../physics/pair-terms/index.ts';
 import { pairTermActive, pairTermCoefficient, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
@@ -18,6 +19,7 @@ import { pairTermActive, pairTermCoefficient, type DerivedConstants, type SphPar
 const PAIR_TERM_WGSL: Readonly<Record<PairTermId, string>> = {
   viscosity: viscosityWgsl,
   artificialViscosity: artificialViscosityWgsl,
+  surfaceTension: surfaceTensionWgsl,
 };
 
 /** The binding of the pairTerms uniform in the passes that sum the terms (forces, inspect). */

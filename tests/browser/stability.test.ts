@@ -77,6 +77,15 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
   }
 
   it('the largest particle count of the benchmark (262,144) steps stably too', () => checkLarge(page(), 'WCSPH', {}, 6));
+
+  // The energy budget has no surface energy (the cohesion's potential depends on the densities
+  // through K_ij), so a strong surface tension is checked for what does not need it: finite, inside.
+  it('surface tension at its largest (γ = 10) stays finite and inside the box', async () => {
+    const r = await page().run<StabilityReport>(FIXTURE, 'runStabilityCase', { name: 'surface tension', params: { surfaceTension: 10 }, simTime: 0.05, maxSteps: 400 });
+    console.log(`surface tension γ = 10: ${r.steps} steps to t = ${r.simTime.toFixed(4)} s, dt ${r.minDt.toExponential(2)}…${r.maxDt.toExponential(2)} s (limits: ${r.limitedBy.join(', ')}), escaped ${r.escaped}`);
+    expect(r.finite).toBe(true);
+    expect(r.inside).toBe(true);
+  });
 });
 
 /**

@@ -22,7 +22,7 @@ describe('CPU reference SPH', () => {
     expect(Math.abs(rho[centre] / params.restDensity - 1)).toBeLessThan(1e-6); // float32 positions
   });
 
-  it('internal pressure, viscosity and artificial-viscosity forces are pairwise antisymmetric: total ≈ 0', () => {
+  it('internal pressure and every pair term (viscosity, artificial viscosity, surface tension) are pairwise antisymmetric: total ≈ 0', () => {
     const { params, fluid } = damBreakSetup({ layers: 6 });
     const c = deriveConstants(params);
     const state = createState(fillBoxes(fluid, params.particleSpacing, 3, 0.2));
@@ -32,7 +32,7 @@ describe('CPU reference SPH', () => {
     const density = computeDensity(state, neighbors, c);
     // Stiff, with p0 > 0: large pressures make a missing symmetrisation show up.
     const pressure = computePressure(density, { ...params, stiffness: 1000, restPressure: 50, clampNegativePressure: false });
-    const a = computeAccelerations(state, density, pressure, neighbors, { ...params, artificialViscosity: 0.1 }, c);
+    const a = computeAccelerations(state, density, pressure, neighbors, { ...params, artificialViscosity: 0.1, surfaceTension: 0.5 }, c);
     for (const acc of [a.pressure, ...Object.values(a.pairTerms)]) {
       const total = [0, 0, 0];
       let magnitude = 0;

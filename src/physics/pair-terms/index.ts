@@ -1,5 +1,6 @@
 import { ARTIFICIAL_VISCOSITY } from './artificial-viscosity.ts';
 import type { PairTerm } from './pair-term.ts';
+import { SURFACE_TENSION } from './surface-tension.ts';
 import { VISCOSITY } from './viscosity.ts';
 
 /**
@@ -7,7 +8,7 @@ import { VISCOSITY } from './viscosity.ts';
  * term is a descriptor (./pair-term.ts says what it holds), its WGSL file, and its line here and in
  * src/sim/pair-terms.ts (which pairs each id with its WGSL).
  */
-export const PAIR_TERMS = [VISCOSITY, ARTIFICIAL_VISCOSITY] as const;
+export const PAIR_TERMS = [VISCOSITY, ARTIFICIAL_VISCOSITY, SURFACE_TENSION] as const;
 
 export type PairTermDescriptor = (typeof PAIR_TERMS)[number];
 export type PairTermId = PairTermDescriptor['id'];
