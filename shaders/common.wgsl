@@ -37,7 +37,7 @@ struct SimParams {
   pistonOmega: f32,
   soundSpeed: f32,          // c = √k, of the equation of state (adaptive dt)
   kinematicViscosity: f32,  // ν = μ/ρ0 (adaptive dt)
-  wallInset: f32,           // walls keep particle centres this far from the tank's faces (s/2; 0 with DFSPH's ghost walls)
+  wallInset: f32,           // walls keep particle centres this far from the tank's faces (s/2)
   neighbourStride: u32,     // u32s per particle in the neighbour list: a count, then up to stride − 1 indices
   cubicScaled: f32,         // 8 / (π h³):        W(r)   = cubicScaled · cubicShape(q)   (DFSPH)
 }

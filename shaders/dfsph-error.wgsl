@@ -1,5 +1,6 @@
 // DFSPH, one iteration's first half (Bender & Koschier 2017, Algorithms 2 and 3): each particle's
-// density rate from the solve's velocities,
+// density rate from the solve's velocities as the walls will let the particles move (v the
+// wall-clamped velocity of wall-contact.wgsl: the solve sees the walls' s/2 clamp),
 //   Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i,
 // its stiffness s_i (the velocity correction per unit gradient that cancels its own error with
 // the Jacobi diagonal α'_i of dfsph-factor.wgsl) and its error:
@@ -54,10 +55,12 @@ struct PairSums {
 }
 
 fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
-  let d = me.x - packedPositions[j].xyz;
+  let xj = packedPositions[j].xyz;
+  let d = me.x - xj;
   let r2 = dot(d, d);
   if (r2 >= params.h2 || r2 == 0.0) { return; }
-  (*sums).change += cubicPairFactor(r2) * dot(me.v - velocities[j].xyz, d);
+  let vj = wallClampedVelocity(xj, velocities[j].xyz, state.dt);
+  (*sums).change += cubicPairFactor(r2) * dot(me.v - vj, d);
 }
 
 @compute @workgroup_size(WORKGROUP_SIZE)
@@ -67,7 +70,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let packed = packedPositions[i];
   let xi = packed.xyz;
   let rho = 1.0 / packed.w;
-  let vi = velocities[i].xyz;
+  let vi = wallClampedVelocity(xi, velocities[i].xyz, state.dt);
   var sums = PairSums(0.0);
   forEachNeighbour(&sums, Particle(xi, vi), i);
   let factor = factors[i];

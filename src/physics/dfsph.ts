@@ -68,10 +68,12 @@ export const JACOBI_RELAXATION = 0.6;
  * θ = acosh(1/ρ), so that each iteration computes its own from k. ρ estimates the relaxed Jacobi
  * iteration's spectral radius: the smooth, tank-deep pressure mode decays by ~1 − 1/L² per plain
  * iteration on a column L particles deep, which is why the plain iteration needed 80–100
- * corrections to hold a still tank. Measured with the float64 reference (1,000 particles; docs/solvers.md):
- * ρ = 0.95 takes the tank from 82 to 24 corrections per step and the dam break from 25 to 11.
+ * corrections to hold a still tank. The deeper the column, the nearer to 1 the best ρ: ρ = 0.97
+ * balances the 40-layer tank against the dam break (float64 reference, 8,000 particles, walls seen
+ * by the solve; docs/solvers.md): tank 86 / 48 / 41 / 32 corrections per step at ρ = 0.95 / 0.97 /
+ * 0.98 / 0.99, dam break 12.7 / 12.8 / 15.0 / 21.1.
  */
-export const CHEBYSHEV_RHO = 0.95;
+export const CHEBYSHEV_RHO = 0.97;
 
 /**
  * A start far denser than ρ0 needs two safeguards; ordinary flows never reach either (the

@@ -102,12 +102,10 @@ export function pairTermCoefficient(term: PairTerm, p: SphParameters): number {
  * How far from a tank wall the walls keep particle centres: half a spacing. A particle stands for
  * the fluid within s/2 of its centre (the fill puts the first layer there); were centres allowed
  * onto the faces, the fluid would spread into that margin on every wall — 30 % more floor area in
- * a tank six particles deep, and a free surface 25 % lower than the water put in.
- * DFSPH with ghost walls: 0. Its density solve holds the fluid off the walls itself, and a clamp at
- * s/2 moved the resting layer in ways the solve cannot predict (src/physics/walls.ts, reach 'face').
+ * a tank six particles deep, and a free surface 25 % lower than the water put in. DFSPH's solves
+ * see this clamp: their density rate is that of the velocities the walls leave (src/reference/dfsph.ts).
  */
 export function wallInset(p: SphParameters): number {
-  if (solverOf(p) === 'dfsph' && p.wallModel === 'ghost') return 0;
   return p.particleSpacing / 2;
 }
 

@@ -23,11 +23,12 @@ import { kernelCoefficients, MULLER_KERNELS, type KernelPair } from './kernels.t
  * energy (measured: +45 % of the released potential energy in a 0.08 s dam break).
  *
  * DFSPH's tables reach the face instead (reach 'face'): its density solve predicts the density from
- * the gradient of D, which must therefore be D's derivative on both sides of the lattice layer,
- * and the solve, not a position clamp, keeps particles off the walls (src/physics/parameters.ts,
- * wallInset). Held at s/2, D has a kink exactly where the resting layer sits, and the solve sees no
- * wall at all for a particle a rounding error closer (measured: the predicted density of the wall
- * layers 30 % off its finite-difference rate, a still tank 2–9 % compressed each step).
+ * the gradient of D, which must therefore be D's derivative on both sides of the lattice layer.
+ * Held at s/2, D has a kink exactly where the resting layer sits, and the solve sees no wall at all
+ * for a particle a rounding error closer (measured: the predicted density of the wall layers 30 %
+ * off its finite-difference rate, a still tank 2–9 % compressed each step). Its walls keep centres
+ * s/2 inside as WCSPH's do, and its solves see that clamp: their density rate is that of the
+ * velocities the walls leave (src/reference/dfsph.ts, clampedVelocity).
  */
 export const WALL_TABLE_SIZE = 64;
 

@@ -1,5 +1,5 @@
 import { ghostTerms } from '../physics/walls.ts';
-import { deriveConstants, dfsphSettings, pistonWall, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { deriveConstants, dfsphSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { chebyshevWeight, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
@@ -110,23 +110,42 @@ function computeFactor(state: ParticleState, neighbors: NeighborLists, p: SphPar
   return { factor, ghost };
 }
 
-/** Dρ_i/Dt of the velocities v (xyz per particle). */
+/**
+ * Component k (3i + axis) of the velocity the step will move particle i with: v, except where
+ * x + dt v would leave the box the walls keep centres in (s/2 inside each face, the piston's where
+ * it will be at the step's end), there the velocity that reaches the box's face. The walls put such
+ * a particle back on that face (applyWalls), so this is the displacement it makes; the density
+ * rate of both solves uses it, so that the density the solve predicts is the one the clamped
+ * positions will have (shaders/wall-contact.wgsl, wallClampedVelocity).
+ */
+function clampedVelocity(ctx: SolveContext, v: Float64Array, k: number): number {
+  const axis = k % 3;
+  const x = ctx.state.position[k];
+  const inset = wallInset(ctx.p);
+  const low = (axis === 0 ? pistonWall(ctx.p, ctx.state.time + ctx.dt).x : ctx.p.domain.min[axis]) + inset;
+  const high = ctx.p.domain.max[axis] - inset;
+  return Math.min(Math.max(v[k], (low - x) / ctx.dt), (high - x) / ctx.dt);
+}
+
+/** Dρ_i/Dt of the velocities v (xyz per particle), as the walls will let the particles move. */
 function densityRate(ctx: SolveContext, v: Float64Array, i: number): number {
   const { position: x } = ctx.state;
   const { neighbors, c } = ctx;
   const m = c.particleMass;
+  const vi = [clampedVelocity(ctx, v, 3 * i), clampedVelocity(ctx, v, 3 * i + 1), clampedVelocity(ctx, v, 3 * i + 2)];
   let rate = 0;
   for (let s = neighbors.offsets[i]; s < neighbors.offsets[i + 1]; s++) {
     const j = neighbors.indices[s];
     const dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
     const f = c.kernels.gradient(Math.sqrt(dx * dx + dy * dy + dz * dz), c.kernel);
-    rate += m * f * ((v[3 * i] - v[3 * j]) * dx + (v[3 * i + 1] - v[3 * j + 1]) * dy + (v[3 * i + 2] - v[3 * j + 2]) * dz);
+    rate +=
+      m * f * ((vi[0] - clampedVelocity(ctx, v, 3 * j)) * dx + (vi[1] - clampedVelocity(ctx, v, 3 * j + 1)) * dy + (vi[2] - clampedVelocity(ctx, v, 3 * j + 2)) * dz);
   }
   // The x = min wall moves with the piston: the ghosts' x gradient is attributed to the nearer x wall.
   const piston = pistonWall(ctx.p, ctx.state.time);
   const wallU = x[3 * i] - piston.x < ctx.p.domain.max[0] - x[3 * i] ? piston.u : 0;
   const g = ctx.ghost;
-  rate += m * ((v[3 * i] - wallU) * g[3 * i] + v[3 * i + 1] * g[3 * i + 1] + v[3 * i + 2] * g[3 * i + 2]);
+  rate += m * ((vi[0] - wallU) * g[3 * i] + vi[1] * g[3 * i + 1] + vi[2] * g[3 * i + 2]);
   return rate;
 }
 

@@ -84,7 +84,7 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
   forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'wall-contact'],
   inspect: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'inspection'],
   'dfsph-factor': DFSPH_LOOP,
-  'dfsph-error': DFSPH_LOOP,
+  'dfsph-error': [...DFSPH_LOOP, 'wall-contact'],
   'dfsph-apply': DFSPH_LOOP,
   'dfsph-check': ['common', 'dfsph-common'],
   'dfsph-integrate': ['common', 'wall-contact'],

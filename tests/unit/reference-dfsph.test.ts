@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { closedTank } from '../support/closed-tank.ts';
 import { fillBoxes } from '../../src/physics/fill.ts';
-import { deriveConstants, type SphParameters } from '../../src/physics/parameters.ts';
+import { deriveConstants, wallInset, type SphParameters } from '../../src/physics/parameters.ts';
 import { DFSPH_DEFAULTS } from '../../src/physics/dfsph.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
 import { computeDensity, createState } from '../../src/reference/sph.ts';
@@ -75,13 +75,18 @@ describe('CPU reference DFSPH', () => {
     // density, walls and edges included, it drives the wrong quantity to zero (Müller's poly6
     // density with the spiky gradient was 10 % off inside; the wall table held below s/2 was 30 %
     // off at the wall layers, and a still tank ended several per cent compressed).
-    const { params, box } = closedTankDfsph({ gravity: [0, -9.81, 0] });
+    // The rate is that of the velocities the walls leave (they keep centres s/2 inside the faces):
+    // the jittered fill is put inside that box first, as after any step, and the finite difference
+    // moves each particle by eps v and puts it back in the box, as a step of dt = eps would.
+    const eps = 1e-7;
+    const { params, box } = closedTankDfsph({ gravity: [0, -9.81, 0], timeStep: eps });
     const c = deriveConstants(params);
-    const state = createState(fillBoxes([box], params.particleSpacing, 4, 0.1));
+    const inset = wallInset(params);
+    const inBox = (x: number, k: number) => Math.min(Math.max(x, params.domain.min[k % 3] + inset), params.domain.max[k % 3] - inset);
+    const state = createState(fillBoxes([box], params.particleSpacing, 4, 0.1).map(inBox));
     for (let k = 0; k < state.velocity.length; k++) state.velocity[k] = Math.sin(977 * k) * 0.1;
     const { density, rate } = densityRates(state, params, c);
-    const eps = 1e-7;
-    const moved = createState(state.position.map((x, k) => x + eps * state.velocity[k]), state.velocity);
+    const moved = createState(state.position.map((x, k) => inBox(x + eps * state.velocity[k], k)), state.velocity);
     const after = densityRates(moved, params, c).density;
     const h = params.smoothingRadius;
     const nearWall = (i: number) => [0, 1, 2].some((a) => Math.min(state.position[3 * i + a] - box.min[a], box.max[a] - state.position[3 * i + a]) < h);
