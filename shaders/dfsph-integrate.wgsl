@@ -1,5 +1,9 @@
 // DFSPH, end of the step: the positions move with the velocities the density solve made
-// divergence-free to its tolerance, x ← x + dt v*, then the walls (shaders/wall-contact.wgsl).
+// divergence-free to its tolerance, as the walls leave them, v ← the wall-clamped v*, x ← x + dt v
+// (shaders/wall-contact.wgsl): the velocity the solves predicted the density with, and no bounce.
+// A wall's restitution would turn the push into the floor that the solve is free to give a particle
+// resting on it (the clamp takes it back in its prediction) into an upward velocity that no solve
+// saw: energy created, most at small dt.
 // Writes the state to `current` in sorted order, as the WCSPH force pass does, and the stiffness
 // each particle accumulated this step for the next step's warm start (in the same order).
 
@@ -19,7 +23,10 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   if (i >= params.particleCount) { return; }
   let dt = state.dt;
   let v = velocities[i];
-  let moved = wallContact(packedPositions[i].xyz + v.xyz * dt, v.xyz, dt);
+  let x = packedPositions[i].xyz;
+  let clamped = wallClampedVelocity(x, v.xyz, dt);
+  // wallContact only rounds x + dt v onto the face here (and counts escapes).
+  let moved = wallContact(x + clamped * dt, clamped, dt);
   positionsOut[i] = vec4f(moved.x, 0.0);
   velocities[i] = vec4f(moved.v, v.w);
   // The density solve's stiffness per unit dt, so that the next step scales it to its own dt.

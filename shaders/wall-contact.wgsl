@@ -30,6 +30,7 @@ fn wallBox(dt: f32) -> WallBox {
 // The velocity a step of dt moves a centre at x with, once the walls have put it back in the box:
 // v, or where x + dt v leaves the box the velocity that reaches its face. DFSPH's density rate uses
 // it (dfsph-error.wgsl), so that the solve predicts the density the clamped positions will have.
+// The piston's advance is a velocity too: a face that overtakes x in the step pushes it.
 fn wallClampedVelocity(x: vec3f, v: vec3f, dt: f32) -> vec3f {
   let box = wallBox(dt);
   return clamp(v, (box.low - x) / dt, (box.high - x) / dt);

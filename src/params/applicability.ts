@@ -39,6 +39,9 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'xsph':
     case 'vorticity':
       return v.solver === 'pbf';
+    case 'restitution':
+      // DFSPH and PBF keep the velocity their wall projection leaves: no bounce.
+      return v.solver === 'wcsph';
     case 'index':
       return v.sort === 'bitonic';
     default:

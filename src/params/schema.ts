@@ -161,7 +161,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   gravity: { kind: 'number', unit: 'm/s²', default: 9.81, min: -100, max: 100, step: 0.01, label: 'gravity g', help: 'Downward acceleration.', group: 'fluid', effect: 'physics' },
   restitution: {
     kind: 'number', unit: '', default: 0.3, min: 0, max: 1, step: 0.01,
-    label: 'wall restitution', help: 'Fraction of the normal velocity kept when a particle bounces off a wall.', group: 'fluid', effect: 'physics',
+    label: 'wall restitution', help: 'Fraction of the normal velocity kept when a particle bounces off a wall (WCSPH; DFSPH and PBF keep the velocity their walls leave).', group: 'fluid', effect: 'physics',
   },
   clamp: {
     kind: 'boolean', default: true, label: 'clamp negative pressure',

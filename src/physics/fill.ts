@@ -39,7 +39,8 @@ function compressedHeight(y: number, y0: number, top: number, h: HydrostaticStar
 /**
  * Fills shapes with particles on a cubic lattice of spacing s, the first layer s/2 inside each face
  * of the shape's box (so a block of width a holds a/s particles and touches its walls the way the
- * fluid would), plus a seeded uniform jitter of ±jitter·s per axis to break the lattice's symmetry.
+ * fluid would), plus a seeded uniform jitter of ±jitter·s per axis to break the lattice's symmetry,
+ * mirrored at those s/2 planes so that no centre starts outside them.
  * A ball keeps the lattice points of its bounding box whose centre lies inside it.
  *
  * Returns float32 positions (xyz per particle): the CPU reference starts from exactly the values the
@@ -65,7 +66,19 @@ export function fillShapes(
           if (shape.kind === 'ball' && Math.hypot(...lattice.map((x, a) => x - shape.center[a])) > shape.radius) continue;
           // Boxes rest on something and are compressed by their weight; a ball is in free fall.
           if (hydrostatic && shape.kind === 'box') lattice[1] = compressedHeight(lattice[1], box.min[1], box.min[1] + counts[1] * spacing, hydrostatic);
-          for (let a = 0; a < 3; a++) out.push(lattice[a] + (random() * 2 - 1) * jitter * spacing);
+          for (let a = 0; a < 3; a++) {
+            let x = lattice[a] + (random() * 2 - 1) * jitter * spacing;
+            // A box's centres stay s/2 inside its faces, where the walls keep them: the jitter is
+            // mirrored there. Put back on the face by the first step instead, a centre would be
+            // pressed into its neighbours, which an incompressible solve turns into a velocity
+            // ∝ 1/dt (DFSPH at dt ≤ 1e-4 s: 12× its energy budget).
+            if (shape.kind === 'box') {
+              const low = box.min[a] + spacing / 2, high = box.max[a] - spacing / 2;
+              if (x < low) x = 2 * low - x;
+              else if (x > high) x = 2 * high - x;
+            }
+            out.push(x);
+          }
         }
   }
   return new Float32Array(out);

@@ -8,7 +8,7 @@ import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDi
  * The float64 reference of the DFSPH step (Bender & Koschier, SCA 2015 and IEEE TVCG 2017), pass
  * for pass the GPU's (src/sim/passes/dfsph-*.ts, shaders/dfsph-*.wgsl):
  *   neighbours → density → factor → divergence solve → non-pressure forces → v* → density solve
- *   → positions and walls.
+ *   → positions and walls (the velocities as the walls leave them: clampedVelocity).
  *
  * For particle i with neighbours j (mass m each) and the ghost walls' gradient sum
  * G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts):
@@ -233,6 +233,11 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   const densityRecord = solve(ctx, 'density', v, densityStiffness);
   const predictedDensity = density.map((rho, i) => rho + dt * densityRate(ctx, v, i));
 
+  // The velocity the walls leave, the one the solves predicted with, moves the particles and is
+  // kept (no restitution: it would turn the push into a wall the solve gives a particle resting on
+  // it, which the clamp takes back in the prediction, into a velocity no solve saw).
+  const moved = Float64Array.from(v, (_, k) => clampedVelocity(ctx, v, k));
+  v.set(moved);
   for (let k = 0; k < 3 * count; k++) state.position[k] += dt * v[k];
   state.time += dt;
   const wallContacts = applyWalls(state, p);
