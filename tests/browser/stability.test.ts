@@ -107,8 +107,10 @@ const DFSPH_KNOWN_UNSTABLE = new Set(['DFSPH: packed at half the rest spacing'])
  * All in one voxel, each particle has the other 499 as neighbours (past the neighbour list: the
  * loops walk the grid) and the solves take tens of corrections: a quarter of a second a step on SwiftShader.
  * 50 steps are twice as many as the case took to overflow before the dense-start safeguards.
+ * Packed at half the spacing (an expected failure) is 6·10⁸ J over its 229 J budget by step 150,
+ * where the 400 steps took 100 s of the run.
  */
-const DFSPH_STEPS: Record<string, Pick<MatrixCase, 'maxSteps'>> = { 'all particles in one voxel': { maxSteps: 50 } };
+const DFSPH_STEPS: Record<string, Pick<MatrixCase, 'maxSteps'>> = { 'all particles in one voxel': { maxSteps: 50 }, 'packed at half the rest spacing': { maxSteps: 150 } };
 const DFSPH_CASES: MatrixCase[] = [
   ...CASES.filter((c) => c.params?.stiffness === undefined).map((c) => ({ ...c, ...DFSPH_STEPS[c.name], name: `DFSPH: ${c.name}`, params: { ...c.params, ...DFSPH } })),
   { name: 'DFSPH: density tolerance 0.01 %', params: { ...DFSPH, dfsph: { densityTolerance: 1e-4, divergenceTolerance: 1e-3, maxIterations: 100 } }, simTime: 0.08, maxSteps: 400 },
