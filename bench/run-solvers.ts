@@ -1,5 +1,5 @@
 /**
- * npm run bench:solvers [-- --rounds 2] [--particles 8000] [--scenes] [--gpu] [--only dam-break|hydrostatic]
+ * npm run bench:solvers [-- --rounds 2] [--particles 8000] [--scenes] [--gpu] [--only dam-break|hydrostatic] [--name label]
  *
  * WCSPH, DFSPH and PBF, run in turn in one sitting (W D P, D P W, P W D, …: SwiftShader's speed
  * drifts by tens of per cent within minutes, so only runs side by side compare): the dam break
@@ -7,7 +7,8 @@
  * src/validation/sweep.ts), with WCSPH at k = 225 m²/s² adaptive (the report's accurate
  * stiffness), DFSPH at the papers' tolerances and PBF at its defaults. --scenes adds every scene
  * at its defaults: steps per simulated second and ×real time per solver. --solvers dfsph,pbf runs
- * those solvers' validation only. Writes bench/results/solvers[-<only>]-<adapter>.json and .md.
+ * those solvers' validation only. Writes bench/results/solvers[-<name>|-<only>]-<adapter>.json and .md
+ * (--name: a label of the sitting, so that earlier results files stay).
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
@@ -96,7 +97,8 @@ if (outcome.scenes.length > 0) {
   for (const s of outcome.scenes) lines.push(`| ${s.scene} | ${s.particles} | ${s.solver} | ${s.stepsPerSimSecond.toFixed(0)} | ${s.realTime.toPrecision(2)} | ${s.stable ? '✓' : '✗'} |`);
 }
 mkdirSync(new URL('./results/', import.meta.url), { recursive: true });
-const base = new URL(`./results/solvers-${typeof only === 'string' ? `${only}-` : ''}${slug(adapter)}`, import.meta.url);
+const name = args.get('name') ?? only;
+const base = new URL(`./results/solvers-${typeof name === 'string' ? `${name}-` : ''}${slug(adapter)}`, import.meta.url);
 writeFileSync(`${base.pathname}.json`, JSON.stringify(record, null, 2));
 writeFileSync(`${base.pathname}.md`, lines.join('\n') + '\n');
 console.log(lines.join('\n'));

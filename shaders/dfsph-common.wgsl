@@ -13,7 +13,8 @@ struct DfsphParams {
   warmStartDivergence: f32, // … and the divergence solve
   chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (chebyshevWeight)
   neighbourBound: f32,      // n_max: above it α' is scaled by n_max/n_i (jacobiNeighbourBound)
-  decompression: f32,       // β ρ0 [kg/m³]: the most density the density solve takes back in a step
+  decompressionRate: f32,   // R ρ0 [kg/(m³ s)]: the most density the density solve takes back per second
+  denseDensity: f32,        // above this density [kg/m³] the divergence solve leaves a particle to the density solve
 }
 
 

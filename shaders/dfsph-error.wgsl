@@ -4,14 +4,15 @@
 //   Dρ_i/Dt = Σ_j m (v_i − v_j)·∇W_ij + m (v_i − v_wall)·G_i,
 // its stiffness s_i (the velocity correction per unit gradient that cancels its own error with
 // the Jacobi diagonal α'_i of dfsph-factor.wgsl) and its error:
-//   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,  ρ_t = max(ρ0, ρ_i − β ρ0)
-//                                  (β ρ0 = dfsph.decompression: ρ_t = ρ0 unless the start is far denser),
+//   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,
+//                                  ρ_t = max(ρ0, ρ_i − dt R ρ0) (R ρ0 = dfsph.decompressionRate: ρ0 unless the start is far denser),
 //                                  s_i = max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i', 0) − S_i
 //                                  with S_i the stiffness accumulated so far (a pressure, ≥ 0), s_i'
 //                                  the last correction and ω_k the Chebyshev weight of correction k,
 //                                  error |ρ*_i − ρ_t|/ρ0 where S_i > 0, max(ρ*_i − ρ_t, 0)/ρ0 where S_i = 0
 //   divergence solve:              s_i = ω Dρ_i/Dt · α'_i,  error |Dρ_i/Dt| dt/ρ0,
-//                                  compression only (Dρ/Dt > 0) at a free surface (ρ_i < surfaceDensity)
+//                                  compression only (Dρ/Dt > 0) at a free surface (ρ_i < surfaceDensity),
+//                                  nothing above dfsph.denseDensity (the density solve expands it)
 // ω = dfsph.relaxation (src/physics/dfsph.ts says why; src/reference/dfsph.ts why the projection).
 // Each particle writes its error to `errors`, which the check sums (dfsph-check.wgsl). The pass
 // has no workgroup reduction of its own: where workgroups are emulated, as on SwiftShader, a
@@ -86,13 +87,13 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   var error = 0.0;
   let dt = state.dt;
   if (DENSITY_SOLVE) {
-    let excess = rho + dt * rate - max(params.restDensity, rho - dfsph.decompression);
+    let excess = rho + dt * rate - max(params.restDensity, rho - dt * dfsph.decompressionRate);
     let held = accumulated[i].y;
     // stiffness[i] still holds this particle's last correction (the first, ω_0 = 1, ignores it).
     let omega = chebyshevWeight(state.densityIterations);
     s = max(held + omega * dfsph.relaxation * excess / dt * factor.w + (omega - 1.0) * stiffness[i], 0.0) - held;
     error = select(max(excess, 0.0), abs(excess), held > 0.0) / params.restDensity;
-  } else {
+  } else if (rho <= dfsph.denseDensity) {
     var r = rate;
     if (rho < dfsph.surfaceDensity) { r = max(r, 0.0); }
     s = dfsph.relaxation * r * factor.w;

@@ -1,7 +1,7 @@
 import { CFL_WARNING } from './cfl-warning.ts';
 import type { FrameStats } from './app-events.ts';
 import { RollingMedian } from './median.ts';
-import { DECOMPRESSION_PER_STEP } from '../physics/dfsph.ts';
+import { DECOMPRESSION_PER_STEP, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO } from '../physics/dfsph.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 
@@ -114,8 +114,10 @@ export class StatsOverlay {
     if (s.fluid) {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
       rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);
-      if (s.solver !== 'wcsph' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
-        rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: ${SOLVER_NAMES[s.solver]} takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
+      if (s.solver === 'dfsph' && s.fluid.maxCompression > DIVERGENCE_DENSE_RATIO - 1)
+        rows.push(`⚠ compressed by more than ${pct(DIVERGENCE_DENSE_RATIO - 1)}: ${SOLVER_NAMES.dfsph} takes back at most ${pct(DECOMPRESSION_RATE / 1000)} of ρ0 a millisecond`);
+      if (s.solver === 'pbf' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
+        rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: ${SOLVER_NAMES.pbf} takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
     }
     if (s.escaped > 0) rows.push(`⚠ ${s.escaped} particles put back into the tank`);

@@ -97,17 +97,34 @@ export function jacobiNeighbourBound(smoothingRadius: number, particleSpacing: n
 }
 
 /**
- * β: the density solve's target is ρ0, except that it takes back at most β ρ0 in one step,
- * ρ_target,i = max(ρ0, ρ_i − β ρ0). Removing an 8× compression in one step needs a displacement
+ * R: the density solve's target is ρ0, except that it takes back at most R ρ0 per second,
+ * ρ_target,i = max(ρ0, ρ_i − R dt ρ0). Removing an 8× compression in one step needs a displacement
  * of the order of the spacing; the CFL step then shrinks as 1/|v|, the next step needs |v| ∝ 1/dt
- * again, and the speeds grew threefold per step until they overflowed. β ρ0 per step is a
- * displacement of about β s/3, inside what the CFL step allows (0.4 h = 0.8 s), so a dense start
- * relaxes over steps instead: 500 particles started in one voxel stay finite and come to rest
- * with β = 0.2 and 0.05, and overflow with 0.5. (The fill at half the spacing still blows up,
- * later: its particles pair up, denser than at the start, as the cubic spline's gradient
- * vanishes at r → 0.) β = 0.2 is above what ordinary flows reach at the
- * start of a step (the still tank's face particles: 9 %); 0.05 is not, and it doubled the tank's
- * pressure-profile error (0.125 → 0.279). Where it acts, the overlay says so.
+ * again, and the speeds grew threefold per step until they overflowed. A cap per step (20 % of ρ0,
+ * until 2026-12-21) breaks the first step of that loop but not the rest: as dt shrinks, the same
+ * 20 % a step is a faster expansion, and the start at half the spacing still blew up (float64: rms
+ * speed 0.7 → 19 m/s in 20 steps). A cap per second makes the expansion's speed, about R times the
+ * size of the compressed region, independent of dt (float64, the same start: rms speed ≤ 0.86 m/s
+ * over 150 steps at R = 100/s, fully relaxed after ~80 steps; at 50/s pairs stayed at 6 ρ0 and the
+ * solve at its maximum iterations). R dt at the validated steps (1.3–1.6 ms: 13–16 %) is above what
+ * ordinary flows reach at the start of a step (the still tank's face particles: 9 %); where it acts,
+ * the overlay says so.
+ */
+export const DECOMPRESSION_RATE = 100;
+
+/**
+ * Above DIVERGENCE_DENSE_RATIO ρ0 the divergence solve leaves a particle alone (no correction, no
+ * error): the density solve is expanding it at the rate R above, and a divergence-free target would
+ * take that expansion back at the start of every step — the two solves then fight, and it was the
+ * divergence solve that diverged in the start at half the spacing (float64: 100 corrections and a
+ * mean error of 2 % to 43 % before the speeds overflowed). Ordinary flows stay far below it (the
+ * dam break's and the tank's densest particles: 1–3 % over ρ0).
+ */
+export const DIVERGENCE_DENSE_RATIO = 1.2;
+
+/**
+ * PBF's β (src/reference/pbf.ts, shaders/pbf-lambda.wgsl): its constraint takes back at most β ρ0
+ * in one step, ρ_target,i = max(ρ0, ρ*_i − β ρ0) (docs/solvers.md, PBF's dense starts).
  */
 export const DECOMPRESSION_PER_STEP = 0.2;
 

@@ -1,6 +1,6 @@
 import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
-import { chebyshevWeight, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { chebyshevWeight, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
 
@@ -20,7 +20,7 @@ import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDi
  * relaxed correction of particle i's own error:
  *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
  *   density solve     S_i ← max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i, 0),  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),
- *                     ρ_t = max(ρ0, ρ_i − β ρ0) (β = DECOMPRESSION_PER_STEP: ρ0 unless the start is far denser),
+ *                     ρ_t = max(ρ0, ρ_i − R dt ρ0) (R = DECOMPRESSION_RATE: ρ0 unless the start is far denser),
  *                     s_i the last correction, ω_k the Chebyshev weight of correction k (chebyshevWeight),
  *                     until the mean complementarity residual ≤ η: |ρ*_i − ρ_t|/ρ0 where S_i > 0,
  *                     max(ρ*_i − ρ_t, 0)/ρ0 where S_i = 0
@@ -30,7 +30,8 @@ import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDi
  * take back what its warm start over-pushed (the paper's compression-only update cannot, and its
  * full warm start then heats a still tank: measured 2.5e-4 J against 4e-6 J in 0.6 s). The
  * divergence solve corrects compression only at a free surface (ρ_i below SURFACE_DENSITY_RATIO
- * ρ0) and both signs inside. Each solve starts from WARM_START_FRACTION of the stiffness the
+ * ρ0), both signs inside, and nothing where ρ_i is above DIVERGENCE_DENSE_RATIO ρ0 (the density
+ * solve is expanding such a particle). Each solve starts from WARM_START_FRACTION of the stiffness the
  * particle accumulated in the previous step, where the particle is inside the fluid now.
  * The ghosts are walls: they do not move (except the piston's) and take the particle's own s.
  */
@@ -191,11 +192,13 @@ function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Arra
       const rate = densityRate(ctx, v, i);
       if (kind === 'density') {
         // s still holds the last correction (zero before the first, whose ω is 1).
-        const excess = density[i] + dt * rate - Math.max(rho0, density[i] - DECOMPRESSION_PER_STEP * rho0);
+        const excess = density[i] + dt * rate - Math.max(rho0, density[i] - DECOMPRESSION_RATE * dt * rho0);
         const held = Math.max(accumulated[i] + omega * JACOBI_RELAXATION * (excess / dt) * factor[i] + (omega - 1) * s[i], 0);
         s[i] = held - accumulated[i];
         errorSum += (accumulated[i] > 0 ? Math.abs(excess) : Math.max(excess, 0)) / rho0;
       } else {
+        // A particle far denser than ρ0 is the density solve's to expand (DIVERGENCE_DENSE_RATIO).
+        if (density[i] > DIVERGENCE_DENSE_RATIO * rho0) { s[i] = 0; continue; }
         const r = density[i] < SURFACE_DENSITY_RATIO * rho0 ? Math.max(rate, 0) : rate;
         s[i] = JACOBI_RELAXATION * r * factor[i];
         errorSum += (Math.abs(r) * dt) / rho0;

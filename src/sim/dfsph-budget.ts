@@ -52,6 +52,8 @@ export class IterationBudget {
 export class DfsphBudget {
   readonly divergence: IterationBudget;
   readonly density: IterationBudget;
+  /** The step count of the last readback observed: one with no new step has nothing to learn from. */
+  private observedSteps = 0;
 
   constructor(maximum: number) {
     this.divergence = new IterationBudget(maximum);
@@ -70,10 +72,18 @@ export class DfsphBudget {
   reset(): void {
     this.divergence.reset();
     this.density.reset();
+    this.observedSteps = 0;
   }
 
-  /** True when either limit changed. */
+  /**
+   * True when either limit changed. A readback with no step since the last one (a state read before
+   * the first step, as a test or page makes) changes nothing: its last-step counts are not a step's,
+   * and taken as one they set the limit to the minimum for the start — the densest moment of a
+   * packed start, where the solves need the most corrections.
+   */
   observe(step: StepStateReadback): boolean {
+    if (step.steps === this.observedSteps) return false;
+    this.observedSteps = step.steps;
     const a = this.divergence.observe(step.solves.divergence);
     const b = this.density.observe(step.solves.density);
     return a || b;

@@ -10,7 +10,7 @@ import bitonicSortWgsl from '../../shaders/bitonic-sort.wgsl?raw';
 import { pbfConstants } from '../physics/pbf.ts';
 import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
-import { CHEBYSHEV_RHO, DECOMPRESSION_PER_STEP, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { CHEBYSHEV_RHO, DECOMPRESSION_PER_STEP, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 
@@ -159,7 +159,8 @@ export function packDfsphParams(
     warmStartDivergence: WARM_START_FRACTION.divergence,
     chebyshevRho: CHEBYSHEV_RHO,
     neighbourBound: jacobiNeighbourBound(p.smoothingRadius, p.particleSpacing),
-    decompression: DECOMPRESSION_PER_STEP * p.restDensity,
+    decompressionRate: DECOMPRESSION_RATE * p.restDensity,
+    denseDensity: DIVERGENCE_DENSE_RATIO * p.restDensity,
   });
 }
 

@@ -96,19 +96,20 @@ describe('stability on stiff and extreme cases (adaptive time step)', () => {
  */
 const DFSPH = { solver: 'dfsph' } as const;
 /**
- * DFSPH is not stable on one case of this matrix (docs/solvers.md): packed at half the rest
- * spacing, the particles pair up (the cubic spline's gradient vanishes as r → 0), denser than at
- * the start, until the solves diverge and the velocities are NaN. It runs as an expected failure:
- * it still runs the whole case and checks it, and turns red here the day it passes, so that it
- * moves to the stable list (all in one voxel did, with the solves' dense-start safeguards).
+ * DFSPH held every case of this matrix but one until 2026-12-21: packed at half the rest spacing
+ * (8× ρ0) the density solve's per-step cap on decompression turned into ever faster expansion as
+ * dt shrank, and the divergence solve took back each step's expansion until it diverged. With the
+ * cap a rate (R ρ0 per second) and dense particles left to the density solve (src/physics/dfsph.ts)
+ * it relaxes to ρ0 within its energy budget. The set stays, for a case that fails the day it is
+ * added: it runs as an expected failure, which turns red here the day it passes.
  */
-const DFSPH_KNOWN_UNSTABLE = new Set(['DFSPH: packed at half the rest spacing']);
+const DFSPH_KNOWN_UNSTABLE = new Set<string>();
 /**
  * All in one voxel, each particle has the other 499 as neighbours (past the neighbour list: the
  * loops walk the grid) and the solves take tens of corrections: a quarter of a second a step on SwiftShader.
  * 50 steps are twice as many as the case took to overflow before the dense-start safeguards.
- * Packed at half the spacing (an expected failure) is 6·10⁸ J over its 229 J budget by step 150,
- * where the 400 steps took 100 s of the run.
+ * Packed at half the spacing, 150 steps: the fill's ~300 neighbours a particle make each step
+ * slow, and by then the float64 twin has taken the mean density from 6.4 ρ0 to about 2 ρ0.
  */
 const DFSPH_STEPS: Record<string, Pick<MatrixCase, 'maxSteps'>> = { 'all particles in one voxel': { maxSteps: 50 }, 'packed at half the rest spacing': { maxSteps: 150 } };
 const DFSPH_CASES: MatrixCase[] = [

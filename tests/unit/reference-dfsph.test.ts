@@ -6,7 +6,7 @@ import { DFSPH_DEFAULTS } from '../../src/physics/dfsph.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
 import { computeDensity, createState } from '../../src/reference/sph.ts';
 import { createDfsphState, densityRates, dfsphStep, meanDivergenceError } from '../../src/reference/dfsph.ts';
-import { chebyshevWeight, CHEBYSHEV_RHO } from '../../src/physics/dfsph.ts';
+import { chebyshevWeight, CHEBYSHEV_RHO, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO } from '../../src/physics/dfsph.ts';
 
 
 const closedTankDfsph = (overrides: Partial<SphParameters> = {}) => closedTank('dfsph', overrides);
@@ -50,6 +50,42 @@ describe('CPU reference DFSPH', () => {
     expect(compressionBefore).toBeGreaterThan(0.02);
     expect(record.densitySolve.iterations).toBeLessThan(ITERATIONS);
     expect(record.densitySolve.error).toBeLessThanOrEqual(DFSPH_DEFAULTS.densityTolerance);
+  });
+
+  it('takes a dense start back at most R ρ0 a second, and the divergence solve leaves it to the density solve', () => {
+    // A block at half the spacing (up to 8× ρ0) in the middle of the closed tank, at rest.
+    const { params } = closedTankDfsph({ dfsph: { ...DFSPH_DEFAULTS, maxIterations: ITERATIONS } });
+    const s = params.particleSpacing;
+    const dense = { min: [3.6 * s, 3.6 * s, 3.6 * s] as [number, number, number], max: [6.4 * s, 6.4 * s, 6.4 * s] as [number, number, number] };
+    const state = createDfsphState(createState(fillBoxes([dense], s / 2, 4, 0)));
+    const c = deriveConstants(params);
+    // A velocity field that compresses: the divergence solve would correct it where it acts.
+    const centre = 0.025;
+    for (let k = 0; k < state.velocity.length; k++) state.velocity[k] = -(state.position[k] - centre);
+    const before = Float64Array.from(state.velocity);
+    const record = dfsphStep(state, params, c);
+    const rho0 = params.restDensity;
+    const cap = DECOMPRESSION_RATE * params.timeStep * rho0;
+    let dense_ = 0, takenBack = 0, untouched = 0;
+    for (let i = 0; i < state.count; i++) {
+      if (record.density[i] <= DIVERGENCE_DENSE_RATIO * rho0) continue;
+      dense_++;
+      // What the density solve predicts it takes back, against the cap.
+      takenBack += (record.density[i] - record.predictedDensity[i]) / cap;
+      const change = Math.hypot(...[0, 1, 2].map((a) => record.divergenceFreeVelocity[3 * i + a] - before[3 * i + a]));
+      if (change < 0.05 * Math.hypot(before[3 * i], before[3 * i + 1], before[3 * i + 2]) + 1e-6) untouched++;
+    }
+    takenBack /= dense_;
+    console.log(`dense block: ${dense_} of ${state.count} particles above ${DIVERGENCE_DENSE_RATIO} ρ0, on average ${(100 * takenBack).toFixed(1)} % of R dt ρ0 taken back; ${untouched} left as they were by the divergence solve`);
+    expect(dense_).toBeGreaterThan(state.count / 4);
+    // A pressed particle (S > 0) is held at ρ_t = ρ_i − R dt ρ0 to within the solve's tolerance; one
+    // the solve does not press (S = 0) may expand further, pushed by its neighbours: on average the
+    // block loses R dt ρ0 a step (±10 %), not the 7 ρ0 between it and ρ0.
+    expect(takenBack).toBeLessThan(1.1);
+    expect(takenBack).toBeGreaterThan(0.9);
+    // The divergence solve corrects only the particles at or below 1.2 ρ0 (here none): the
+    // compressing velocities are left to the density solve.
+    expect(untouched).toBe(dense_);
   });
 
   it('the divergence solve removes an imposed expansion', () => {
