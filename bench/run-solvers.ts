@@ -73,7 +73,8 @@ const adapter = outcome.about.adapter;
 const record = { kind: 'solver-comparison', date: new Date().toISOString(), adapter, browser: outcome.browserVersion, machine: machineDescription(), rounds, settings, runs: outcome.runs.map(({ result: { curve, ...r }, ...rest }) => ({ ...rest, result: r })), scenes: outcome.scenes, wallSeconds: (Date.now() - started) / 1000 };
 const SOLVER_LABELS: Record<Solver, string> = { wcsph: 'WCSPH k = 225, adaptive', dfsph: 'DFSPH η = 0.01 %, η_v = 0.1 %', pbf: 'PBF, 4 iterations, dt ≤ 1/120 s' };
 const lines = [`# ${solvers.map((x) => x.toUpperCase()).join(', ')} side by side (${adapter}, ${record.date.slice(0, 10)})`, '', 'The solvers run in turn, the first one rotating per round; figures are medians over the rounds, the ratios the medians of the rounds\' ratios.', ''];
-for (const c of cases) {
+// Only the cases that ran (--rounds 0 --scenes runs none).
+for (const c of cases.filter((x) => outcome.runs.some((r) => r.result.setting.case === x))) {
   const of = (solver: Solver) => outcome.runs.filter((r) => r.solver === solver && r.result.setting.case === c).map((r) => r.result);
   const w = of('wcsph');
   const metric = c === 'dam-break' ? 'front RMS Z' : 'pressure L2 / density mean [%]';
