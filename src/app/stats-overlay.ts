@@ -115,7 +115,7 @@ export class StatsOverlay {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
       rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);
       if (s.solver === 'dfsph' && s.fluid.maxCompression > DIVERGENCE_DENSE_RATIO - 1)
-        rows.push(`⚠ compressed by more than ${pct(DIVERGENCE_DENSE_RATIO - 1)}: ${SOLVER_NAMES.dfsph} takes back at most ${pct(DECOMPRESSION_RATE / 1000)} of ρ0 a millisecond`);
+        rows.push(`⚠ compressed by more than ${pct(DIVERGENCE_DENSE_RATIO - 1)}: ${SOLVER_NAMES.dfsph} takes back at most ${pct(DECOMPRESSION_RATE * 1e-3)} of ρ0 a millisecond`);
       if (s.solver === 'pbf' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
         rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: ${SOLVER_NAMES.pbf} takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);

@@ -117,8 +117,8 @@ export const DECOMPRESSION_RATE = 100;
  * error): the density solve is expanding it at the rate R above, and a divergence-free target would
  * take that expansion back at the start of every step — the two solves then fight, and it was the
  * divergence solve that diverged in the start at half the spacing (float64: 100 corrections and a
- * mean error of 2 % to 43 % before the speeds overflowed). Ordinary flows stay far below it (the
- * dam break's and the tank's densest particles: 1–3 % over ρ0).
+ * mean error of 2 % to 43 % before the speeds overflowed). Ordinary flows stay far below it: the
+ * solves hold them to a fraction of a per cent (the validation tank's densest particle: 0.36 %).
  */
 export const DIVERGENCE_DENSE_RATIO = 1.2;
 

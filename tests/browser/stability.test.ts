@@ -109,7 +109,7 @@ const DFSPH_KNOWN_UNSTABLE = new Set<string>();
  * loops walk the grid) and the solves take tens of corrections: a quarter of a second a step on SwiftShader.
  * 50 steps are twice as many as the case took to overflow before the dense-start safeguards.
  * Packed at half the spacing, 150 steps: the fill's ~300 neighbours a particle make each step
- * slow, and by then the float64 twin has taken the mean density from 6.4 ρ0 to about 2 ρ0.
+ * slow, and by then the fluid is back at ρ0 (its densest particle within 1 % of it).
  */
 const DFSPH_STEPS: Record<string, Pick<MatrixCase, 'maxSteps'>> = { 'all particles in one voxel': { maxSteps: 50 }, 'packed at half the rest spacing': { maxSteps: 150 } };
 const DFSPH_CASES: MatrixCase[] = [
