@@ -1,7 +1,8 @@
 import { CFL_WARNING } from './cfl-warning.ts';
 import type { FrameStats } from './app-events.ts';
 import { RollingMedian } from './median.ts';
-import { DECOMPRESSION_PER_STEP, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO } from '../physics/dfsph.ts';
+import { DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO } from '../physics/dfsph.ts';
+import { DECOMPRESSION_PER_STEP } from '../physics/pbf.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 

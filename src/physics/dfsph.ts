@@ -122,12 +122,6 @@ export const DECOMPRESSION_RATE = 100;
  */
 export const DIVERGENCE_DENSE_RATIO = 1.2;
 
-/**
- * PBF's β (src/reference/pbf.ts, shaders/pbf-lambda.wgsl): its constraint takes back at most β ρ0
- * in one step, ρ_target,i = max(ρ0, ρ*_i − β ρ0) (docs/solvers.md, PBF's dense starts).
- */
-export const DECOMPRESSION_PER_STEP = 0.2;
-
 export function chebyshevWeight(iteration: number, rho = CHEBYSHEV_RHO): number {
   if (iteration === 0 || rho <= 0) return 1;
   const theta = Math.acosh(1 / rho);

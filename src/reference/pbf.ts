@@ -1,7 +1,6 @@
 import { poly6, spikyGradFactor } from '../physics/kernels.ts';
 import { ghostTerms } from '../physics/walls.ts';
-import { pbfConstants, ARTIFICIAL_PRESSURE_EXPONENT, type PbfConstants } from '../physics/pbf.ts';
-import { DECOMPRESSION_PER_STEP } from '../physics/dfsph.ts';
+import { pbfConstants, ARTIFICIAL_PRESSURE_EXPONENT, DECOMPRESSION_PER_STEP, type PbfConstants } from '../physics/pbf.ts';
 import { deriveConstants, pbfSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
@@ -18,7 +17,7 @@ import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
  *   predict     v*_i = v_i + dt (g + a_push),  x*_i = x_i + dt v*_i
  *   constraint  C_i = max(ρ_i − ρ_t,i, 0)/ρ0,  ρ_i = Σ_j m W_ij + m D_i   (self included),
  *               ρ_t,i = max(ρ0, ρ*_i − β ρ0): ρ0 unless the start is far denser (ρ*_i at the
- *               predicted positions, β = DECOMPRESSION_PER_STEP, as DFSPH takes back at most)
+ *               predicted positions, β = DECOMPRESSION_PER_STEP)
  *   gradients   ∇_i C_i = (m/ρ0)(Σ_j ∇W_ij + G_i),  ∇_j C_i = −(m/ρ0) ∇W_ij
  *   multiplier  λ_i = −C_i / (|∇_i C_i|² + Σ_j |∇_j C_i|² + ε)                      (eq. 11)
  *   correction  Δp_i = (m/ρ0) [Σ_j (λ_i + λ_j + s_corr,ij) ∇W_ij + λ_i G_i]            (eq. 12, 14)

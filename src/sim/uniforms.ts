@@ -7,10 +7,10 @@ import pbfCommonWgsl from '../../shaders/pbf-common.wgsl?raw';
 import ghostWallsWgsl from '../../shaders/ghost-walls.wgsl?raw';
 import prefixSumWgsl from '../../shaders/prefix-sum.wgsl?raw';
 import bitonicSortWgsl from '../../shaders/bitonic-sort.wgsl?raw';
-import { pbfConstants } from '../physics/pbf.ts';
+import { DECOMPRESSION_PER_STEP, pbfConstants } from '../physics/pbf.ts';
 import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
-import { CHEBYSHEV_RHO, DECOMPRESSION_PER_STEP, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { CHEBYSHEV_RHO, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 
