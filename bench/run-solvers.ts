@@ -1,5 +1,6 @@
 /**
  * npm run bench:solvers [-- --rounds 2] [--particles 8000] [--scenes] [--gpu] [--only dam-break|hydrostatic] [--name label]
+ *                       [--eta 0.01] [--etav 0.1]
  *
  * WCSPH, DFSPH and PBF, run in turn in one sitting (W D P, D P W, P W D, …: SwiftShader's speed
  * drifts by tens of per cent within minutes, so only runs side by side compare): the dam break
@@ -8,7 +9,8 @@
  * stiffness), DFSPH at the papers' tolerances and PBF at its defaults. --scenes adds every scene
  * at its defaults: steps per simulated second and ×real time per solver. --solvers dfsph,pbf runs
  * those solvers' validation only. Writes bench/results/solvers[-<name>|-<only>]-<adapter>.json and .md
- * (--name: a label of the sitting, so that earlier results files stay).
+ * (--name: a label of the sitting, so that earlier results files stay). --eta and --etav set DFSPH's
+ * density and divergence tolerances in per cent (default the papers': 0.01 and 0.1).
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
@@ -17,6 +19,7 @@ import type { SceneRun } from './browser/solvers.ts';
 import { SCENE_IDS } from '../src/params/schema.ts';
 import type { Solver } from '../src/physics/solvers.ts';
 import { median } from '../src/validation/statistics.ts';
+import { DFSPH_DEFAULTS } from '../src/physics/dfsph.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const rounds = Number(args.get('rounds') ?? 2);
@@ -25,12 +28,15 @@ const only = args.get('only');
 /** --solvers dfsph: only these solvers' validation runs (the other's figures then come from an earlier run). */
 const solvers = (typeof args.get('solvers') === 'string' ? String(args.get('solvers')).split(',') : ['wcsph', 'dfsph', 'pbf']) as Solver[];
 const gpu = args.has('gpu');
+/** DFSPH's tolerances in per cent, as the `eta` and `etav` parameters take them. */
+const eta = Number(args.get('eta') ?? 100 * DFSPH_DEFAULTS.densityTolerance);
+const etav = Number(args.get('etav') ?? 100 * DFSPH_DEFAULTS.divergenceTolerance);
 const started = Date.now();
 
 /** One comparison: the case at one count, per solver. */
 const SOLVER_SETTINGS: Record<Solver, Partial<RunSetting>> = {
   wcsph: { k: 225, dt: 'adaptive', maxDt: 1 / 30 },
-  dfsph: { k: 225, dt: 'adaptive', maxDt: 0.005, overrides: { solver: 'dfsph' } },
+  dfsph: { k: 225, dt: 'adaptive', maxDt: 0.005, overrides: { solver: 'dfsph', eta, etav } },
   pbf: { k: 225, dt: 'adaptive', maxDt: 1 / 120, overrides: { solver: 'pbf' } },
 };
 const cases = (['dam-break', 'hydrostatic'] as const).filter((c) => only === undefined || only === c);
@@ -71,7 +77,7 @@ const outcome = await withHeadlessPage({ pagePath: '/scripts/headless/page.html'
 
 const adapter = outcome.about.adapter;
 const record = { kind: 'solver-comparison', date: new Date().toISOString(), adapter, browser: outcome.browserVersion, machine: machineDescription(), rounds, settings, runs: outcome.runs.map(({ result: { curve, ...r }, ...rest }) => ({ ...rest, result: r })), scenes: outcome.scenes, wallSeconds: (Date.now() - started) / 1000 };
-const SOLVER_LABELS: Record<Solver, string> = { wcsph: 'WCSPH k = 225, adaptive', dfsph: 'DFSPH η = 0.01 %, η_v = 0.1 %', pbf: 'PBF, 4 iterations, dt ≤ 1/120 s' };
+const SOLVER_LABELS: Record<Solver, string> = { wcsph: 'WCSPH k = 225, adaptive', dfsph: `DFSPH η = ${eta} %, η_v = ${etav} %`, pbf: 'PBF, 4 iterations, dt ≤ 1/120 s' };
 const lines = [`# ${solvers.map((x) => x.toUpperCase()).join(', ')} side by side (${adapter}, ${record.date.slice(0, 10)})`, '', 'The solvers run in turn, the first one rotating per round; figures are medians over the rounds, the ratios the medians of the rounds\' ratios.', ''];
 // Only the cases that ran (--rounds 0 --scenes runs none).
 for (const c of cases.filter((x) => outcome.runs.some((r) => r.result.setting.case === x))) {

@@ -11,10 +11,12 @@ struct DfsphParams {
   surfaceDensity: f32,      // below this density [kg/m³] a particle is at a free surface
   relaxation: f32,          // ω of both solves' Jacobi steps
   warmStartDivergence: f32, // … and the divergence solve
-  chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (chebyshevWeight)
+  chebyshevRho: f32,        // ρ of the density solve's Chebyshev weights (densityCorrectionWeight) …
   neighbourBound: f32,      // n_max: above it α' is scaled by n_max/n_i (jacobiNeighbourBound)
   decompressionRate: f32,   // R ρ0 [kg/(m³ s)]: the most density the density solve takes back per second
   denseDensity: f32,        // above this density [kg/m³] the divergence solve leaves a particle to the density solve
+  chebyshevRhoLate: f32,    // … and their ρ after the restart
+  chebyshevRestart: u32,    // the correction at which the weights restart
 }
 
 

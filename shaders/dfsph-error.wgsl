@@ -35,15 +35,21 @@ override PISTON: bool = false;
 @group(0) @binding(9) var<uniform> dfsph: DfsphParams;
 @group(0) @binding(10) var<storage, read> accumulated: array<vec2f>; // sorted (divergence, density)
 
-// The Chebyshev weight ω_k of the density solve's k-th correction (src/physics/dfsph.ts,
+// The Chebyshev weight of correction k for the spectral-radius estimate rho (src/physics/dfsph.ts,
 // chebyshevWeight: 2 cosh(kθ) / (ρ cosh((k+1)θ)), θ = acosh(1/ρ), ω_0 = 1).
-fn chebyshevWeight(iteration: u32) -> f32 {
-  let rho = dfsph.chebyshevRho;
-  if (iteration == 0u || rho <= 0.0) { return 1.0; }
+fn chebyshevWeight(k: u32, rho: f32) -> f32 {
+  if (k == 0u || rho <= 0.0) { return 1.0; }
   let theta = log(1.0 / rho + sqrt(1.0 / (rho * rho) - 1.0));
-  let k = f32(iteration);
-  let ratio = exp(-theta) * (1.0 + exp(-2.0 * k * theta)) / (1.0 + exp(-2.0 * (k + 1.0) * theta));
+  let n = f32(k);
+  let ratio = exp(-theta) * (1.0 + exp(-2.0 * n * theta)) / (1.0 + exp(-2.0 * (n + 1.0) * theta));
   return 2.0 * ratio / rho;
+}
+
+// ω_k of the density solve's k-th correction: ρ = chebyshevRho, restarted at chebyshevRhoLate from
+// correction chebyshevRestart on (src/physics/dfsph.ts, densityCorrectionWeight, says why).
+fn densityCorrectionWeight(iteration: u32) -> f32 {
+  if (iteration < dfsph.chebyshevRestart) { return chebyshevWeight(iteration, dfsph.chebyshevRho); }
+  return chebyshevWeight(iteration - dfsph.chebyshevRestart, dfsph.chebyshevRhoLate);
 }
 
 struct Particle {
@@ -90,7 +96,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     let excess = rho + dt * rate - max(params.restDensity, rho - dt * dfsph.decompressionRate);
     let held = accumulated[i].y;
     // stiffness[i] still holds this particle's last correction (the first, ω_0 = 1, ignores it).
-    let omega = chebyshevWeight(state.densityIterations);
+    let omega = densityCorrectionWeight(state.densityIterations);
     s = max(held + omega * dfsph.relaxation * excess / dt * factor.w + (omega - 1.0) * stiffness[i], 0.0) - held;
     error = select(max(excess, 0.0), abs(excess), held > 0.0) / params.restDensity;
   } else if (rho <= dfsph.denseDensity) {

@@ -116,7 +116,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   solver: {
     kind: 'enum', options: SOLVERS, default: 'wcsph', label: 'pressure solver',
-    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed — experimental: a start packed at half the spacing blows up and the deep tank needs many iterations (docs/solvers.md); pbf: position-based fluids (Macklin & Müller 2013), a few constraint iterations per step, dt limited by the flow speed (docs/solvers.md).',
+    help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed, two Jacobi solves a step (density to the tolerance η; a deep still column needs ~25 corrections a step: docs/solvers.md); pbf: position-based fluids (Macklin & Müller 2013), a few constraint iterations per step, dt limited by the flow speed (docs/solvers.md).',
     group: 'fluid', effect: 'reset',
   },
   eta: {

@@ -66,14 +66,32 @@ export const JACOBI_RELAXATION = 0.6;
  *   ω_0 = 1,  ω_k = 2 T_k(1/ρ) / (ρ T_{k+1}(1/ρ)) for k ≥ 1,
  * the weights of the recursion ω_{k+1} = 4/(4 − ρ² ω_k) written with T_k(1/ρ) = cosh(kθ),
  * θ = acosh(1/ρ), so that each iteration computes its own from k. ρ estimates the relaxed Jacobi
- * iteration's spectral radius: the smooth, tank-deep pressure mode decays by ~1 − 1/L² per plain
- * iteration on a column L particles deep, which is why the plain iteration needed 80–100
- * corrections to hold a still tank. The deeper the column, the nearer to 1 the best ρ: ρ = 0.97
- * balances the 40-layer tank against the dam break (float64 reference, 8,000 particles, walls seen
- * by the solve; docs/solvers.md): tank 86 / 48 / 41 / 32 corrections per step at ρ = 0.95 / 0.97 /
- * 0.98 / 0.99, dam break 12.7 / 12.8 / 15.0 / 21.1.
+ * iteration's spectral radius on what is left to remove, and that differs between solves:
+ *
+ * - in a flow (the dam break) most of a step's error is particle-scale — the neighbours moved —
+ *   and the solves take ~10 corrections, as many at ρ = 0.95 as at 0.97 (float64, 8,000
+ *   particles, the whole run: 10.56 and 10.60 corrections a step; from a snapshot at t = 0.13 s,
+ *   0.98: 12.7);
+ * - in a still, deep column (the 40-layer tank) the error left is the column's smooth pressure
+ *   mode, which decays by ~1 − c/L² per plain iteration on a column L particles deep and wants ρ
+ *   nearer 1 (20 steps from a snapshot: 52 corrections a step at 0.97; 6 steps: 32 at 0.99,
+ *   18.5 at 0.997, 29 at 0.999).
+ *
+ * So a solve still running after CHEBYSHEV_RESTART corrections restarts its weights (ω = 1, then
+ * the recursion again) at CHEBYSHEV_RHO_LATE: the tank 22.5 corrections a step, the dam break
+ * 10.6 as before (restarting at 8 or 12 corrections cut the tank to 17.8–19.6 but cost the dam
+ * break's long early solves more: 11.0 and 10.9). A ρ above the true radius only slows a solve
+ * (the smooth mode's factor tends to ρ/(1 + √(1 − ρ²)), 0.93 at 0.997); the alternating mode
+ * stays bounded while ω λmax ≤ 1 + ρ, which a larger ρ only relaxes. docs/solvers.md has the scan.
  */
 export const CHEBYSHEV_RHO = 0.97;
+export const CHEBYSHEV_RESTART = 16;
+export const CHEBYSHEV_RHO_LATE = 0.997;
+
+/** ω_k of the density solve's k-th correction: the schedule above. */
+export function densityCorrectionWeight(iteration: number): number {
+  return iteration < CHEBYSHEV_RESTART ? chebyshevWeight(iteration, CHEBYSHEV_RHO) : chebyshevWeight(iteration - CHEBYSHEV_RESTART, CHEBYSHEV_RHO_LATE);
+}
 
 /**
  * A start far denser than ρ0 needs two safeguards; ordinary flows never reach either (the

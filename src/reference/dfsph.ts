@@ -1,6 +1,6 @@
 import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
-import { chebyshevWeight, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { densityCorrectionWeight, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
 
@@ -21,7 +21,7 @@ import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDi
  *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
  *   density solve     S_i ← max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i, 0),  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),
  *                     ρ_t = max(ρ0, ρ_i − R dt ρ0) (R = DECOMPRESSION_RATE: ρ0 unless the start is far denser),
- *                     s_i the last correction, ω_k the Chebyshev weight of correction k (chebyshevWeight),
+ *                     s_i the last correction, ω_k the Chebyshev weight of correction k (densityCorrectionWeight),
  *                     until the mean complementarity residual ≤ η: |ρ*_i − ρ_t|/ρ0 where S_i > 0,
  *                     max(ρ*_i − ρ_t, 0)/ρ0 where S_i = 0
  * The density solve's accumulated stiffness S_i (a pressure: a liquid is not pulled together by
@@ -187,7 +187,7 @@ function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Arra
   const s = new Float64Array(count);
   for (let iteration = 0; ; iteration++) {
     let errorSum = 0;
-    const omega = chebyshevWeight(iteration);
+    const omega = densityCorrectionWeight(iteration);
     for (let i = 0; i < count; i++) {
       const rate = densityRate(ctx, v, i);
       if (kind === 'density') {

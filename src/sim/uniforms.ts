@@ -10,7 +10,7 @@ import bitonicSortWgsl from '../../shaders/bitonic-sort.wgsl?raw';
 import { DECOMPRESSION_PER_STEP, pbfConstants } from '../physics/pbf.ts';
 import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
-import { CHEBYSHEV_RHO, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { CHEBYSHEV_RESTART, CHEBYSHEV_RHO, CHEBYSHEV_RHO_LATE, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 
@@ -158,6 +158,8 @@ export function packDfsphParams(
     relaxation: JACOBI_RELAXATION,
     warmStartDivergence: WARM_START_FRACTION.divergence,
     chebyshevRho: CHEBYSHEV_RHO,
+    chebyshevRhoLate: CHEBYSHEV_RHO_LATE,
+    chebyshevRestart: CHEBYSHEV_RESTART,
     neighbourBound: jacobiNeighbourBound(p.smoothingRadius, p.particleSpacing),
     decompressionRate: DECOMPRESSION_RATE * p.restDensity,
     denseDensity: DIVERGENCE_DENSE_RATIO * p.restDensity,

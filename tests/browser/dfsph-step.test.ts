@@ -1,24 +1,28 @@
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness/page.ts';
 import type { DfsphStepErrors } from './fixtures/dfsph-step.ts';
+import { CHEBYSHEV_RESTART } from '../../src/physics/dfsph.ts';
 
 const FIXTURE = '/tests/browser/fixtures/dfsph-step.ts';
+/** Corrections per solve in the fixed-count comparison: past CHEBYSHEV_RESTART, so both weight schedules run. */
+const ITERATIONS = CHEBYSHEV_RESTART + 2;
 
 describe('GPU DFSPH step against the float64 reference', () => {
   const page = usePage();
 
   // Tolerances, float32 against float64: the density and α' are sums of ~30 O(1) terms (~1e-6
-  // relative; 1e-4 allowed, as for WCSPH). The velocity goes through 2 × 4 corrections, each a
-  // difference of stiffness sums: ~1e-5 of the velocity scale, 1e-3 allowed. The solves' mean
+  // relative; 1e-4 allowed, as for WCSPH). The velocity goes through 2 × ITERATIONS corrections (the
+  // density solve's last two with the restarted weights of CHEBYSHEV_RESTART), each a difference
+  // of stiffness sums: ~1e-5 of the velocity scale, 1e-3 allowed. The solves' mean
   // errors are means of such terms: 1e-3 relative. `velocityChangeMax` shows the solves did
   // something the comparison could miss (the largest correction is O(1) of the scale).
   it('two steps with fixed iteration counts (warm start included) match', async () => {
-    const e = await page().run<DfsphStepErrors>(FIXTURE, 'dfsphStepErrors', { steps: 2, maxIterations: 4 });
+    const e = await page().run<DfsphStepErrors>(FIXTURE, 'dfsphStepErrors', { steps: 2, maxIterations: ITERATIONS });
     console.log('DFSPH, two steps:', JSON.stringify(e));
     expect(e.count).toBe(4096);
-    expect(e.gpu.divergence.iterations).toBe(4);
-    expect(e.gpu.density.iterations).toBe(4);
-    expect(e.gpu.density.totalIterations).toBe(8);
+    expect(e.gpu.divergence.iterations).toBe(ITERATIONS);
+    expect(e.gpu.density.iterations).toBe(ITERATIONS);
+    expect(e.gpu.density.totalIterations).toBe(2 * ITERATIONS);
     expect(e.densityMaxRel).toBeLessThan(1e-4);
     expect(e.factorMaxRel).toBeLessThan(1e-4);
     expect(e.velocityChangeMax).toBeGreaterThan(0.1);

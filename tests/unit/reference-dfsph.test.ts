@@ -6,7 +6,7 @@ import { DFSPH_DEFAULTS } from '../../src/physics/dfsph.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
 import { computeDensity, createState } from '../../src/reference/sph.ts';
 import { createDfsphState, densityRates, dfsphStep, meanDivergenceError } from '../../src/reference/dfsph.ts';
-import { chebyshevWeight, CHEBYSHEV_RHO, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO } from '../../src/physics/dfsph.ts';
+import { chebyshevWeight, CHEBYSHEV_RESTART, CHEBYSHEV_RHO, CHEBYSHEV_RHO_LATE, DECOMPRESSION_RATE, densityCorrectionWeight, DIVERGENCE_DENSE_RATIO } from '../../src/physics/dfsph.ts';
 
 
 const closedTankDfsph = (overrides: Partial<SphParameters> = {}) => closedTank('dfsph', overrides);
@@ -153,6 +153,14 @@ describe('CPU reference DFSPH', () => {
     }
     // They tend to the optimal SOR factor 2/(1 + √(1 − ρ²)) and stay finite however many iterations run.
     expect(chebyshevWeight(10_000)).toBeCloseTo(2 / (1 + Math.sqrt(1 - rho * rho)), 12);
+  });
+
+  it('the density solve restarts its weights at the late ρ after CHEBYSHEV_RESTART corrections', () => {
+    for (let k = 0; k < CHEBYSHEV_RESTART; k++) expect(densityCorrectionWeight(k)).toBe(chebyshevWeight(k, CHEBYSHEV_RHO));
+    // The restart is a plain relaxed Jacobi step (ω = 1: no momentum from the last correction).
+    expect(densityCorrectionWeight(CHEBYSHEV_RESTART)).toBe(1);
+    for (let k = 1; k < 50; k++) expect(densityCorrectionWeight(CHEBYSHEV_RESTART + k)).toBe(chebyshevWeight(k, CHEBYSHEV_RHO_LATE));
+    expect(CHEBYSHEV_RHO_LATE).toBeGreaterThan(CHEBYSHEV_RHO);
   });
 });
 
