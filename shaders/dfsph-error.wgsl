@@ -5,7 +5,7 @@
 // its stiffness s_i (the velocity correction per unit gradient that cancels its own error with
 // the Jacobi diagonal α'_i of dfsph-factor.wgsl) and its error:
 //   density solve (DENSITY_SOLVE): ρ*_i = ρ_i + dt Dρ_i/Dt,
-//                                  ρ_t = max(ρ0, ρ_i − dt R ρ0) (R ρ0 = dfsph.decompressionRate: ρ0 unless the start is far denser),
+//                                  ρ_t = max(ρ0, ρ_i − dt R ρ0) (R ρ0 = dfsph.decompressionRate, src/physics/decompression.ts: ρ0 unless the start is far denser),
 //                                  s_i = max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i', 0) − S_i
 //                                  with S_i the stiffness accumulated so far (a pressure, ≥ 0), s_i'
 //                                  the last correction and ω_k the Chebyshev weight of correction k,

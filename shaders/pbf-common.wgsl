@@ -7,7 +7,7 @@ struct PbfParams {
   artificialPressureScale: f32, // k / D_rest [m²]: s_corr = −scale (W/W(Δq))ⁿ
   inverseKernelAtDeltaQ: f32,   // 1 / W_poly6(Δq) [m³]
   xsph: f32,                    // c of the XSPH smoothing
-  decompression: f32,           // β ρ0 [kg/m³]: the most density the constraint takes back in a step
+  decompressionRate: f32,       // R ρ0 [kg/(m³ s)]: the most density the constraint takes back per second
   vorticity: f32,               // ε of the vorticity confinement [m/s] (0: off)
 }
 

@@ -1,7 +1,7 @@
 // PBF 2: the multipliers of one constraint iteration (Macklin & Müller 2013, eq. 1–11), at the
 // positions the last iteration left (the predicted ones in the first):
 //   ρ_i = Σ_j m W_ij + m D_i,  C_i = max(ρ_i − ρ_t,i, 0)/ρ0  (one-sided: src/reference/pbf.ts),
-//   ρ_t,i = max(ρ0, ρ*_i − β ρ0)  (ρ*_i the density pass's, at the predicted positions),
+//   ρ_t,i = max(ρ0, ρ*_i − dt R ρ0)  (ρ*_i the density pass's, at the predicted positions; R ρ0 = pbf.decompressionRate),
 //   λ_i = −C_i / (|(m/ρ0)(Σ_j ∇W_ij + G_i)|² + Σ_j |(m/ρ0) ∇W_ij|² + ε),
 // with poly6 W, the spiky ∇W, and the ghost walls' density D_i and gradient sum G_i. Writes
 // (λ_i, ρ_i, Σ λ_i over the step's iterations so far, p_i); the neighbours are the density pass's
@@ -63,7 +63,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     rho += params.mass * ghost.density;
     gradient += (params.mass / params.restDensity) * ghost.force;
   }
-  let targetDensity = max(params.restDensity, predictedDensity[i] - pbf.decompression);
+  let targetDensity = max(params.restDensity, predictedDensity[i] - state.dt * pbf.decompressionRate);
   let constraint = max(rho - targetDensity, 0.0) / params.restDensity;
   let lambda = -constraint / (dot(gradient, gradient) + sums.squares + pbf.epsilon);
   let before = select(multipliers[i].z, 0.0, FIRST_ITERATION);

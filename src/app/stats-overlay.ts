@@ -1,11 +1,17 @@
 import { CFL_WARNING } from './cfl-warning.ts';
 import type { FrameStats } from './app-events.ts';
 import { RollingMedian } from './median.ts';
-import { DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO } from '../physics/dfsph.ts';
-import { DECOMPRESSION_PER_STEP } from '../physics/pbf.ts';
+import { DIVERGENCE_DENSE_RATIO } from '../physics/dfsph.ts';
+import { DECOMPRESSION_RATE } from '../physics/decompression.ts';
 
 const pct = (x: number) => `${(100 * x).toFixed(2)} %`;
 
+/**
+ * Above this compression the overlay warns of a dense start: DFSPH's divergence solve then leaves
+ * the particle to its density solve (DIVERGENCE_DENSE_RATIO), and both incompressible solvers
+ * expand it at their capped rate (src/physics/decompression.ts).
+ */
+const DENSE_START_WARNING = DIVERGENCE_DENSE_RATIO - 1;
 const SOLVER_NAMES: Record<FrameStats['solver'], string> = { wcsph: 'WCSPH', dfsph: 'DFSPH', pbf: 'PBF' };
 
 /** DFSPH and PBF have no speed of sound: their "sound" limit is the flow's CFL limit λ h/|v|max. */
@@ -115,10 +121,8 @@ export class StatsOverlay {
     if (s.fluid) {
       rows.push(`max speed ${s.fluid.maxSpeed.toFixed(2)} m/s`);
       rows.push(`density error: max ${pct(s.fluid.maxCompression)} (compression), mean |Δρ|/ρ0 ${pct(s.fluid.meanDeviation)} (free surface included)`);
-      if (s.solver === 'dfsph' && s.fluid.maxCompression > DIVERGENCE_DENSE_RATIO - 1)
-        rows.push(`⚠ compressed by more than ${pct(DIVERGENCE_DENSE_RATIO - 1)}: ${SOLVER_NAMES.dfsph} takes back at most ${pct(DECOMPRESSION_RATE * 1e-3)} of ρ0 a millisecond`);
-      if (s.solver === 'pbf' && s.fluid.maxCompression > DECOMPRESSION_PER_STEP)
-        rows.push(`⚠ compressed by more than ${pct(DECOMPRESSION_PER_STEP)}: ${SOLVER_NAMES.pbf} takes back at most ${pct(DECOMPRESSION_PER_STEP)} of ρ0 per step`);
+      if (s.solver !== 'wcsph' && s.fluid.maxCompression > DENSE_START_WARNING)
+        rows.push(`⚠ compressed by more than ${pct(DENSE_START_WARNING)}: ${SOLVER_NAMES[s.solver]} takes back at most ${pct(DECOMPRESSION_RATE * 1e-3)} of ρ0 a millisecond`);
       if (s.fluid.nonFinite > 0) rows.push(`⚠ ${s.fluid.nonFinite} particles NaN/∞`);
     }
     if (s.escaped > 0) rows.push(`⚠ ${s.escaped} particles put back into the tank`);

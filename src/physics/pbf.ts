@@ -68,12 +68,6 @@ export const PBF_CFL_FACTOR = 0.4;
  */
 export const PBF_FORCE_FACTOR = 0.08;
 
-/**
- * β: the constraint takes back at most β ρ0 in one step, ρ_target,i = max(ρ0, ρ*_i − β ρ0)
- * (src/reference/pbf.ts, shaders/pbf-lambda.wgsl; docs/solvers.md, PBF's dense starts). DFSPH's
- * cap is a rate instead (DECOMPRESSION_RATE, src/physics/dfsph.ts).
- */
-export const DECOMPRESSION_PER_STEP = 0.2;
 
 /**
  * Σ_j |(m/ρ0) ∇W_spiky(x_i − x_j)|² over a particle's neighbours in the rest lattice of spacing s

@@ -1,7 +1,8 @@
 import { ghostTerms } from '../physics/walls.ts';
 import { deriveConstants, dfsphSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
-import { densityCorrectionWeight, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { densityCorrectionWeight, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
+import { decompressionTarget } from '../physics/decompression.ts';
 import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
 
 /**
@@ -20,7 +21,7 @@ import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDi
  * relaxed correction of particle i's own error:
  *   divergence solve  s_i = ω Dρ_i/Dt · α'_i        until mean |Dρ/Dt| dt/ρ0 ≤ η_v
  *   density solve     S_i ← max(S_i + ω_k ω (ρ*_i − ρ_t)/dt · α'_i + (ω_k − 1) s_i, 0),  ρ*_i = ρ_i + dt Dρ_i/Dt(v*),
- *                     ρ_t = max(ρ0, ρ_i − R dt ρ0) (R = DECOMPRESSION_RATE: ρ0 unless the start is far denser),
+ *                     ρ_t = max(ρ0, ρ_i − R dt ρ0) (R = DECOMPRESSION_RATE, src/physics/decompression.ts: ρ0 unless the start is far denser),
  *                     s_i the last correction, ω_k the Chebyshev weight of correction k (densityCorrectionWeight),
  *                     until the mean complementarity residual ≤ η: |ρ*_i − ρ_t|/ρ0 where S_i > 0,
  *                     max(ρ*_i − ρ_t, 0)/ρ0 where S_i = 0
@@ -192,7 +193,7 @@ function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Arra
       const rate = densityRate(ctx, v, i);
       if (kind === 'density') {
         // s still holds the last correction (zero before the first, whose ω is 1).
-        const excess = density[i] + dt * rate - Math.max(rho0, density[i] - DECOMPRESSION_RATE * dt * rho0);
+        const excess = density[i] + dt * rate - decompressionTarget(density[i], rho0, dt);
         const held = Math.max(accumulated[i] + omega * JACOBI_RELAXATION * (excess / dt) * factor[i] + (omega - 1) * s[i], 0);
         s[i] = held - accumulated[i];
         errorSum += (accumulated[i] > 0 ? Math.abs(excess) : Math.max(excess, 0)) / rho0;

@@ -1,6 +1,7 @@
 import { poly6, spikyGradFactor } from '../physics/kernels.ts';
 import { ghostTerms } from '../physics/walls.ts';
-import { pbfConstants, ARTIFICIAL_PRESSURE_EXPONENT, DECOMPRESSION_PER_STEP, type PbfConstants } from '../physics/pbf.ts';
+import { pbfConstants, ARTIFICIAL_PRESSURE_EXPONENT, type PbfConstants } from '../physics/pbf.ts';
+import { decompressionTarget } from '../physics/decompression.ts';
 import { deriveConstants, pbfSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
@@ -16,8 +17,8 @@ import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
  * sum G_i = Σ_ghosts ∇W_ib (src/physics/walls.ts), poly6 W and the spiky gradient ∇W:
  *   predict     v*_i = v_i + dt (g + a_push),  x*_i = x_i + dt v*_i
  *   constraint  C_i = max(ρ_i − ρ_t,i, 0)/ρ0,  ρ_i = Σ_j m W_ij + m D_i   (self included),
- *               ρ_t,i = max(ρ0, ρ*_i − β ρ0): ρ0 unless the start is far denser (ρ*_i at the
- *               predicted positions, β = DECOMPRESSION_PER_STEP)
+ *               ρ_t,i = max(ρ0, ρ*_i − R dt ρ0): ρ0 unless the start is far denser (ρ*_i at the
+ *               predicted positions, R = DECOMPRESSION_RATE, src/physics/decompression.ts)
  *   gradients   ∇_i C_i = (m/ρ0)(Σ_j ∇W_ij + G_i),  ∇_j C_i = −(m/ρ0) ∇W_ij
  *   multiplier  λ_i = −C_i / (|∇_i C_i|² + Σ_j |∇_j C_i|² + ε)                      (eq. 11)
  *   correction  Δp_i = (m/ρ0) [Σ_j (λ_i + λ_j + s_corr,ij) ∇W_ij + λ_i G_i]            (eq. 12, 14)
@@ -178,7 +179,7 @@ export function pbfStep(state: ParticleState, p: SphParameters, c: DerivedConsta
   // The neighbours, and the density pass's density, at the predicted positions (the walls where they are now).
   const neighbors = findNeighbors(predicted, n, c.grid, p.smoothingRadius);
   const predictedDensity = pbfMultipliers(predicted, n, neighbors, p, c, pbf, state.time).density;
-  const target = predictedDensity.map((rho) => Math.max(p.restDensity, rho - DECOMPRESSION_PER_STEP * p.restDensity));
+  const target = predictedDensity.map((rho) => decompressionTarget(rho, p.restDensity, dt));
   // The constraint iterations; the walls' sums at the piston's position now, the projection at its end-of-step position.
   let positions: Float64Array = predicted;
   const iterationDensity: Float64Array[] = [];

@@ -7,10 +7,11 @@ import pbfCommonWgsl from '../../shaders/pbf-common.wgsl?raw';
 import ghostWallsWgsl from '../../shaders/ghost-walls.wgsl?raw';
 import prefixSumWgsl from '../../shaders/prefix-sum.wgsl?raw';
 import bitonicSortWgsl from '../../shaders/bitonic-sort.wgsl?raw';
-import { DECOMPRESSION_PER_STEP, pbfConstants } from '../physics/pbf.ts';
+import { pbfConstants } from '../physics/pbf.ts';
+import { DECOMPRESSION_RATE } from '../physics/decompression.ts';
 import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
-import { CHEBYSHEV_RESTART, CHEBYSHEV_RHO, CHEBYSHEV_RHO_LATE, DECOMPRESSION_RATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
+import { CHEBYSHEV_RESTART, CHEBYSHEV_RHO, CHEBYSHEV_RHO_LATE, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import type { WallTable } from '../physics/walls.ts';
 import type { GridSpec } from '../physics/grid.ts';
 
@@ -170,7 +171,7 @@ export function packDfsphParams(
 export function packPbfParams(p: SphParameters, c: DerivedConstants): ArrayBuffer {
   const settings = pbfSettings(p);
   const constants = pbfConstants(settings, p.particleSpacing, p.smoothingRadius, c.particleMass, p.restDensity);
-  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompression: DECOMPRESSION_PER_STEP * p.restDensity, vorticity: settings.vorticity });
+  return PBF_PARAMS.pack({ ...constants, xsph: settings.xsph, decompressionRate: DECOMPRESSION_RATE * p.restDensity, vorticity: settings.vorticity });
 }
 
 /** Every struct the host packs or decodes, with the shader file that declares it, or the generated source (checked by tests, as uniforms). */

@@ -148,11 +148,11 @@ const pbfWith = (settings: Partial<PbfSettings>) => ({ ...PBF, pbf: { ...PBF_DEF
  * take the noise back without velocity. Run as an expected failure, as DFSPH's. And the
  * vorticity confinement adds energy by construction (it gives back rotation the projection took):
  * at 10× its default ε it created 64 % of the case's energy budget (at the default, every other
- * PBF case, it stays within it). Packed at half the rest spacing it passed by the luck of its
- * jitter (pre-stabilising the start turned it into a failure, docs/solvers.md); since the fill
- * mirrors its jitter at the walls' s/2 planes it creates 28 % of its budget.
+ * PBF case, it stays within it). Packed at half the rest spacing it failed with the constraint's
+ * cap of 20 % of ρ0 per step (28 % of its budget created); with the cap a rate, as DFSPH's
+ * (src/physics/decompression.ts), it releases its energy (since 2026-12-21).
  */
-const PBF_KNOWN_UNSTABLE = new Set(['PBF: dt at most 1e-4 s', 'PBF: vorticity confinement ε = 1 m/s (10× the default)', 'PBF: packed at half the rest spacing']);
+const PBF_KNOWN_UNSTABLE = new Set(['PBF: dt at most 1e-4 s', 'PBF: vorticity confinement ε = 1 m/s (10× the default)']);
 /**
  * PBF's pool settles compressed by ~g H dt²/(K h²) (src/physics/pbf.ts, K iterations: 2.5 % in
  * its corners at dt = 2.2 ms) and keeps the jitter of a position projection (5 cm/s).

@@ -6,7 +6,8 @@ import { DFSPH_DEFAULTS } from '../../src/physics/dfsph.ts';
 import { findNeighbors } from '../../src/reference/neighbors.ts';
 import { computeDensity, createState } from '../../src/reference/sph.ts';
 import { createDfsphState, densityRates, dfsphStep, meanDivergenceError } from '../../src/reference/dfsph.ts';
-import { chebyshevWeight, CHEBYSHEV_RESTART, CHEBYSHEV_RHO, CHEBYSHEV_RHO_LATE, DECOMPRESSION_RATE, densityCorrectionWeight, DIVERGENCE_DENSE_RATIO } from '../../src/physics/dfsph.ts';
+import { chebyshevWeight, CHEBYSHEV_RESTART, CHEBYSHEV_RHO, CHEBYSHEV_RHO_LATE, densityCorrectionWeight, DIVERGENCE_DENSE_RATIO } from '../../src/physics/dfsph.ts';
+import { DECOMPRESSION_RATE } from '../../src/physics/decompression.ts';
 
 
 const closedTankDfsph = (overrides: Partial<SphParameters> = {}) => closedTank('dfsph', overrides);
