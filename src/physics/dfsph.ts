@@ -114,7 +114,6 @@ export function jacobiNeighbourBound(smoothingRadius: number, particleSpacing: n
   return JACOBI_NEIGHBOUR_MARGIN * ((4 * Math.PI) / 3) * (smoothingRadius / particleSpacing) ** 3;
 }
 
-
 /**
  * Above DIVERGENCE_DENSE_RATIO ρ0 the divergence solve leaves a particle alone (no correction, no
  * error): the density solve is expanding it at the rate R above, and a divergence-free target would

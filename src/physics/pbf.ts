@@ -68,7 +68,6 @@ export const PBF_CFL_FACTOR = 0.4;
  */
 export const PBF_FORCE_FACTOR = 0.08;
 
-
 /**
  * Σ_j |(m/ρ0) ∇W_spiky(x_i − x_j)|² over a particle's neighbours in the rest lattice of spacing s
  * (|∇_i C_i|² is zero there by symmetry): the denominator of λ for a particle with a full
