@@ -94,9 +94,10 @@ export function densityCorrectionWeight(iteration: number): number {
 }
 
 /**
- * A start far denser than ρ0 needs two safeguards; ordinary flows never reach either (the
- * validation's dam break steps bit for bit as without them, its tank reads the same). Measured
- * with the float64 reference and on the GPU (docs/solvers.md).
+ * A start far denser than ρ0 needs safeguards; ordinary flows never reach them (the validation's
+ * dam break steps bit for bit as without them, its tank reads the same). Measured with the float64
+ * reference and on the GPU (docs/solvers.md). Two are DFSPH's own, below; the third, the cap on
+ * how fast the density solve expands a particle, PBF shares (src/physics/decompression.ts).
  *
  * The Jacobi diagonal α' bounds a particle's coupling to its neighbours only while it has about
  * the rest number of them: the relaxed iteration's spectral radius grows with the neighbour count
@@ -116,7 +117,7 @@ export function jacobiNeighbourBound(smoothingRadius: number, particleSpacing: n
 
 /**
  * Above DIVERGENCE_DENSE_RATIO ρ0 the divergence solve leaves a particle alone (no correction, no
- * error): the density solve is expanding it at the rate R above, and a divergence-free target would
+ * error): the density solve is expanding it at the rate R of src/physics/decompression.ts, and a divergence-free target would
  * take that expansion back at the start of every step — the two solves then fight, and it was the
  * divergence solve that diverged in the start at half the spacing (float64: 100 corrections and a
  * mean error of 2 % to 43 % before the speeds overflowed). Ordinary flows stay far below it: the

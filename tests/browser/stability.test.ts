@@ -99,8 +99,8 @@ const DFSPH = { solver: 'dfsph' } as const;
  * DFSPH held every case of this matrix but one until 2026-12-21: packed at half the rest spacing
  * (8× ρ0) the density solve's per-step cap on decompression turned into ever faster expansion as
  * dt shrank, and the divergence solve took back each step's expansion until it diverged. With the
- * cap a rate (R ρ0 per second) and dense particles left to the density solve (src/physics/dfsph.ts)
- * it relaxes to ρ0 within its energy budget. The set stays, for a case that fails the day it is
+ * cap a rate (R ρ0 per second, src/physics/decompression.ts) and dense particles left to the
+ * density solve (src/physics/dfsph.ts) it relaxes to ρ0 within its energy budget. The set stays, for a case that fails the day it is
  * added: it runs as an expected failure, which turns red here the day it passes.
  */
 const DFSPH_KNOWN_UNSTABLE = new Set<string>();

@@ -67,18 +67,18 @@ describe('CPU reference DFSPH', () => {
     const record = dfsphStep(state, params, c);
     const rho0 = params.restDensity;
     const cap = DECOMPRESSION_RATE * params.timeStep * rho0;
-    let dense_ = 0, takenBack = 0, untouched = 0;
+    let denseCount = 0, takenBack = 0, untouched = 0;
     for (let i = 0; i < state.count; i++) {
       if (record.density[i] <= DIVERGENCE_DENSE_RATIO * rho0) continue;
-      dense_++;
+      denseCount++;
       // What the density solve predicts it takes back, against the cap.
       takenBack += (record.density[i] - record.predictedDensity[i]) / cap;
       const change = Math.hypot(...[0, 1, 2].map((a) => record.divergenceFreeVelocity[3 * i + a] - before[3 * i + a]));
       if (change < 0.05 * Math.hypot(before[3 * i], before[3 * i + 1], before[3 * i + 2]) + 1e-6) untouched++;
     }
-    takenBack /= dense_;
-    console.log(`dense block: ${dense_} of ${state.count} particles above ${DIVERGENCE_DENSE_RATIO} ρ0, on average ${(100 * takenBack).toFixed(1)} % of R dt ρ0 taken back; ${untouched} left as they were by the divergence solve`);
-    expect(dense_).toBeGreaterThan(state.count / 4);
+    takenBack /= denseCount;
+    console.log(`dense block: ${denseCount} of ${state.count} particles above ${DIVERGENCE_DENSE_RATIO} ρ0, on average ${(100 * takenBack).toFixed(1)} % of R dt ρ0 taken back; ${untouched} left as they were by the divergence solve`);
+    expect(denseCount).toBeGreaterThan(state.count / 4);
     // A pressed particle (S > 0) is held at ρ_t = ρ_i − R dt ρ0 to within the solve's tolerance; one
     // the solve does not press (S = 0) may expand further, pushed by its neighbours: on average the
     // block loses R dt ρ0 a step (±10 %), not the 7 ρ0 between it and ρ0.
@@ -86,7 +86,7 @@ describe('CPU reference DFSPH', () => {
     expect(takenBack).toBeGreaterThan(0.9);
     // The divergence solve corrects only the particles at or below 1.2 ρ0 (here none): the
     // compressing velocities are left to the density solve.
-    expect(untouched).toBe(dense_);
+    expect(untouched).toBe(denseCount);
   });
 
   it('the divergence solve removes an imposed expansion', () => {
