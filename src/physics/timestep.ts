@@ -63,7 +63,12 @@ export function forceSoundSpeed2(stiffness: number): number {
  * (dt = λc h/|v|max, Bender & Koschier 2017, eq. 19 with the kernel support as length).
  */
 export function soundSpeed(p: SphParameters): number {
-  return solverOf(p) === 'wcsph' ? Math.sqrt(p.stiffness) : 0;
+  return solverOf(p) === 'wcsph' ? equationOfStateSoundSpeed(p) : 0;
+}
+
+/** c = √k of the stiffness parameter, the equation of state's speed of sound, whichever solver runs. */
+export function equationOfStateSoundSpeed(p: SphParameters): number {
+  return Math.sqrt(p.stiffness);
 }
 
 /** ν = μ/ρ0 of the viscosity term the solver applies (0 where it applies none: PBF). */

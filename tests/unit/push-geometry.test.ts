@@ -3,7 +3,8 @@ import { vec3 } from 'gl-matrix';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
-import { soundSpeed } from '../../src/physics/timestep.ts';
+import { equationOfStateSoundSpeed } from '../../src/physics/timestep.ts';
+import { SOLVERS } from '../../src/physics/solvers.ts';
 import { clampIntoTank, grabDepth, pointerRay, pushInteraction, pushRadius, rayAtViewDepth, rayBoxInterval, viewDepth } from '../../src/app/push-geometry.ts';
 
 /** The dam break as the page frames it, 16:9, and the ray through the column's front face centre. */
@@ -71,11 +72,20 @@ describe('how hard the pointer pushes', () => {
 
   it('the speed is capped at c/10, and the strength keeps strength·dt ≤ 0.7', () => {
     const fast = pushInteraction(at(0.2, 1001), at(0.1, 1000), { perWallSecond: 1, perFrame: 1e-4, dt: 2e-4 }, p);
-    expect(Math.hypot(...fast.velocity)).toBeCloseTo(soundSpeed(p) / 10, 9);
+    expect(Math.hypot(...fast.velocity)).toBeCloseTo(equationOfStateSoundSpeed(p) / 10, 9);
     expect(fast.strength * 2e-4).toBeCloseTo(0.7, 9);
     const slow = pushInteraction(at(0.1, 1000), null, { perWallSecond: 1, perFrame: 0.01, dt: 2e-4 }, p);
     expect(slow.velocity).toEqual([0, 0, 0]);
     expect(slow.strength).toBeCloseTo(70, 9);
+  });
+
+  it('the same gesture pushes as hard whichever solver runs (DFSPH and PBF have no speed of sound to cap with)', () => {
+    const speeds = SOLVERS.map((solver) => {
+      const params = buildScene('dam-break', sceneDefaults('dam-break', solver)).params;
+      return Math.hypot(...pushInteraction(at(0.2, 1001), at(0.1, 1000), { perWallSecond: 1, perFrame: 1e-4, dt: 2e-4 }, params).velocity);
+    });
+    expect(speeds[0]).toBeGreaterThan(1); // √200/10 ≈ 1.41 m/s at the dam break's k
+    for (const speed of speeds) expect(speed).toBeCloseTo(speeds[0], 9);
   });
 
   it('paused (no simulated time passes): no velocity, no division by zero', () => {
