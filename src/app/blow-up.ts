@@ -6,8 +6,8 @@ import type { FluidStats } from '../sim/passes/stats.ts';
 
 /**
  * The blow-up policy: what counts as a blown-up state and what is done about it. A state with
- * NaN/Inf, or particles faster than ten times the speed of sound plus the free-fall speed across
- * the tank (src/physics/timestep.ts, blowUpSpeed: an explicit step past its stability limit gets
+ * NaN/Inf, or particles faster than ten times the speed of sound, the free-fall speed across the
+ * tank and the push's speed (src/physics/timestep.ts, blowUpSpeed: an explicit step past its stability limit gets
  * there long before it overflows, since the walls keep every particle in the box), is replaced by
  * the last good checkpoint (src/app/stability-guard.ts) with dt halved — the fixed dt, or the
  * adaptive one's maximum — and a warning; with no good checkpoint yet the scene starts over.
@@ -16,7 +16,8 @@ import type { FluidStats } from '../sim/passes/stats.ts';
 /** Why this state has blown up, or null when it has not. */
 export function blowUpReason(fluid: FluidStats, p: SphParameters): string | null {
   if (fluid.nonFinite > 0 || fluid.step.nonFinite > 0) return 'NaN/Inf';
-  if (fluid.maxSpeed > blowUpSpeed(p)) return `particles at ${formatNumber(fluid.maxSpeed)} m/s, over ten times the speed of sound`;
+  const limit = blowUpSpeed(p);
+  if (fluid.maxSpeed > limit) return `particles at ${formatNumber(fluid.maxSpeed)} m/s, over ${formatNumber(limit)} m/s, ten times what sound, falling and the push give`;
   return null;
 }
 

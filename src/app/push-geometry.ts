@@ -1,6 +1,6 @@
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import type { SphParameters } from '../physics/parameters.ts';
-import { equationOfStateSoundSpeed } from '../physics/timestep.ts';
+import { pushSpeedCap } from '../physics/timestep.ts';
 import { wallInset } from '../physics/parameters.ts';
 import type { Box } from '../physics/vec.ts';
 import type { CameraMatrices } from '../render/camera.ts';
@@ -105,11 +105,8 @@ export interface PushSample {
 /**
  * The push from the cursor's motion between two samples.
  * - velocity u = Δx / (Δt_wall · simulated seconds per wall second): the fluid covers on screen what
- *   the cursor did, at whatever rate the simulation runs; |u| is capped at c/10 (c = √k), the speed
- *   below which weakly compressible SPH keeps density within ~1 % (the scenes' k is chosen so).
- *   The cap reads the stiffness parameter whichever solver runs: DFSPH and PBF have no speed of
- *   sound (their own would give a cap of 0, a push that brakes the fluid), and the same gesture
- *   then pushes as hard in every solver, their time steps shortening by CFL to follow.
+ *   the cursor did, at whatever rate the simulation runs; |u| is capped at c/10 (pushSpeedCap,
+ *   the same in every solver: their time steps shorten by CFL to follow).
  * - strength 0.7/τ, τ the simulated time of one frame (at least one dt): inside the radius the fluid
  *   takes on u within about one frame; strength·dt ≤ 0.7 keeps the explicit step from overshooting.
  */
@@ -120,7 +117,7 @@ export function pushInteraction(current: PushSample, previous: PushSample | null
     const simSeconds = wallSeconds * pace.perWallSecond;
     for (let a = 0; a < 3; a++) velocity[a] = (current.point[a] - previous.point[a]) / simSeconds;
     const speed = Math.hypot(...velocity);
-    const cap = equationOfStateSoundSpeed(p) / 10;
+    const cap = pushSpeedCap(p);
     if (speed > cap) for (let a = 0; a < 3; a++) velocity[a] *= cap / speed;
   }
   return {

@@ -109,11 +109,22 @@ export function freeFallSpeed(p: SphParameters): number {
 }
 
 /**
- * The speed above which a run has blown up: ten times the speed of sound plus the free-fall speed
- * across the tank, 10 (c + √(2 g H)). An explicit step past its stability limit reaches it long
- * before it overflows (the walls keep every particle in the box); no flow of these scenes comes
- * near it.
+ * The fastest the pointer's push drives the fluid, c/10 of the stiffness parameter's c = √k, the
+ * speed below which weakly compressible SPH keeps its density within ~1 % (the scenes' k is chosen
+ * so). It reads k whichever solver runs: DFSPH and PBF have no speed of sound (theirs would make
+ * the cap 0), and the same gesture then pushes as hard in every solver.
+ */
+export function pushSpeedCap(p: SphParameters): number {
+  return equationOfStateSoundSpeed(p) / 10;
+}
+
+/**
+ * The speed above which a run has blown up: ten times the speed of sound plus the fastest the
+ * scene's sources make the fluid — the free fall across the tank and the push —,
+ * 10 (c + √(2 g H) + c_push). An explicit step past its stability limit reaches it long before it
+ * overflows (the walls keep every particle in the box); no flow of these scenes comes near it.
+ * The push's share keeps it above zero for DFSPH and PBF without gravity, which have no c.
  */
 export function blowUpSpeed(p: SphParameters): number {
-  return 10 * (soundSpeed(p) + freeFallSpeed(p));
+  return 10 * (soundSpeed(p) + freeFallSpeed(p) + pushSpeedCap(p));
 }

@@ -125,10 +125,13 @@ describe('time-step limits by solver', () => {
   const dfsph = { ...wcsph, solver: 'dfsph' as const };
   const height = params.domain.max[1] - params.domain.min[1];
 
-  it('a blow-up is ten times the speed of sound plus the free fall across the tank (no sound for DFSPH)', () => {
+  it('a blow-up is ten times the speed of sound, the free fall across the tank and the push (no sound for DFSPH)', () => {
     const fall = Math.sqrt(2 * 9.81 * height);
-    expect(blowUpSpeed(wcsph)).toBeCloseTo(10 * (15 + fall), 10);
-    expect(blowUpSpeed(dfsph)).toBeCloseTo(10 * fall, 10);
+    const push = 15 / 10; // c/10 of k = 225
+    expect(blowUpSpeed(wcsph)).toBeCloseTo(10 * (15 + fall + push), 10);
+    expect(blowUpSpeed(dfsph)).toBeCloseTo(10 * (fall + push), 10);
+    // Without gravity DFSPH's limit is the push's alone, not 0 (which flagged every moving state).
+    expect(blowUpSpeed({ ...dfsph, gravity: [0, 0, 0] })).toBeCloseTo(10 * push, 10);
   });
 
   it('DFSPH still water is limited by the force limit with its own factor, moving water by the flow alone', () => {
@@ -175,7 +178,7 @@ describe('blow-up policy', () => {
     expect(blowUpReason(stats({}), p)).toBeNull();
     expect(blowUpReason(stats({ maxSpeed: 0.99 * blowUpSpeed(p) }), p)).toBeNull();
     expect(blowUpReason(stats({ nonFinite: 3 }), p)).toBe('NaN/Inf');
-    expect(blowUpReason(stats({ maxSpeed: 1.01 * blowUpSpeed(p) }), p)).toMatch(/over ten times the speed of sound/);
+    expect(blowUpReason(stats({ maxSpeed: 1.01 * blowUpSpeed(p) }), p)).toMatch(/over [\d.]+ m\/s, ten times what sound, falling and the push give/);
   });
 
   it('the run goes on at half the dt, never below the schema\'s least, and the warning says which way it was handled', () => {

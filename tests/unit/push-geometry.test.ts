@@ -3,7 +3,7 @@ import { vec3 } from 'gl-matrix';
 import { OrbitCamera, framingPose } from '../../src/render/camera.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
-import { equationOfStateSoundSpeed } from '../../src/physics/timestep.ts';
+import { pushSpeedCap } from '../../src/physics/timestep.ts';
 import { SOLVERS } from '../../src/physics/solvers.ts';
 import { clampIntoTank, grabDepth, pointerRay, pushInteraction, pushRadius, rayAtViewDepth, rayBoxInterval, viewDepth } from '../../src/app/push-geometry.ts';
 
@@ -72,7 +72,7 @@ describe('how hard the pointer pushes', () => {
 
   it('the speed is capped at c/10, and the strength keeps strength·dt ≤ 0.7', () => {
     const fast = pushInteraction(at(0.2, 1001), at(0.1, 1000), { perWallSecond: 1, perFrame: 1e-4, dt: 2e-4 }, p);
-    expect(Math.hypot(...fast.velocity)).toBeCloseTo(equationOfStateSoundSpeed(p) / 10, 9);
+    expect(Math.hypot(...fast.velocity)).toBeCloseTo(pushSpeedCap(p), 9);
     expect(fast.strength * 2e-4).toBeCloseTo(0.7, 9);
     const slow = pushInteraction(at(0.1, 1000), null, { perWallSecond: 1, perFrame: 0.01, dt: 2e-4 }, p);
     expect(slow.velocity).toEqual([0, 0, 0]);
