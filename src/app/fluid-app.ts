@@ -126,7 +126,8 @@ export class FluidApp {
     app.checkTimeStep();
     app.loop = new FrameLoop(
       (frameMs) => app.encodeFrame(frameMs),
-      () => app.framesInFlight >= app.scheduler.maxFramesInFlight,
+      // Also skipped while a change of solver builds its passes: a frame then has no step to run.
+      () => app.framesInFlight >= app.scheduler.maxFramesInFlight || !app.simulation.stepsReady,
       (error) => app.events.emit('error', { message: `frame failed: ${error instanceof Error ? error.message : String(error)}`, error }),
     );
     return app;

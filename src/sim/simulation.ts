@@ -333,6 +333,14 @@ export class Simulation {
     return this.passCursor;
   }
 
+  /**
+   * Whether a step can be encoded now: false while a change of solver or sort is building the new
+   * passes (setParameters and setSortMethod await their pipelines), when there are none to run.
+   */
+  get stepsReady(): boolean {
+    return this.stageSets.has(this.sort) && this.timestep !== undefined;
+  }
+
   private get passes(): SimStage[] {
     const set = this.stageSets.get(this.sort);
     if (!set || !this.timestep) throw new Error(`the ${this.sort} sort's passes are not built: await setSortMethod() first`);

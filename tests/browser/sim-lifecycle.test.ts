@@ -22,6 +22,13 @@ describe('simulation lifecycle', () => {
     expect(afterDestroy).toBe(0);
   });
 
+  it('while a change of solver builds its passes there is no step to encode, and says so (the frame loop waits on it)', async () => {
+    const r = await page().run<{ during: boolean[]; after: boolean[]; steps: number }>(FIXTURE, 'solverSwitchReadiness');
+    expect(r.during).toEqual([false, false]);
+    expect(r.after).toEqual([true, true]);
+    expect(r.steps).toBe(2);
+  });
+
   it('reports a GPU time for every pass of the step', async () => {
     const { labels, timed } = await page().run<{ labels: string[]; timed: { label: string; ms: number }[] | null }>(FIXTURE, 'passTimings');
     expect(labels).toEqual(['grid-insert', 'prefix-sum', 'counting-scatter', 'reorder', 'density', 'forces', 'timestep']);
