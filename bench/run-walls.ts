@@ -45,7 +45,7 @@ const points: WallPoint[] = [];
 const started = Date.now();
 for (const k of stiffnesses)
   for (const walls of models) {
-    const values = { ...sceneDefaults('hydrostatic'), particles, k, walls, adaptive: false };
+    const values = { ...sceneDefaults('hydrostatic', 'wcsph'), particles, k, walls, adaptive: false };
     const setup = buildScene('hydrostatic', values);
     const spacing = setup.params.particleSpacing;
     const h = setup.params.smoothingRadius;

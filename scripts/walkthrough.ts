@@ -123,7 +123,7 @@ try {
   }
   // 6. The inspector: a particle inside the collapsing dam break at 0.1 s, close up.
   if (want('inspector')) {
-    const page = await open('/index.html?scene=dam-break&particles=8000&realtime=0&substeps=50&controls=0&stats=0', 900, 560);
+    const page = await open('/index.html?scene=dam-break&solver=wcsph&particles=8000&realtime=0&substeps=50&controls=0&stats=0', 900, 560);
     await call(page, DEMO, 'ready', '#fluid', 2);
     while ((await call<{ com: number[]; time: number }>(page, DEMO, 'centreOfMass', '#fluid')).time < 0.1) await call(page, DEMO, 'advance', '#fluid', 100);
     await call(page, DEMO, 'pause', '#fluid');
@@ -140,7 +140,7 @@ try {
   }
   // 7. The pipeline mode: each pass of one step of the dam break at 0.15 s, with its panel.
   if (want('pipeline')) {
-    const page = await open('/index.html?scene=dam-break&particles=2048&realtime=0&substeps=50&controls=0', 900, 560);
+    const page = await open('/index.html?scene=dam-break&solver=wcsph&particles=2048&realtime=0&substeps=50&controls=0', 900, 560);
     await call(page, DEMO, 'ready', '#fluid', 2);
     while ((await call<{ com: number[]; time: number }>(page, DEMO, 'centreOfMass', '#fluid')).time < 0.15) await call(page, DEMO, 'advance', '#fluid', 100);
     await call(page, DEMO, 'setParams', '#fluid', { pipeline: true });

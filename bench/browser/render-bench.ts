@@ -50,7 +50,8 @@ export async function prepareRenderScene(particles: number): Promise<{ adapter: 
     bench = { gpu, profiler: new GpuProfiler(gpu.device) };
   }
   bench.scene?.sim.destroy();
-  const values = { ...sceneDefaults('dam-break'), particles };
+  // WCSPH, whatever the scene's default: the frames are those of the render history (docs/performance.md).
+  const values = { ...sceneDefaults('dam-break', 'wcsph'), particles };
   const setup = buildScene('dam-break', values);
   const sim = await Simulation.create(bench.gpu.device, { params: setup.params, positions: setup.positions });
   bench.scene = { sim, setup, radius: values.radius * setup.params.particleSpacing, steps: 0 };

@@ -2,7 +2,7 @@ import type { ParamKey, ParamValues } from '../params/schema.ts';
 import { parseParams, type ParamError } from '../params/validate.ts';
 import type { FluidApp } from './fluid-app.ts';
 import type { FluidAppEvents, FrameStats } from './app-events.ts';
-import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
+import { describeStartFailure, idleChangeNotes, launchApp, resolveValues } from './launch.ts';
 import { attachPointer } from './pointer.ts';
 
 export interface CreateFluidOptions {
@@ -50,9 +50,10 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
     throw new TypeError(message);
   }
   const given = typeof options.params === 'string' ? parseParams(new URLSearchParams(options.params)) : { values: options.params ?? {}, errors: [] };
-  const { values, errors } = resolveValues([given.values]);
+  const { values, errors, notes } = resolveValues([given.values]);
   const startErrors = [...given.errors, ...errors];
   for (const e of startErrors) console.warn(e.message);
+  for (const note of notes) console.info(note);
   let app: FluidApp;
   try {
     app = await launchApp(canvas, values);
@@ -69,7 +70,11 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
     step: (count = 1) => app.step(count),
     stepPass: () => app.stepPass(),
     reset: () => app.reset(),
-    setParams: (changes) => app.setParams(changes),
+    setParams: async (changes) => {
+      const errors = await app.setParams(changes);
+      for (const note of idleChangeNotes(changes, errors, app.params)) console.info(note);
+      return errors;
+    },
     get params() {
       return app.params;
     },

@@ -3,7 +3,7 @@ import { parseParams, toQueryString, type ParamError } from '../params/validate.
 import { sceneDefaults } from '../scenes/setup.ts';
 import type { FluidApp } from './fluid-app.ts';
 import type { AppWarning, FrameStats } from './app-events.ts';
-import { describeStartFailure, launchApp, resolveValues } from './launch.ts';
+import { describeStartFailure, idleChangeNotes, launchApp, resolveValues } from './launch.ts';
 import { MessageList } from './messages.ts';
 import { ControlPanel } from './panel.ts';
 import { paramApplies } from '../params/applicability.ts';
@@ -172,6 +172,7 @@ export class SphFluidElement extends HTMLElement {
       });
     }
     for (const e of errors) this.messages.show(e.message, { severity: 'warning' });
+    for (const note of idleChangeNotes(changes, errors, after)) this.messages.show(note, { severity: 'info' });
     this.syncPanel();
     return errors;
   }
@@ -214,8 +215,9 @@ export class SphFluidElement extends HTMLElement {
     const attributes = this.attributeValues();
     const reducedMotion = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
     const motion: Partial<ParamValues> = reducedMotion ? { paused: true } : {};
-    const { values, errors } = resolveValues([this.pageDefaults, motion, attributes.values, this.urlValues]);
+    const { values, errors, notes } = resolveValues([this.pageDefaults, motion, attributes.values, this.urlValues]);
     for (const e of [...attributes.errors, ...this.urlErrors, ...errors]) this.messages.show(e.message, { severity: 'warning' });
+    for (const note of notes) this.messages.show(note, { severity: 'info' });
     if (reducedMotion && values.paused) this.messages.show('Started paused because the system asks for reduced motion; press play to run.', { severity: 'info', console: false });
     this.card.show({ text: 'compiling shaders…', busy: true });
     try {

@@ -4,15 +4,18 @@ import { CapacityError } from '../sim/capacity.ts';
 import { type ParamKey, type ParamValues } from '../params/schema.ts';
 import { checkValue, checkValues, type ParamError } from '../params/validate.ts';
 import { sceneDefaults } from '../scenes/setup.ts';
+import { SCENES } from '../scenes/catalog.ts';
+import { idleValueNotes } from '../params/applicability.ts';
 import { FluidApp } from './fluid-app.ts';
 import { sharedGpu } from './shared-gpu.ts';
 
 /**
  * The values an instance starts with: the scene's defaults, then the embedding page's defaults,
  * then what the user asked for (URL, attributes, options). Invalid entries are returned as errors
- * and leave the value before them in force.
+ * and leave the value before them in force; valid ones that do not act on the setup (a WCSPH-only
+ * value under DFSPH) come back as notes.
  */
-export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>>[]): { values: ParamValues; errors: ParamError[] } {
+export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>>[]): { values: ParamValues; errors: ParamError[]; notes: string[] } {
   const errors: ParamError[] = [];
   const merged: Partial<Record<ParamKey, unknown>> = {};
   for (const layer of layers) Object.assign(merged, layer);
@@ -25,7 +28,14 @@ export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>
     Object.assign(values, checked.values);
     errors.push(...checked.errors);
   }
-  return { values, errors };
+  const given = [...new Set(layers.flatMap((layer) => Object.keys(layer).filter((key) => layer[key as ParamKey] !== undefined)))] as ParamKey[];
+  return { values, errors, notes: idleValueNotes(given, values, SCENES[values.scene]) };
+}
+
+/** The notes for the values of a change that were accepted but do not act on the setup now in force. */
+export function idleChangeNotes(changes: Partial<Record<ParamKey, unknown>>, errors: readonly ParamError[], values: ParamValues): string[] {
+  const accepted = (Object.keys(changes) as ParamKey[]).filter((key) => !errors.some((e) => e.key === key));
+  return idleValueNotes(accepted, values, SCENES[values.scene]);
 }
 
 /** A failure to start, in words for the page. */

@@ -1,5 +1,6 @@
 import type { SceneDescriptor } from '../scenes/types.ts';
-import type { ParamKey, ParamValues } from './schema.ts';
+import { PARAMS, type ParamKey, type ParamValues } from './schema.ts';
+import { SOLVERS } from '../physics/solvers.ts';
 import { pairTermOfKey } from '../physics/pair-terms/index.ts';
 
 /**
@@ -48,4 +49,24 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
       // A pair term's coefficient, only with the solvers that add it.
       return pairTermOfKey(key)?.solvers.includes(v.solver) ?? true;
   }
+}
+
+/**
+ * A line for each value the user gave that does not act on this setup (the panel hides such
+ * controls, but a URL, attribute or API value would otherwise be kept without a word): it names
+ * the solvers it acts with where another solver would use it.
+ */
+export function idleValueNotes(given: readonly ParamKey[], v: ParamValues, scene: SceneDescriptor): string[] {
+  const notes: string[] = [];
+  for (const key of given) {
+    if (!(key in PARAMS) || key === 'scene' || key === 'solver' || paramApplies(key, v, scene)) continue;
+    const spec = PARAMS[key];
+    const others = SOLVERS.filter((solver) => solver !== v.solver && paramApplies(key, { ...v, solver }, scene));
+    notes.push(
+      others.length > 0
+        ? `"${key}" (${spec.label}) has no effect with solver=${v.solver}, this setup's solver; it acts with ${others.map((s) => `solver=${s}`).join(' or ')}.`
+        : `"${key}" (${spec.label}) has no effect in this scene and view; the panel hides it.`,
+    );
+  }
+  return notes;
 }

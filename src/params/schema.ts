@@ -115,7 +115,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     label: 'smoothing radius h', help: 'Kernel support radius, in multiples of the particle spacing (2 gives ~33 neighbours, 1.7 ~20).', group: 'fluid', effect: 'reset',
   },
   solver: {
-    kind: 'enum', options: SOLVERS, default: 'wcsph', label: 'pressure solver',
+    kind: 'enum', options: SOLVERS, default: 'dfsph', label: 'pressure solver',
     help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed, two Jacobi solves a step (density to the tolerance η; a deep still column needs ~25 corrections a step: docs/solvers.md); pbf: position-based fluids (Macklin & Müller 2013), a few constraint iterations per step, dt limited by the flow speed (docs/solvers.md).',
     group: 'fluid', effect: 'reset',
   },

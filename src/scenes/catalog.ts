@@ -7,6 +7,9 @@ const a = MARTIN_MOYCE_A;
 /**
  * The scenes. Lengths in metres; all at the scale of the Martin & Moyce experiment (a = 5.7 cm), so
  * speeds are ~1 m/s and k = 200 m²/s² (c ≈ 14 m/s ≥ 10 |v|max) keeps the density within ~1 %.
+ * A scene's solver is the fastest of those that hold the whole stiff matrix, measured at the
+ * scene's defaults (docs/solvers.md, Defaults): DFSPH where the flow sets the step, WCSPH in the
+ * still tank, whose deep column costs DFSPH ~25 corrections a step.
  */
 export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
   'dam-break': {
@@ -53,7 +56,7 @@ export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
     domain: { min: [0, 0, 0], max: [a, 2.5 * a, a / 2] },
     fluid: [{ kind: 'box', min: [0, 0, 0], max: [a, 2 * a, a / 2] }],
     camera: { yaw: 0.5, pitch: 0.25 },
-    defaults: { particles: 8192, viscosity: 0.5, interaction: false },
+    defaults: { particles: 8192, viscosity: 0.5, interaction: false, solver: 'wcsph' },
     interaction: false,
     reference: 'hydrostatic',
   },

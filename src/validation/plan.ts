@@ -1,5 +1,6 @@
 import type { ParamValues } from '../params/schema.ts';
 import type { SortMethod } from '../sim/simulation.ts';
+import type { Solver } from '../physics/solvers.ts';
 
 /** The settings of the accuracy/cost sweep (no GPU code: the Node side plans, the page runs). */
 export type ValidationCase = 'dam-break' | 'hydrostatic';
@@ -14,6 +15,11 @@ export interface RunSetting {
   readonly sort: SortMethod;
   /** Further parameter values for this run (studies of one effect). */
   readonly overrides?: Partial<ParamValues>;
+}
+
+/** A run's pressure solver: WCSPH (the sweep's stiffness and time-step axes are its) unless the setting names another, whatever the scene's default. */
+export function solverOfSetting(setting: RunSetting): Solver {
+  return setting.overrides?.solver ?? 'wcsph';
 }
 
 /** The settings of a sweep: every case × resolution × stiffness × time step, plus both sorts where the cost differs. */

@@ -12,6 +12,7 @@ import {
   type ChartDataset,
 } from 'chart.js';
 import type { RunResult } from './sweep.ts';
+import { solverOfSetting } from './plan.ts';
 import { PARAMS } from '../params/schema.ts';
 import { SOLVERS, type Solver } from '../physics/solvers.ts';
 
@@ -32,7 +33,7 @@ const SOLVER_STYLE: Record<Solver, { point: 'circle' | 'triangle' | 'rect'; dash
 
 /** The run's pressure solver (WCSPH unless the setting asks for another). */
 export function solverOfRun(r: RunResult): Solver {
-  return r.setting.overrides?.solver ?? 'wcsph';
+  return solverOfSetting(r.setting);
 }
 
 const formatMs = (seconds: number) => Number((1000 * seconds).toPrecision(3)).toString();

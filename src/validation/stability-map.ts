@@ -31,7 +31,7 @@ const SPAN = 0.05;
 const MAX_STEPS = 500;
 
 function values(k: number, dt: number | 'adaptive', particles: number): ParamValues {
-  return { ...sceneDefaults('dam-break'), particles, k, adaptive: dt === 'adaptive', dt: dt === 'adaptive' ? 1 / 30 : dt, viscosity: 0.001, av: 0.02 };
+  return { ...sceneDefaults('dam-break', 'wcsph'), particles, k, adaptive: dt === 'adaptive', dt: dt === 'adaptive' ? 1 / 30 : dt, viscosity: 0.001, av: 0.02 };
 }
 
 export async function runMapPoint(device: GPUDevice, k: number, dt: number, particles = 1000): Promise<MapPoint> {

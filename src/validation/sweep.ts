@@ -2,7 +2,7 @@ import { GpuProfiler } from '../gpu/profiler.ts';
 import type { ParamValues } from '../params/schema.ts';
 import { buildScene, sceneDefaults } from '../scenes/setup.ts';
 import { Simulation } from '../sim/simulation.ts';
-import type { RunSetting, ValidationCase } from './plan.ts';
+import { solverOfSetting, type RunSetting, type ValidationCase } from './plan.ts';
 import { columnPeriod, compareWithExperiment, hydrostaticError, runSurgeFront, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
 import { median } from './statistics.ts';
 import { blowUpSpeed } from '../physics/timestep.ts';
@@ -61,7 +61,7 @@ async function solverPressure(sim: Simulation): Promise<Float32Array | undefined
 
 export async function runValidation(device: GPUDevice, setting: RunSetting, progress?: (fraction: number) => void): Promise<RunResult> {
   const values: ParamValues = {
-    ...sceneDefaults(setting.case),
+    ...sceneDefaults(setting.case, solverOfSetting(setting)),
     ...COMMON,
     particles: setting.particles,
     k: setting.k,

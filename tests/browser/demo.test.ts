@@ -163,7 +163,8 @@ describe('errors the user can act on', () => {
 describe('a fixed time step above the CFL bound', () => {
   // Paused at the start, so that "at once" means before any step: running, the first frame's two
   // steps already blow up, and the restart re-flags the halved dt before a frame can be read.
-  const page = usePage('/index.html?particles=1024&adaptive=0&dt=0.0333&k=200&realtime=0&substeps=2&paused=1');
+  // WCSPH's acoustic bound 0.4 h/c, known before the first step (DFSPH's and PBF's follow the flow).
+  const page = usePage('/index.html?solver=wcsph&particles=1024&adaptive=0&dt=0.0333&k=200&realtime=0&substeps=2&paused=1');
 
   it('is flagged at once, and when it blows up the last good state comes back with a smaller dt', async () => {
     const p = page();

@@ -30,7 +30,8 @@ describe('stepping through the pipeline pass by pass', () => {
 });
 
 describe('the pipeline mode on the demo page', () => {
-  const page = usePage('/index.html?particles=2048&pipeline=1&stats=0&controls=0');
+  // The slides' solver, whose stages the expected list names (the dam break's default is DFSPH).
+  const page = usePage('/index.html?solver=wcsph&particles=2048&pipeline=1&stats=0&controls=0');
   const DEMO = '/tests/browser/fixtures/demo.ts';
   const view = () => page().run<View>(FIXTURE, 'pipelineView', '#fluid');
   // The canvas alone: the panel and legend over it (hidden for the shot) change with each pass too.

@@ -5,6 +5,7 @@ import { checkValue, parseParams, toQueryString } from '../../src/params/validat
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { validateParameters } from '../../src/physics/parameters.ts';
 import { buildScene, sceneDefaults, sceneParameters } from '../../src/scenes/setup.ts';
+import { idleValueNotes } from '../../src/params/applicability.ts';
 
 describe('parameter schema', () => {
   it('every default is inside its own range and accepted by the validator', () => {
@@ -57,6 +58,30 @@ describe('URL parameters', () => {
     const parsed = parseParams(new URLSearchParams(query));
     expect(parsed.errors).toEqual([]);
     expect({ ...defaults, ...parsed.values }).toEqual(values);
+  });
+});
+
+describe('values that do not act on the setup', () => {
+  it('each scene runs the solver the measurements chose (docs/solvers.md, Defaults): DFSPH, WCSPH in the still tank', () => {
+    const solvers = Object.fromEntries(SCENE_IDS.map((id) => [id, sceneDefaults(id).solver]));
+    expect(solvers).toEqual({ 'dam-break': 'dfsph', 'double-dam-break': 'dfsph', drop: 'dfsph', hydrostatic: 'wcsph', 'wave-tank': 'dfsph' });
+  });
+
+  it('a value only another solver uses gets a note naming that solver; one that acts gets none', () => {
+    const dfsph = sceneDefaults('dam-break');
+    const notes = idleValueNotes(['eta', 'k', 'pbfiter', 'restitution', 'color', 'scene', 'solver'], dfsph, SCENES['dam-break']);
+    expect(notes).toEqual([
+      '"pbfiter" (PBF iterations) has no effect with solver=dfsph, this setup\'s solver; it acts with solver=pbf.',
+      '"restitution" (wall restitution) has no effect with solver=dfsph, this setup\'s solver; it acts with solver=wcsph.',
+    ]);
+    // k stays DFSPH's artificial viscosity's c = √k while that is on; without it only WCSPH reads k.
+    expect(idleValueNotes(['k'], { ...dfsph, av: 0 }, SCENES['dam-break'])).toEqual(['"k" (stiffness k) has no effect with solver=dfsph, this setup\'s solver; it acts with solver=wcsph.']);
+    expect(idleValueNotes(['eta'], sceneDefaults('hydrostatic'), SCENES.hydrostatic)[0]).toContain('it acts with solver=dfsph');
+  });
+
+  it('a value the view or scene leaves idle gets a note too', () => {
+    expect(idleValueNotes(['color'], { ...sceneDefaults('drop'), view: 'depth' }, SCENES.drop)).toEqual(['"color" (colour) has no effect in this scene and view; the panel hides it.']);
+    expect(idleValueNotes(['interaction'], sceneDefaults('hydrostatic'), SCENES.hydrostatic)).toHaveLength(1);
   });
 });
 
