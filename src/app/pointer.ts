@@ -1,5 +1,5 @@
 import type { FluidApp } from './fluid-app.ts';
-import { clampIntoTank, grabDepth, pointerRay, pushInteraction, rayAtViewDepth, type PushSample } from './push-geometry.ts';
+import { clampIntoTank, grabDepth, holdDelayMs, pointerRay, pushInteraction, rayAtViewDepth, type PushSample } from './push-geometry.ts';
 
 export interface PointerOptions {
   /** Shown briefly when the wheel scrolls the page instead of zooming (e.g. "Ctrl + scroll to zoom"). */
@@ -14,8 +14,6 @@ export interface PointerOptions {
 
 /** Cursor motion older than this does not count towards the push velocity [ms]. */
 const VELOCITY_WINDOW_MS = 100;
-/** A cursor held still this long holds the fluid still (the push velocity drops to 0) [ms]. */
-const HOLD_MS = 150;
 
 /**
  * Pointer input on the canvas: Alt+click (or a click after the panel's "inspect a particle")
@@ -54,7 +52,7 @@ export function attachPointer(canvas: HTMLCanvasElement, app: FluidApp, options:
     clearTimeout(holdTimer);
     holdTimer = setTimeout(() => {
       if (grab && mode === 'push') app.setInteraction(pushInteraction(current, null, app.pace, params));
-    }, HOLD_MS);
+    }, holdDelayMs(app.pace));
   };
 
   const startPush = (event: PointerEvent) => {

@@ -96,6 +96,19 @@ export interface SimulationPace {
   readonly dt: number;
 }
 
+/** A cursor held still this long holds the fluid still (the push velocity drops to 0) [ms]. */
+export const HOLD_MS = 150;
+
+/**
+ * How long a still cursor waits before it holds the fluid [ms]: HOLD_MS, or two frames where a
+ * frame takes longer — on a slow device (SwiftShader: several hundred ms a frame with DFSPH) a drag
+ * moves the cursor once a frame, and a wall-clock hold alone would brake the fluid between moves.
+ */
+export function holdDelayMs(pace: SimulationPace): number {
+  const frameMs = pace.perWallSecond > 0 ? (1000 * pace.perFrame) / pace.perWallSecond : 0;
+  return Math.max(HOLD_MS, 2 * frameMs);
+}
+
 /** A cursor position on the grab plane at a wall-clock time [ms]. */
 export interface PushSample {
   readonly point: readonly [number, number, number];

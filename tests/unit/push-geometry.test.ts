@@ -5,7 +5,7 @@ import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import { pushSpeedCap } from '../../src/physics/timestep.ts';
 import { SOLVERS } from '../../src/physics/solvers.ts';
-import { clampIntoTank, grabDepth, pointerRay, pushInteraction, pushRadius, rayAtViewDepth, rayBoxInterval, viewDepth } from '../../src/app/push-geometry.ts';
+import { HOLD_MS, clampIntoTank, grabDepth, holdDelayMs, pointerRay, pushInteraction, pushRadius, rayAtViewDepth, rayBoxInterval, viewDepth } from '../../src/app/push-geometry.ts';
 
 /** The dam break as the page frames it, 16:9, and the ray through the column's front face centre. */
 function damBreakView() {
@@ -86,6 +86,12 @@ describe('how hard the pointer pushes', () => {
     });
     expect(speeds[0]).toBeGreaterThan(1); // √200/10 ≈ 1.41 m/s at the dam break's k
     for (const speed of speeds) expect(speed).toBeCloseTo(speeds[0], 9);
+  });
+
+  it('a still cursor holds the fluid after 150 ms, or after two frames where a frame is longer', () => {
+    expect(holdDelayMs({ perWallSecond: 1, perFrame: 1 / 60, dt: 2e-4 })).toBe(HOLD_MS); // 60 fps
+    expect(holdDelayMs({ perWallSecond: 0.03, perFrame: 0.01, dt: 5e-3 })).toBeCloseTo(2 * (1000 * 0.01) / 0.03, 9); // 3 fps: 667 ms
+    expect(holdDelayMs({ perWallSecond: 0, perFrame: 0, dt: 2e-4 })).toBe(HOLD_MS); // paused
   });
 
   it('paused (no simulated time passes): no velocity, no division by zero', () => {
