@@ -115,7 +115,7 @@ export class StatsOverlay {
     if (s.solves) {
       const { divergence: dv, density: rho } = s.solves;
       const capped = dv.unconvergedSteps + rho.unconvergedSteps;
-      rows.push(`solver iterations: divergence ${dv.iterations} (error ${pct(dv.error)}), density ${rho.iterations} (error ${pct(rho.error)})${capped > 0 ? ` · ${capped} solves stopped by the iteration limit` : ''}`);
+      rows.push(`solver iterations: divergence ${dv.iterations} (error ${pct(dv.error)}), density ${rho.iterations} (error ${pct(rho.error)})${capped > 0 ? ` · ${capped} ${capped === 1 ? 'solve' : 'solves'} stopped by the iteration limit` : ''}`);
     }
     if (s.constraintIterations !== null) rows.push(`constraint iterations: ${s.constraintIterations} a step (λ, then the position corrections)`);
     if (s.fluid) {
