@@ -22,7 +22,7 @@ describe('demo page', () => {
       await p.page.keyboard.press('r'); // back to rest: only the new gravity acts from here
       await p.run(FIXTURE, 'frames', '#fluid', 2);
       const before = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
-      await p.run(FIXTURE, 'advance', '#fluid', 80);
+      await p.run(FIXTURE, 'advance', '#fluid', 30);
       const after = await p.run<{ com: number[]; time: number }>(FIXTURE, 'centreOfMass', '#fluid');
       return { dy: after.com[1] - before.com[1], t0: before.time, t1: after.time };
     };
@@ -30,7 +30,7 @@ describe('demo page', () => {
     const falling = await fallWith('9.81');
     // Without gravity the column stays put: only the jittered lattice relaxes (it swells by a few
     // tenths of a millimetre, 0.3 % of its 11 cm). With gravity it collapses (the dam break): its
-    // centre of mass falls by ~1 mm more over these 80 steps (~14 ms).
+    // centre of mass falls by millimetres more over these 30 DFSPH steps (tens of ms).
     console.log(`gravity test: Δy(g=0) = ${still.dy.toExponential(3)} m, Δy(g=9.81) = ${falling.dy.toExponential(3)} m over t = ${falling.t0.toFixed(4)}…${falling.t1.toFixed(4)} s`);
     expect(falling.t1 - falling.t0).toBeGreaterThan(0.005);
     expect(Math.abs(still.dy)).toBeLessThan(1e-3);
