@@ -7,10 +7,11 @@ import type { FluidStats } from '../sim/passes/stats.ts';
 /**
  * The blow-up policy: what counts as a blown-up state and what is done about it. A state with
  * NaN/Inf, or particles faster than ten times the speed of sound, the free-fall speed across the
- * tank and the push's speed (src/physics/timestep.ts, blowUpSpeed: an explicit step past its stability limit gets
- * there long before it overflows, since the walls keep every particle in the box), is replaced by
- * the last good checkpoint (src/app/stability-guard.ts) with dt halved — the fixed dt, or the
- * adaptive one's maximum — and a warning; with no good checkpoint yet the scene starts over.
+ * tank and the push's speed (src/physics/timestep.ts, blowUpSpeed: an explicit step past its
+ * stability limit gets there long before it overflows, since the walls keep every particle in the
+ * box), is replaced by the last good checkpoint (src/app/stability-guard.ts) with dt halved — the
+ * fixed dt, or the adaptive one's maximum — and a warning; with no good checkpoint yet the scene
+ * starts over.
  */
 
 /** Why this state has blown up, or null when it has not. */

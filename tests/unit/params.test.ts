@@ -8,6 +8,11 @@ import { buildScene, sceneDefaults, sceneParameters } from '../../src/scenes/set
 import { idleValueNotes } from '../../src/params/applicability.ts';
 
 describe('parameter schema', () => {
+  it('each scene runs the solver the measurements chose (docs/solvers.md, Defaults): DFSPH, WCSPH in the still tank', () => {
+    const solvers = Object.fromEntries(SCENE_IDS.map((id) => [id, sceneDefaults(id).solver]));
+    expect(solvers).toEqual({ 'dam-break': 'dfsph', 'double-dam-break': 'dfsph', drop: 'dfsph', hydrostatic: 'wcsph', 'wave-tank': 'dfsph' });
+  });
+
   it('every default is inside its own range and accepted by the validator', () => {
     const defaults = schemaDefaults();
     for (const key of PARAM_KEYS) {
@@ -62,11 +67,6 @@ describe('URL parameters', () => {
 });
 
 describe('values that do not act on the setup', () => {
-  it('each scene runs the solver the measurements chose (docs/solvers.md, Defaults): DFSPH, WCSPH in the still tank', () => {
-    const solvers = Object.fromEntries(SCENE_IDS.map((id) => [id, sceneDefaults(id).solver]));
-    expect(solvers).toEqual({ 'dam-break': 'dfsph', 'double-dam-break': 'dfsph', drop: 'dfsph', hydrostatic: 'wcsph', 'wave-tank': 'dfsph' });
-  });
-
   it('a value only another solver uses gets a note naming that solver; one that acts gets none', () => {
     const dfsph = sceneDefaults('dam-break');
     const notes = idleValueNotes(['eta', 'k', 'pbfiter', 'restitution', 'color', 'scene', 'solver'], dfsph, SCENES['dam-break']);
