@@ -41,7 +41,7 @@ const plan: SweepPlan = quick
       bitonicAt: gpu ? [32768] : [4096],
       reference: { particles: gpu ? 1_048_576 : 16384, maxDt: 5e-5 },
       // DFSPH at the papers' tolerances and at ten times them.
-      dfsph: { particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192], tolerances: [{ eta: 0.01, etav: 0.1 }, { eta: 0.1, etav: 1 }], maxDt: 0.005 },
+      dfsph: { particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192], tolerances: [{ eta: 0.01, etav: 0.1 }, { eta: 0.1, etav: 1 }, { eta: 1, etav: 10 }], maxDt: 0.005 },
       // PBF at the default 4 iterations and at 8, its default largest dt (the guards then set it) and 1 ms.
       pbf: { particles: gpu ? [8192, 32768, 131072, 524288] : [1024, 2048, 4096, 8192], iterations: [4, 8], maxDts: [1 / 120, 1e-3] },
     };

@@ -4,7 +4,8 @@
 // the walls' ghosts taking the particle's own stiffness. Each particle writes only its own
 // velocity, and reads its neighbours' stiffness: no thread reads what another writes. The
 // correction is added to the particle's accumulated stiffness for the next step's warm start.
-// WARM_START applies the accumulated stiffness itself, once, before the iterations.
+// WARM_START applies the accumulated stiffness itself, once, before the iterations (the density
+// solve's warm start; the divergence solve's is applied in its factor pass, dfsph-factor.wgsl).
 // Dispatched indirectly from the solve's SolveControl (directly with WARM_START).
 
 override DENSITY_SOLVE: bool = false;

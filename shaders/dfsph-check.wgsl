@@ -4,7 +4,8 @@
 // Stopping zeroes the solve's indirect dispatch arguments, so the passes of the remaining
 // iterations do nothing, and records the iterations and the final error in the step state (and,
 // when the limit stopped a solve above its tolerance, counts the step as unconverged: the host
-// then encodes more iterations, src/sim/dfsph-budget.ts). `begin` re-arms the solve.
+// then encodes more iterations, src/sim/dfsph-budget.ts). The factor pass re-arms both solves
+// each step (dfsph-factor.wgsl).
 
 override DENSITY_SOLVE: bool = false;
 override MIN_ITERATIONS: u32 = 1u;
@@ -22,14 +23,6 @@ var<workgroup> running: u32;
 
 fn solveIndex() -> u32 {
   return select(0u, 1u, DENSITY_SOLVE);
-}
-
-@compute @workgroup_size(1)
-fn begin() {
-  control[solveIndex()] = SolveControl(vec3u(dfsph.workgroups, 1u), 0u);
-  // The density solve's error pass reads the corrections so far here (its Chebyshev weight), which
-  // saves it a binding of the control.
-  if (DENSITY_SOLVE) { state.densityIterations = 0u; }
 }
 
 @compute @workgroup_size(CHECK_THREADS)

@@ -1,7 +1,10 @@
 // End of a step: advance the GPU-side clock and, with ADAPTIVE, choose the next dt from parallel
 // max-reductions (src/physics/timestep.ts has the same formula and the factors' sources):
 //   dt = min(λc h/(c + |v|max), λν h²/ν, λf √(h/|a|max)),  within [MIN_DT, maxDt]
-//   reducePartials: each thread reduces CHUNK particles (|v| from velocity.xyz, |a| from .w);
+//   reducePartials: each thread reduces CHUNK particles (|v| from velocity.xyz, |a| from .w; DFSPH's
+//                   |a| is that of the external accelerations, gravity and the push, from the state:
+//                   src/physics/timestep.ts, DFSPH_FORCE_FACTOR — velocity.w keeps its non-pressure
+//                   terms' for the acceleration colour);
 //   advance:        one thread reduces the partials, writes the next dt, advances the time.
 // Nothing is read back for this: the next step reads dt from StepState.
 
@@ -31,6 +34,7 @@ struct StepPartial {
 @group(0) @binding(1) var<storage, read> velocities: array<vec4f>;
 @group(0) @binding(2) var<storage, read_write> partials: array<StepPartial>;
 @group(0) @binding(3) var<storage, read_write> state: StepState;
+@group(0) @binding(4) var<storage, read> positions: array<vec4f>;
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn reducePartials(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
@@ -46,7 +50,9 @@ fn reducePartials(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgr
       continue;
     }
     out.maxSpeed = max(out.maxSpeed, speed);
-    out.maxAcceleration = max(out.maxAcceleration, v.w);
+    var a = v.w;
+    if (DFSPH) { a = length(params.gravity + pushAcceleration(positions[i].xyz, v.xyz)); }
+    out.maxAcceleration = max(out.maxAcceleration, a);
   }
   partials[t] = out;
 }

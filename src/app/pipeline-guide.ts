@@ -69,7 +69,7 @@ export const PASS_GUIDE: Readonly<Record<string, PassGuide>> = {
   },
   'dfsph factor': {
     stage: 'DFSPH: factor',
-    text: 'α_i = ρ_i / (|Σ_j m ∇W_ij|² + Σ_j |m ∇W_ij|²), the diagonal of each particle\'s pressure solve (Bender & Koschier 2015). Colour: ρ/ρ0 − 1.',
+    text: 'α_i = ρ_i / (|Σ_j m ∇W_ij|² + Σ_j |m ∇W_ij|²), the diagonal of each particle\'s pressure solve (Bender & Koschier 2015); the same loop starts both solves from the last step\'s pressure (the warm start) and applies the divergence solve\'s. Colour: ρ/ρ0 − 1.',
     color: 'density',
   },
   'divergence solve': {

@@ -174,7 +174,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   adaptive: {
     kind: 'boolean', default: true, label: 'adaptive time step',
-    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max); PBF: ${PBF_CFL_FACTOR} h/|v|max and ${PBF_FORCE_FACTOR} √(h/|a|max) of gravity and the push), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
+    help: `dt = min(${CFL_FACTOR} h/(√k + |v|max), ${VISCOUS_FACTOR} h²/ν, ${FORCE_FACTOR} √(h/|a|max)) each step (DFSPH: no √k, ${DFSPH_FORCE_FACTOR} √(h/|a|max) of gravity and the push; PBF: ${PBF_CFL_FACTOR} h/|v|max and ${PBF_FORCE_FACTOR} √(h/|a|max) of the same), at most dt. Off: every step is dt.`, group: 'time', effect: 'physics',
   },
   dt: {
     kind: 'number', unit: 's', default: 2e-4, min: 1e-6, max: 1 / 30, step: 1e-5,

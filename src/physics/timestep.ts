@@ -22,10 +22,13 @@ export const CFL_FACTOR = 0.4;
 export const VISCOUS_FACTOR = 0.05;
 export const FORCE_FACTOR = 0.25;
 /**
- * λf of DFSPH. Its density solve predicts each step's density change to first order in dt, and
- * the fluid under its own weight is only held if the step's compression stays small: the still
- * tank's column stands at dt ≤ 3.4 ms at 1,000 particles (h = 11.4 mm, 0.1 √(h/g)) and heats up and
- * compresses 12–20 % at 4–5 ms (measured with the float64 reference; docs/solvers.md).
+ * λf of DFSPH, dt ≤ λf √(h/|a|max) with the external accelerations (gravity, the push), as PBF's.
+ * Its density solve predicts each step's density change to first order in dt, and the fluid under
+ * its own weight is only held if the step's compression stays small: the still tank's column stands
+ * at dt ≤ 3.4 ms at 1,000 particles (h = 11.4 mm, 0.1 √(h/g)) and heats up and compresses 12–20 % at
+ * 4–5 ms (measured with the float64 reference; docs/solvers.md). The friction terms (viscosity,
+ * artificial viscosity) are left out of |a|: they resist the motion rather than compress the
+ * fluid, the viscosity has its own limit, and counted they held the dam break below its CFL step.
  */
 export const DFSPH_FORCE_FACTOR = 0.08;
 

@@ -173,9 +173,10 @@ function applyStiffness(ctx: SolveContext, v: Float64Array, s: Float64Array): vo
 }
 
 /**
- * One solve on v (modified): the warm start, then corrections until the mean error is at most the
- * tolerance after the minimum number of corrections, or the maximum is reached. `accumulated` gets
- * every correction's s added (it holds the warm start on entry).
+ * One solve on v (modified), which the caller has warm-started with `accumulated`: corrections
+ * until the mean error is at most the tolerance after the minimum number of corrections, or the
+ * maximum is reached. `accumulated` gets every correction's s added (it holds the warm start on
+ * entry).
  */
 function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Array, accumulated: Float64Array): SolveRecord {
   const { count } = ctx.state;
@@ -184,7 +185,6 @@ function solve(ctx: SolveContext, kind: 'divergence' | 'density', v: Float64Arra
   const rho0 = p.restDensity;
   const tolerance = kind === 'density' ? settings.densityTolerance : settings.divergenceTolerance;
   const minIterations = kind === 'density' ? MIN_DENSITY_ITERATIONS : MIN_DIVERGENCE_ITERATIONS;
-  applyStiffness(ctx, v, accumulated);
   const s = new Float64Array(count);
   for (let iteration = 0; ; iteration++) {
     let errorSum = 0;
@@ -225,6 +225,8 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
   const densityStiffness = state.densityStiffness.map((s, i) => inside(i) * WARM_START_FRACTION.density * s * dt);
 
   const v = state.velocity;
+  // The divergence solve's warm start (on the GPU in the factor pass, whose loop has the pairs).
+  applyStiffness(ctx, v, divergenceStiffness);
   const divergence = solve(ctx, 'divergence', v, divergenceStiffness);
   const divergenceFreeVelocity = Float64Array.from(v);
 
@@ -234,6 +236,7 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
     nonPressureAcceleration[k] = pairTermTotal(forces.pairTerms, k) + p.gravity[k % 3];
     v[k] += dt * nonPressureAcceleration[k];
   }
+  applyStiffness(ctx, v, densityStiffness);
   const densityRecord = solve(ctx, 'density', v, densityStiffness);
   const predictedDensity = density.map((rho, i) => rho + dt * densityRate(ctx, v, i));
 

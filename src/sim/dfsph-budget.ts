@@ -1,24 +1,34 @@
+import { MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS } from '../physics/dfsph.ts';
 import type { SolveStats, StepStateReadback } from './step-state.ts';
 
-/** The fewest corrections encoded per solve and step, whatever the recent steps needed. */
-export const MIN_ENCODED_ITERATIONS = 4;
+/**
+ * The corrections a step encodes after one that needed `last`: one more and a quarter more (the
+ * counts of consecutive steps differ by one or two at ten, by none at the minimum), at least one
+ * more than the solve's own minimum.
+ */
+export function encodedIterations(last: number, solveMinimum: number): number {
+  return Math.max(solveMinimum + 1, last + 1 + Math.floor(last / 4));
+}
 
 /**
  * How many iterations of each DFSPH solve a step encodes. Every encoded iteration is three
  * dispatches, which cost even when the solve has converged and they do nothing (their indirect
- * arguments are zero): measured on SwiftShader, 100 encoded iterations per solve cost more than
- * the work of a converged step. So a step encodes what the recent steps needed, with headroom —
- * twice the last step's count plus two, at least MIN_ENCODED_ITERATIONS — and never more than the
- * user's maximum. The GPU counts the steps whose solve this limit stopped above its tolerance;
- * when that count grows, the limit doubles (up to the maximum). Until the first readback it is the
- * maximum. Nothing waits for the GPU: the counts arrive with the readbacks a page, test or
+ * arguments are zero): on SwiftShader about as much as a dispatch that works on 8,000 particles
+ * (docs/solvers.md), so at the minimum of two density corrections each idle iteration is a tenth
+ * of the solve. A step therefore encodes what the last step needed with a little headroom
+ * (encodedIterations), and never more than the user's maximum. The GPU counts the steps whose
+ * solve this limit stopped above its tolerance; when that count grows, the limit doubles (up to the
+ * maximum). Until the first readback it is the maximum. Nothing waits for the GPU: the counts arrive with the readbacks a page, test or
  * benchmark makes anyway (statistics, snapshots, state reads).
  */
 export class IterationBudget {
   private limit: number;
   private unconvergedSeen = 0;
 
-  constructor(private maximum: number) {
+  constructor(
+    private maximum: number,
+    private readonly solveMinimum: number,
+  ) {
     this.limit = maximum;
   }
 
@@ -42,7 +52,7 @@ export class IterationBudget {
   observe(s: SolveStats): boolean {
     const before = this.limit;
     if (s.unconvergedSteps > this.unconvergedSeen) this.limit = Math.min(this.maximum, 2 * this.limit);
-    else this.limit = Math.min(this.maximum, Math.max(MIN_ENCODED_ITERATIONS, 2 * s.iterations + 2));
+    else this.limit = Math.min(this.maximum, encodedIterations(s.iterations, this.solveMinimum));
     this.unconvergedSeen = s.unconvergedSteps;
     return this.limit !== before;
   }
@@ -56,8 +66,8 @@ export class DfsphBudget {
   private observedSteps = 0;
 
   constructor(maximum: number) {
-    this.divergence = new IterationBudget(maximum);
-    this.density = new IterationBudget(maximum);
+    this.divergence = new IterationBudget(maximum, MIN_DIVERGENCE_ITERATIONS);
+    this.density = new IterationBudget(maximum, MIN_DENSITY_ITERATIONS);
   }
 
   get limits(): [number, number] {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { usePage } from './harness/page.ts';
-import type { DfsphStepErrors } from './fixtures/dfsph-step.ts';
+import type { DfsphStepErrors, DfsphTimeStep } from './fixtures/dfsph-step.ts';
 import { CHEBYSHEV_RESTART } from '../../src/physics/dfsph.ts';
 
 const FIXTURE = '/tests/browser/fixtures/dfsph-step.ts';
@@ -42,5 +42,18 @@ describe('GPU DFSPH step against the float64 reference', () => {
     expect(e.gpu.density.error).toBeLessThanOrEqual(1e-4);
     expect(e.gpu.divergence.error).toBeLessThanOrEqual(1e-3);
     expect(e.velocityMaxRel).toBeLessThan(1e-3);
+  });
+
+  // The force limit reads the external accelerations only (src/physics/timestep.ts,
+  // DFSPH_FORCE_FACTOR): the GPU's next dt is the float64 rule's with |a| = |g| (float32 sums and
+  // square roots: 1e-5 relative), although the block's random velocities give its friction terms
+  // several times g, which would have set a dt at least 1.5× shorter.
+  it('chooses the next dt from the flow and the external accelerations, not the friction terms', async () => {
+    const t = await page().run<DfsphTimeStep>(FIXTURE, 'dfsphTimeStep', null);
+    console.log('DFSPH time step:', JSON.stringify(t));
+    expect(t.limitedBy).toBe(t.expected.limitedBy);
+    expect(t.limitedBy).toBe('force');
+    expect(Math.abs(t.dt / t.expected.dt - 1)).toBeLessThan(1e-5);
+    expect(t.frictionLimitedDt).toBeLessThan(t.dt / 1.5);
   });
 });

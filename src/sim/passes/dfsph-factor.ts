@@ -5,7 +5,10 @@ import { computePass, dfsphOf, type SimResources, type SimStage } from '../stage
 
 type FactorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
 
-/** DFSPH 2.1: the factor α' of both solves, the walls' gradient sum, and the warm start (shaders/dfsph-factor.wgsl). */
+/**
+ * DFSPH 2.1: the factor α' of both solves, the walls' gradient sum, both solves' warm start and the
+ * divergence solve's applied to its velocities, and both solves' loops armed (shaders/dfsph-factor.wgsl).
+ */
 export class DfsphFactorPass implements SimStage {
   readonly label = 'dfsph factor';
   private resources?: SimResources;
@@ -33,7 +36,7 @@ export class DfsphFactorPass implements SimStage {
     this.resources = r;
     const p = r.particles;
     const d = dfsphOf(r);
-    this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, cellStart: r.grid.cellStart, neighbourList: p.neighbourList, state: r.stepState, factors: d.factors, accumulated: d.accumulated, warmStart: d.warmStart, sortedSource: p.sortedSource, dfsph: d.params });
+    this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, cellStart: r.grid.cellStart, neighbourList: p.neighbourList, state: r.stepState, factors: d.factors, accumulated: d.accumulated, warmStart: d.warmStart, sortedSource: p.sortedSource, dfsph: d.params, velocities: p.packedVelocities, control: d.control });
     this.kernels.bindWalls(r.walls);
   }
 

@@ -10,8 +10,9 @@ type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
 
 /**
  * One of DFSPH's two solves (Bender & Koschier 2017, Algorithms 2 and 3), on the GPU without a
- * readback: the warm start, then `iterations` times (src/sim/dfsph-budget.ts: what the recent
- * steps needed, at most the user's maximum)
+ * readback, armed by the factor pass (dfsph-factor.wgsl, which also applies the divergence solve's
+ * warm start): the density solve's warm start, then `iterations` times
+ * (src/sim/dfsph-budget.ts: what the recent steps needed, at most the user's maximum)
  *   error (dfsph-error.wgsl) → check (dfsph-check.wgsl) → correction (dfsph-apply.wgsl),
  * and a last error and check. The error and correction passes are dispatched indirectly from the
  * solve's control, which the check zeroes once the mean error is below the tolerance: the
@@ -25,13 +26,13 @@ export class DfsphSolvePass implements SimStage {
   private resources?: SimResources;
   private readonly error: KernelVariants<ErrorFlags>;
   private readonly apply: KernelVariants<Record<string, never>>;
-  private readonly warm: KernelVariants<Record<string, never>>;
+  /** The density solve's warm start (the divergence solve's is the factor pass's). */
+  private readonly warm?: KernelVariants<Record<string, never>>;
 
   private constructor(
     device: GPUDevice,
     readonly solve: 'divergence' | 'density',
     searchRadius: number,
-    private readonly begin: ComputeKernel,
     private readonly check: ComputeKernel,
   ) {
     this.label = `${solve} solve`;
@@ -48,18 +49,15 @@ export class DfsphSolvePass implements SimStage {
         constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density, WARM_START: warm },
       });
     this.apply = correction(0);
-    this.warm = correction(1);
+    if (solve === 'density') this.warm = correction(1);
   }
 
   static async create(device: GPUDevice, solve: 'divergence' | 'density', features: StepFeatures, searchRadius: number): Promise<DfsphSolvePass> {
     const constants = { DENSITY_SOLVE: solve === 'density' ? 1 : 0, MIN_ITERATIONS: solve === 'density' ? MIN_DENSITY_ITERATIONS : MIN_DIVERGENCE_ITERATIONS };
     const options = { shader: 'dfsph-check', constants } as const;
-    const [begin, check] = await Promise.all([
-      ComputeKernel.create(device, { ...options, label: `${solve} begin`, entryPoint: 'begin' }),
-      ComputeKernel.create(device, { ...options, label: `${solve} check`, entryPoint: 'check' }),
-    ]);
-    const pass = new DfsphSolvePass(device, solve, searchRadius, begin, check);
-    await Promise.all([pass.setFeatures(features), pass.apply.select({}), pass.warm.select({})]);
+    const check = await ComputeKernel.create(device, { ...options, label: `${solve} check`, entryPoint: 'check' });
+    const pass = new DfsphSolvePass(device, solve, searchRadius, check);
+    await Promise.all([pass.setFeatures(features), pass.apply.select({}), pass.warm?.select({})]);
     return pass;
   }
 
@@ -80,10 +78,8 @@ export class DfsphSolvePass implements SimStage {
     this.error.bindWalls(r.walls);
     const correction = { ...loop, factors: d.factors, stiffness: d.stiffness, velocities, accumulated: d.accumulated };
     this.apply.bind(correction);
-    this.warm.bind(correction);
-    const control = { params: r.params, dfsph: d.params, errors: d.errors, control: d.control, state: r.stepState };
-    this.begin.bind(control);
-    this.check.bind(control);
+    this.warm?.bind(correction);
+    this.check.bind({ params: r.params, dfsph: d.params, errors: d.errors, control: d.control, state: r.stepState });
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {
@@ -92,8 +88,7 @@ export class DfsphSolvePass implements SimStage {
     const offset = this.solve === 'density' ? SOLVE_CONTROL_BYTES : 0;
     const n = r.particles.count;
     computePass(encoder, this.label, profiler, (pass) => {
-      this.begin.dispatch(pass, 1);
-      this.warm.dispatch(pass, n);
+      this.warm?.dispatch(pass, n);
       for (let k = 0; k <= this.iterations; k++) {
         this.error.dispatchIndirect(pass, control, offset);
         this.check.dispatch(pass, 1);

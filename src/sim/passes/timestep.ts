@@ -46,7 +46,7 @@ export class TimestepPass implements SimStage {
     this.resources = r;
     this.registry.destroy(this.partials);
     this.partials = this.registry.create({ label: 'timestep partials', size: Math.ceil(r.particles.count / CHUNK) * 16, usage: GPUBufferUsage.STORAGE });
-    const buffers = { params: r.params, velocities: r.particles.current.velocities, partials: this.partials, state: r.stepState };
+    const buffers = { params: r.params, velocities: r.particles.current.velocities, positions: r.particles.current.positions, partials: this.partials, state: r.stepState };
     this.reduce.bind(buffers);
     this.advance.bind(buffers);
   }
