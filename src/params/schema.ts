@@ -121,7 +121,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   eta: {
     kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.densityTolerance, min: 0, max: 10, step: 0.001,
-    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean density error (compression; expansion too where the fluid holds a pressure) is at most this (0: always the maximum iterations).', group: 'fluid', effect: 'physics',
+    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean density error (compression; expansion too where the fluid holds a pressure) is at most this (0: always the maximum iterations). Looser is faster: at 1 % (with η_v = 10 %) the dam break runs in about half the time with its front as close to the experiment, but in a deep still column 0.1 % and more let single particles collapse (docs/solvers.md).', group: 'fluid', effect: 'physics',
   },
   etav: {
     kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.divergenceTolerance, min: 0, max: 10, step: 0.01,

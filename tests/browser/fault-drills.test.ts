@@ -117,14 +117,16 @@ describe('fault drills: a long run', () => {
     await p.page.setViewport({ width: 240, height: 180 });
     await p.goto('/embed.html');
     await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: unknown }).fluid !== undefined, { timeout: 60_000 });
-    // The baseline once every buffer a running app makes on the way has been made: the stability
-    // guard's two checkpoints appear at frames 30 and 60 (and would otherwise read as a leak).
+    // The baseline once the app is running: the stability guard has taken its first checkpoint. Its
+    // second slot is made at the next checkpoint, ~30 frames later (the frames of the default scene
+    // take about a second on SwiftShader), during the run: the only buffers the end may add.
     for (let waited = 0; waited < 90_000; waited += 1000) {
       const labels = await p.run<Record<string, number>>(FIXTURE, 'liveBufferLabels');
-      if (Object.keys(labels).some((l) => l.startsWith('checkpoint 1.'))) break;
+      if (Object.keys(labels).some((l) => l.startsWith('checkpoint 0.'))) break;
       await new Promise((r) => setTimeout(r, 1000));
     }
     const start = await p.run<Live>(FIXTURE, 'liveGpuObjects');
+    const labelsStart = await p.run<Record<string, number>>(FIXTURE, 'liveBufferLabels');
     const heapStart = await heapAfterGc(p.page);
     const started = Date.now();
     let health = await p.run<{ finite: boolean; inside: boolean; steps: number; time: number; messages: string[] }>(FIXTURE, 'longRunHealth');
@@ -136,10 +138,15 @@ describe('fault drills: a long run', () => {
       expect(health.messages).toEqual([]);
     }
     const end = await p.run<Live>(FIXTURE, 'liveGpuObjects');
+    const labelsEnd = await p.run<Record<string, number>>(FIXTURE, 'liveBufferLabels');
     const heapEnd = await heapAfterGc(p.page);
     console.log(`long run: ${LONG_RUN_S} s, ${health.steps} steps, t = ${health.time.toFixed(4)} s simulated; live GPU objects ${JSON.stringify(start)} → ${JSON.stringify(end)}; heap ${(heapStart / 2 ** 20).toFixed(2)} → ${(heapEnd / 2 ** 20).toFixed(2)} MiB`);
     expect(health.steps).toBeGreaterThan(10);
-    expect(end).toEqual(start);
+    // Every label as many times at the end as at the start, but the guard's second slot: once each.
+    const changed = [...new Set([...Object.keys(labelsStart), ...Object.keys(labelsEnd)])].filter((l) => labelsEnd[l] !== labelsStart[l]);
+    const secondSlot = changed.filter((l) => l.startsWith('checkpoint 1.') && labelsStart[l] === undefined && labelsEnd[l] === 1);
+    expect(changed.filter((l) => !secondSlot.includes(l)).map((l) => `${l}: ${labelsStart[l] ?? 0} → ${labelsEnd[l] ?? 0}`)).toEqual([]);
+    expect(end).toEqual({ buffers: start.buffers + secondSlot.length, textures: start.textures });
     // Per frame nothing may stay behind (stats, timings, readbacks); 1 MiB as in the change drill.
     expect(heapEnd - heapStart).toBeLessThan(2 ** 20);
   });
