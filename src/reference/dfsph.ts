@@ -236,6 +236,7 @@ export function dfsphStep(state: DfsphState, p: SphParameters, c: DerivedConstan
     nonPressureAcceleration[k] = pairTermTotal(forces.pairTerms, k) + p.gravity[k % 3];
     v[k] += dt * nonPressureAcceleration[k];
   }
+  // The density solve's warm start (its own pass on the GPU: it needs v*).
   applyStiffness(ctx, v, densityStiffness);
   const densityRecord = solve(ctx, 'density', v, densityStiffness);
   const predictedDensity = density.map((rho, i) => rho + dt * densityRate(ctx, v, i));

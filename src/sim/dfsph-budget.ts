@@ -18,8 +18,9 @@ export function encodedIterations(last: number, solveMinimum: number): number {
  * of the solve. A step therefore encodes what the last step needed with a little headroom
  * (encodedIterations), and never more than the user's maximum. The GPU counts the steps whose
  * solve this limit stopped above its tolerance; when that count grows, the limit doubles (up to the
- * maximum). Until the first readback it is the maximum. Nothing waits for the GPU: the counts arrive with the readbacks a page, test or
- * benchmark makes anyway (statistics, snapshots, state reads).
+ * maximum). Until the first readback it is the maximum. Nothing waits for the GPU: the counts
+ * arrive with the readbacks a page, test or benchmark makes anyway (statistics, snapshots, state
+ * reads).
  */
 export class IterationBudget {
   private limit: number;
