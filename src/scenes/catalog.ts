@@ -9,7 +9,8 @@ const a = MARTIN_MOYCE_A;
  * speeds are ~1 m/s and k = 200 m²/s² (c ≈ 14 m/s ≥ 10 |v|max) keeps the density within ~1 %.
  * A scene's solver is the fastest of those that hold the whole stiff matrix, measured at the
  * scene's defaults (docs/solvers.md, Defaults): DFSPH where the flow sets the step, WCSPH in the
- * still tank, whose deep column costs DFSPH ~25 corrections a step.
+ * still tank, where the two tie (its deep column costs DFSPH ~25 corrections a step) and the
+ * slides' method stays.
  */
 export const SCENES: Readonly<Record<SceneId, SceneDescriptor>> = {
   'dam-break': {
