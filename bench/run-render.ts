@@ -8,7 +8,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { machineDescription, parseArgs, slug, withHeadlessPage } from './lib/headless.ts';
 import type { RenderBenchConfig, RenderBenchPoint } from './browser/render-bench.ts';
-import type { SmoothingMethod } from '../src/render/renderer.ts';
+import type { SmoothingMethod } from '../src/render/settings.ts';
 
 const args = parseArgs(process.argv.slice(2));
 const list = (key: string, fallback: string) => String(args.get(key) ?? fallback).split(',').map(Number);

@@ -10,5 +10,6 @@ export { parseParams, checkValue, toQueryString, type ParamError } from './param
 export { SCENES } from './scenes/catalog.ts';
 export type { SceneDescriptor, SceneId } from './scenes/types.ts';
 export { Simulation, type SortMethod } from './sim/simulation.ts';
-export { Renderer, type RenderSettings } from './render/renderer.ts';
+export { Renderer } from './render/renderer.ts';
+export type { RenderSettings } from './render/settings.ts';
 export { acquireGpu, WebGpuUnavailableError } from './gpu/device.ts';

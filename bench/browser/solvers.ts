@@ -4,6 +4,7 @@ import type { Solver } from '../../src/physics/solvers.ts';
 import { buildScene, sceneDefaults } from '../../src/scenes/setup.ts';
 import type { SceneId } from '../../src/scenes/types.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
+import { readStepState } from '../../src/sim/probe.ts';
 
 export interface SceneRun {
   readonly scene: SceneId;
@@ -29,17 +30,17 @@ export async function runScene(input: { scene: SceneId; solver: Solver }): Promi
   // The first steps compile nothing (pipelines are built by create) but warm the caches: not timed.
   sim.step(2);
   await device.queue.onSubmittedWorkDone();
-  const t0 = (await sim.readStepState()).time;
-  const steps0 = (await sim.readStepState()).steps;
+  const t0 = (await readStepState(sim)).time;
+  const steps0 = (await readStepState(sim)).steps;
   let wall = 0;
-  let state = await sim.readStepState();
+  let state = await readStepState(sim);
   while (state.time - t0 < SCENE_TIME && state.nonFinite === 0) {
     const chunk = Math.max(1, Math.min(50, Math.ceil(0.005 / state.dt)));
     const start = performance.now();
     sim.step(chunk);
     await device.queue.onSubmittedWorkDone();
     wall += (performance.now() - start) / 1000;
-    state = await sim.readStepState();
+    state = await readStepState(sim);
   }
   const simTime = state.time - t0;
   const result: SceneRun = {

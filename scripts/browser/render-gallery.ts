@@ -12,6 +12,7 @@ import { buildScene, sceneDefaults, type SceneSetup } from '../../src/scenes/set
 import type { SceneId } from '../../src/scenes/types.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 import { frameInputs } from '../../src/app/frame-inputs.ts';
+import { readState, readStepState } from '../../src/sim/probe.ts';
 
 let open: { gpu: Awaited<ReturnType<typeof acquireGpu>>; sim: Simulation; setup: SceneSetup; values: ParamValues } | undefined;
 
@@ -28,10 +29,10 @@ export async function prepareGallery(request: { scene: SceneId; particles: numbe
 /** Steps in batches until the simulated time reaches `time` or `maxSteps` more steps ran; returns the time and steps. */
 export async function advanceGallery(request: { time: number; maxSteps: number }): Promise<{ time: number; steps: number }> {
   const { sim } = open!;
-  let state = await sim.readStepState();
+  let state = await readStepState(sim);
   for (let done = 0; state.time < request.time && done < request.maxSteps; done += 25) {
     sim.step(25);
-    state = await sim.readStepState();
+    state = await readStepState(sim);
   }
   return { time: state.time, steps: state.steps };
 }
@@ -48,7 +49,7 @@ const fromBase64 = (b64: string) => {
 
 /** The particles' state (xyz positions and velocities, base64 float32), to render again later without simulating. */
 export async function saveGalleryState(): Promise<{ positions: string; velocities: string }> {
-  const state = await open!.sim.readState();
+  const state = await readState(open!.sim);
   return { positions: toBase64(new Uint8Array(xyz(state.positions).buffer)), velocities: toBase64(new Uint8Array(xyz(state.velocities).buffer)) };
 }
 

@@ -8,6 +8,7 @@ import { renderSettings } from '../../src/scenes/render-settings.ts';
 import { buildScene } from '../../src/scenes/setup.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 import { frameInputs } from '../../src/app/frame-inputs.ts';
+import { readStepState } from '../../src/sim/probe.ts';
 
 export interface ShotRequest {
   values: ParamValues;
@@ -37,7 +38,7 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   // --inspect: the inspect pass runs in each batch's last step, and the frame draws its overlay.
   if (v.inspect >= 0) await sim.setInspected(v.inspect);
   const batch = 50;
-  let clock = await sim.readStepState();
+  let clock = await readStepState(sim);
   for (let done = 0; done < request.steps; ) {
     let n = Math.min(batch, request.steps - done);
     if (request.time !== undefined) {
@@ -47,7 +48,7 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
       n = Math.min(n, Math.max(1, Math.floor((request.time - clock.time) / setup.params.timeStep)));
     }
     sim.step(n);
-    clock = await sim.readStepState();
+    clock = await readStepState(sim);
     done += n;
     console.log(request.time !== undefined ? `shot: t = ${clock.time.toFixed(4)}/${request.time} s (${done} steps)` : `shot: step ${done}/${request.steps}`);
   }

@@ -1,6 +1,6 @@
 import type { PassTiming } from '../gpu/profiler.ts';
 import type { ParamKey, ParamValues } from '../params/schema.ts';
-import type { RenderSettings } from '../render/renderer.ts';
+import type { RenderSettings } from '../render/settings.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import type { Inspection } from '../sim/simulation.ts';
 import type { StepStateReadback } from '../sim/step-state.ts';

@@ -4,6 +4,7 @@ import { acquireGpu, adapterLabel } from '../gpu/device.ts';
 import { errorCostChart, settingLabel } from '../validation/plots.ts';
 import { runValidation, type RunResult } from '../validation/sweep.ts';
 import { planSettings, type SweepPlan, type ValidationCase } from '../validation/plan.ts';
+import { errorText } from './error-text.ts';
 
 const PRESETS: Record<string, { particles: string; stiffness: string; timesteps: string }> = {
   quick: { particles: '1000, 4096', stiffness: '20, 225', timesteps: 'adaptive' },
@@ -89,7 +90,7 @@ run.addEventListener('click', async () => {
     gpu.device.destroy();
   } catch (error) {
     status.className = 'error';
-    status.textContent = error instanceof Error ? error.message : String(error);
+    status.textContent = errorText(error);
     console.error(error);
   } finally {
     run.disabled = false;

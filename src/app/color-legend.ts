@@ -2,7 +2,7 @@ import { colorMap } from '../render/color-map.ts';
 import { formatNumber } from '../params/format.ts';
 import { SLICE_RANGE } from '../render/passes/density-slice.ts';
 import { GRID_FULL_COUNT } from '../render/passes/grid.ts';
-import type { RenderSettings } from '../render/renderer.ts';
+import type { RenderSettings } from '../render/settings.ts';
 
 const STOPS = 11;
 

@@ -1,6 +1,6 @@
 import type { SphParameters } from '../physics/parameters.ts';
 import type { CameraMatrices } from '../render/camera.ts';
-import type { FrameInputs } from '../render/renderer.ts';
+import type { FrameInputs } from '../render/frame.ts';
 import type { Simulation } from '../sim/simulation.ts';
 import { kernelsForGpu } from '../sim/uniforms.ts';
 import { solverOf } from '../physics/parameters.ts';

@@ -8,6 +8,7 @@ import { SCENES } from '../scenes/catalog.ts';
 import { idleValueNotes } from '../params/applicability.ts';
 import { FluidApp } from './fluid-app.ts';
 import { sharedGpu } from './shared-gpu.ts';
+import { errorText } from './error-text.ts';
 
 /**
  * The values an instance starts with: the scene's defaults, then the embedding page's defaults,
@@ -43,7 +44,7 @@ export function describeStartFailure(error: unknown): string {
   if (error instanceof WebGpuUnavailableError) return error.message;
   if (error instanceof CapacityError) return `Too many particles for this GPU: ${error.message}`;
   if (error instanceof GpuStageError) return `GPU pass "${error.stage}" failed to build: ${error.message}`;
-  return `The simulation could not start: ${error instanceof Error ? error.message : String(error)}`;
+  return `The simulation could not start: ${errorText(error)}`;
 }
 
 export async function launchApp(canvas: HTMLCanvasElement, values: ParamValues): Promise<FluidApp> {

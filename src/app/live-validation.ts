@@ -32,7 +32,7 @@ export class LiveValidation {
   /** Encodes a snapshot when one is due; returns the function that yields the error after submit. */
   encode(encoder: GPUCommandEncoder, sim: Simulation, scene: SceneDescriptor, params: SphParameters, now: number): (() => Promise<LiveError | null>) | null {
     if (!scene.reference || now - this.last < this.intervalMs) return null;
-    const read = sim.encodeSnapshot(encoder);
+    const read = sim.readouts.encodeSnapshot(encoder);
     if (!read) return null;
     this.last = now;
     const mass = sim.derived.particleMass;

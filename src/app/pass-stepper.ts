@@ -1,5 +1,5 @@
 import type { GpuProfiler } from '../gpu/profiler.ts';
-import type { ColorMode } from '../render/passes/spheres.ts';
+import type { ColorMode } from '../render/settings.ts';
 import type { Simulation } from '../sim/simulation.ts';
 import { PASS_GUIDE } from './pipeline-guide.ts';
 
@@ -8,6 +8,11 @@ export interface PassRun {
   readonly label: string;
   readonly index: number;
   readonly labels: readonly string[];
+}
+
+/** The passes the pipeline mode steps through: the step's, less the inspector's, which changes no particle. */
+export function steppedPassLabels(simulation: Simulation): string[] {
+  return simulation.passLabels.filter((l) => l !== 'inspect');
 }
 
 /**
@@ -32,7 +37,7 @@ export class PassStepper {
   encode(encoder: GPUCommandEncoder, simulation: Simulation, profiler?: GpuProfiler): { passes: PassRun[]; show: ColorMode | null | undefined } {
     const passes: PassRun[] = [];
     for (; this.pending > 0; this.pending--) {
-      const labels = simulation.passLabels.filter((l) => l !== 'inspect');
+      const labels = steppedPassLabels(simulation);
       const index = simulation.passesDone;
       passes.push({ label: simulation.encodeNextPass(encoder, profiler), index, labels });
     }

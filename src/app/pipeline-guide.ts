@@ -1,4 +1,4 @@
-import type { ColorMode } from '../render/passes/spheres.ts';
+import type { ColorMode } from '../render/settings.ts';
 import { CFL_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 
 /** What one pass of the step does, as the pipeline mode shows it beside the pass. */

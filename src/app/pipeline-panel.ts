@@ -1,5 +1,5 @@
 import { PASS_GUIDE } from './pipeline-guide.ts';
-import type { GridReadback } from '../sim/simulation.ts';
+import type { GridReadback } from '../sim/probe.ts';
 
 /**
  * The pipeline mode's panel: the step's passes with the one just run marked, what it does (the

@@ -1,8 +1,5 @@
-import type { SceneId } from '../scenes/types.ts';
-import type { IndexMethod, SortMethod } from '../sim/simulation.ts';
-import type { ColorMode } from '../render/passes/spheres.ts';
-import type { ViewMode } from '../render/passes/shade.ts';
-import type { SmoothingMethod } from '../render/renderer.ts';
+import type { IndexMethod, SortMethod } from '../sim/step-passes.ts';
+import type { ColorMode, SmoothingMethod, ViewMode } from '../render/settings.ts';
 import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
 import { DFSPH_DEFAULTS } from '../physics/dfsph.ts';
 import { PBF_CFL_FACTOR, PBF_DEFAULTS, PBF_FORCE_FACTOR } from '../physics/pbf.ts';
@@ -94,7 +91,12 @@ export interface BooleanSpec extends SpecBase {
 export type SpecOf<T> = [T] extends [boolean] ? BooleanSpec : [T] extends [number] ? NumberSpec : [T] extends [string] ? EnumSpec<T> : never;
 export type ParamSpec = NumberSpec | EnumSpec<string> | BooleanSpec;
 
-export const SCENE_IDS: readonly SceneId[] = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank'];
+/**
+ * The scenes' ids, in the order the panel lists them. They are the schema's (the `scene` parameter's
+ * options); src/scenes/catalog.ts describes one scene for each, and its type requires every id.
+ */
+export const SCENE_IDS = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank'] as const;
+export type SceneId = (typeof SCENE_IDS)[number];
 
 /** Each pairwise force term's control, as its descriptor states it (src/physics/pair-terms). */
 function pairTermSpecs(): Record<PairTermKey, NumberSpec> {

@@ -3,7 +3,8 @@ import { deriveConstants, dfsphSettings, pistonWall, wallInset, type DerivedCons
 import { densityCorrectionWeight, DIVERGENCE_DENSE_RATIO, jacobiNeighbourBound, JACOBI_RELAXATION, MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS, SURFACE_DENSITY_RATIO, WARM_START_FRACTION } from '../physics/dfsph.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { decompressionTarget } from '../physics/decompression.ts';
-import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes, type ParticleState } from './sph.ts';
+import { applyWalls, computeAccelerations, pairTermTotal, computeDensity, wallDistances, wallPlanes } from './sph.ts';
+import type { ParticleState } from './state.ts';
 
 /**
  * The float64 reference of the DFSPH step (Bender & Koschier, SCA 2015 and IEEE TVCG 2017), pass

@@ -5,7 +5,8 @@ import { decompressionTarget } from '../physics/decompression.ts';
 import { deriveConstants, pbfSettings, pistonWall, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
-import { wallDistances, wallPlanes, type ParticleState } from './sph.ts';
+import { wallDistances, wallPlanes } from './sph.ts';
+import type { ParticleState } from './state.ts';
 
 /**
  * The float64 reference of the position-based fluids step (Macklin & Müller, "Position Based

@@ -1,4 +1,4 @@
-import type { ParticleState } from './sph.ts';
+import type { ParticleState } from './state.ts';
 
 /**
  * The user's push, as the force pass applies it (shaders/forces.wgsl): particles within `radius`

@@ -4,6 +4,10 @@ import { deriveConstants, pairTermActive, pairTermCoefficient, pistonWall, wallI
 import { PAIR_TERMS, type PairTermId, type ReferencePair, type ReferenceState } from '../physics/pair-terms/index.ts';
 import { findNeighbors, type NeighborLists } from './neighbors.ts';
 import { pushAcceleration, type Push } from './push.ts';
+import type { ParticleState } from './state.ts';
+
+// The state's home is ./state.ts (push.ts reads it too); callers of the step find it here as well.
+export { createState, type ParticleState } from './state.ts';
 import { equationOfState } from '../physics/state-equation.ts';
 
 /**
@@ -21,16 +25,6 @@ import { equationOfState } from '../physics/state-equation.ts';
  *   integrate   v ← v + a dt,  x ← x + v dt                   (semi-implicit Euler)
  */
 
-export interface ParticleState {
-  readonly count: number;
-  /** xyz per particle [m]. */
-  readonly position: Float64Array;
-  /** xyz per particle [m/s]. */
-  readonly velocity: Float64Array;
-  /** Simulated time [s] (moves the piston, if any). */
-  time: number;
-}
-
 /** What one reference step computed, for comparison with the GPU. */
 export interface StepRecord {
   readonly density: Float64Array;
@@ -47,14 +41,6 @@ export interface StepRecord {
 
 /** Each pair term's acceleration, xyz per particle, by the term's id. */
 export type PairTermAccelerations = Readonly<Record<PairTermId, Float64Array>>;
-
-export function createState(positions: ArrayLike<number>, velocities?: ArrayLike<number>): ParticleState {
-  const count = positions.length / 3;
-  if (!Number.isInteger(count)) throw new RangeError('positions must hold xyz triples');
-  const velocity = new Float64Array(positions.length);
-  if (velocities) velocity.set(velocities);
-  return { count, position: Float64Array.from(positions), velocity, time: 0 };
-}
 
 /**
  * The six walls as (axis, position, inward sign) at `time` (the x = min wall is the piston, if any),

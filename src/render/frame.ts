@@ -1,6 +1,28 @@
 import type { GpuProfiler } from '../gpu/profiler.ts';
+import type { Box } from '../physics/vec.ts';
+import type { CameraMatrices } from './camera.ts';
+import type { RenderFeatures } from './features.ts';
+import type { FlowPlan } from './flow-plan.ts';
 import type { GBuffer } from './gbuffer.ts';
-import type { FlowPlan, FrameInputs, RenderFeatures, RenderSettings } from './renderer.ts';
+import type { RenderSettings } from './settings.ts';
+import type { GridSource, ParticleSource, SliceSource } from './types.ts';
+
+/** What a frame shows: the particles, the camera, the tank. */
+export interface FrameInputs {
+  readonly particles: ParticleSource;
+  readonly camera: CameraMatrices;
+  readonly domain: Box;
+  readonly restDensity: number;
+  /** Edge of the simulation grid's voxels [m] (the voxel colour mode). */
+  readonly voxelSize: number;
+  /** k [m²/s²] and p0 [Pa] of the equation of state (the pressure colour mode, WCSPH). */
+  readonly stiffness: number;
+  readonly restPressure: number;
+  /** The grid's voxel offsets (the occupied-voxel overlay); undefined while they are incomplete. */
+  readonly grid?: GridSource;
+  /** What the density slice sums; undefined while the positions are not in the offsets' order. */
+  readonly slice?: SliceSource;
+}
 
 /**
  * Everything the passes of one frame read, made once per frame by the Renderer: what to draw (the

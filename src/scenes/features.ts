@@ -1,5 +1,6 @@
 import type { ParamValues } from '../params/schema.ts';
-import { DEFAULT_RENDER_SETTINGS, renderFeatures, type RenderFeatures } from '../render/renderer.ts';
+import { DEFAULT_RENDER_SETTINGS } from '../render/settings.ts';
+import { renderFeatures, type RenderFeatures } from '../render/features.ts';
 import { stepFeatures, type StepFeatures } from '../sim/features.ts';
 import { renderSettings } from './render-settings.ts';
 import { sceneParameters } from './setup.ts';
@@ -8,7 +9,7 @@ import type { SceneDescriptor } from './types.ts';
 /**
  * What a scene uses, from its descriptor and its parameter values: the step's features by the
  * simulation's own rule (src/sim/features.ts, stepFeatures, from the scene's parameters) and the
- * frame's by the renderer's (src/render/renderer.ts, renderFeatures, from the render settings the
+ * frame's by the renderer's (src/render/features.ts, renderFeatures, from the render settings the
  * app gives it). Nothing is decided here: it is the one place that puts both rules side by side
  * for a scene, for the pass-list tests and anything else that asks what a scene builds.
  */

@@ -1,6 +1,5 @@
 import type { ParamValues } from '../params/schema.ts';
-import type { RenderSettings } from '../render/renderer.ts';
-import type { ColorMode } from '../render/passes/spheres.ts';
+import type { ColorMode, RenderSettings } from '../render/settings.ts';
 import type { SceneSetup } from './setup.ts';
 import { solverOf } from '../physics/parameters.ts';
 import { freeFallSpeed } from '../physics/timestep.ts';

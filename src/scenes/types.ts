@@ -1,8 +1,8 @@
 import type { FluidShape } from '../physics/fill.ts';
 import type { Box } from '../physics/vec.ts';
-import type { ParamValues } from '../params/schema.ts';
+import type { ParamValues, SceneId } from '../params/schema.ts';
 
-export type SceneId = 'dam-break' | 'double-dam-break' | 'drop' | 'hydrostatic' | 'wave-tank';
+export type { SceneId };
 
 /**
  * A scene as plain data: the tank, the fluid at rest, the camera, the parameter values that differ

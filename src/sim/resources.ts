@@ -63,6 +63,26 @@ export class ParticleBuffers {
     this.neighbourList = this.createNeighbourList(neighbourStride);
   }
 
+  /**
+   * Writes a fill: positions and velocities (xyz per particle; zero velocities when omitted) as the
+   * vec4s of `current`, the ids 0 … N−1 and the density ρ0. Before the first step no density has
+   * been summed: ρ0 reads as "no deviation" (the density colour, the spray's isolation test), where
+   * zeros would read as every particle alone.
+   */
+  upload(queue: GPUQueue, positions: Float32Array, velocities: Float32Array | undefined, restDensity: number): void {
+    const n = this.count;
+    const pos4 = new Float32Array(4 * n);
+    const vel4 = new Float32Array(4 * n);
+    for (let i = 0; i < n; i++) {
+      pos4.set(positions.subarray(3 * i, 3 * i + 3), 4 * i);
+      if (velocities) vel4.set(velocities.subarray(3 * i, 3 * i + 3), 4 * i);
+    }
+    queue.writeBuffer(this.current.positions, 0, pos4);
+    queue.writeBuffer(this.current.velocities, 0, vel4);
+    queue.writeBuffer(this.current.ids, 0, new Uint32Array(n).map((_, i) => i));
+    queue.writeBuffer(this.density, 0, new Float32Array(n).fill(restDensity));
+  }
+
   /** Resizes the neighbour list for a new stride (h/spacing changed); true when it did, and passes must rebind. */
   setNeighbourStride(stride: number): boolean {
     if (stride === this.neighbourStride) return false;

@@ -1,7 +1,5 @@
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import type { GridBuffers, ParticleBuffers } from './resources.ts';
-import type { DfsphBuffers } from './dfsph-buffers.ts';
-import type { PbfBuffers } from './pbf-buffers.ts';
 
 /** What the passes bind to: the uniform parameters and the current particle and grid buffers. */
 export interface SimResources {
@@ -14,22 +12,11 @@ export interface SimResources {
   readonly walls?: GPUBuffer;
   readonly particles: ParticleBuffers;
   readonly grid: GridBuffers;
-  /** DFSPH's own buffers (DFSPH scenes only). */
-  readonly dfsph?: DfsphBuffers;
-  /** PBF's own buffers (PBF scenes only). */
-  readonly pbf?: PbfBuffers;
-}
-
-/** The DFSPH buffers of `r`, for a DFSPH pass (which the simulation builds only with them). */
-export function dfsphOf(r: SimResources): DfsphBuffers {
-  if (!r.dfsph) throw new Error('a DFSPH pass was bound without the DFSPH buffers');
-  return r.dfsph;
-}
-
-/** The PBF buffers of `r`, for a PBF pass (which the simulation builds only with them). */
-export function pbfOf(r: SimResources): PbfBuffers {
-  if (!r.pbf) throw new Error('a PBF pass was bound without the PBF buffers');
-  return r.pbf;
+  /**
+   * The running solver's own buffers, if it has any (src/sim/solvers): its passes take them with
+   * the solver's own accessor (dfsphOf, pbfOf), which checks that they are that solver's.
+   */
+  readonly solver?: object;
 }
 
 /**

@@ -20,7 +20,7 @@ export interface ParticleSample {
   readonly density: ArrayLike<number>;
   /**
    * The pressure [Pa] the solver applied, where it is not the equation of state's (DFSPH:
-   * Simulation.readDfsphPressure). Without it the pressure is p0 + k(ρ − ρ0).
+   * readDfsphPressure in src/sim/probe.ts). Without it the pressure is p0 + k(ρ − ρ0).
    */
   readonly pressure?: ArrayLike<number>;
 }

@@ -5,6 +5,7 @@ import { buildScene, sceneDefaults } from '../scenes/setup.ts';
 import { Simulation } from '../sim/simulation.ts';
 import { energies } from './energy.ts';
 import { blowUpSpeed } from '../physics/timestep.ts';
+import { readState, readStepState } from '../sim/probe.ts';
 
 /**
  * The stability map of fixed stepping (issue: "say when a fixed setting is outside its stable
@@ -49,7 +50,7 @@ export async function runMapPoint(device: GPUDevice, k: number, dt: number, part
     const n = Math.min(50, total - steps);
     sim.step(n);
     steps += n;
-    const s = await sim.readState();
+    const s = await readState(sim);
     const e = energies({ ...s, stride: 4 }, p, m);
     let maxSpeed = 0, finite = true;
     for (let i = 0; i < s.count; i++) {
@@ -72,7 +73,7 @@ export async function runAdaptivePoint(device: GPUDevice, k: number, particles =
   while (time < SPAN && steps < 20 * MAX_STEPS) {
     sim.step(50);
     steps += 50;
-    time = (await sim.readStepState()).time;
+    time = (await readStepState(sim)).time;
   }
   sim.destroy();
   return { k, stepsPerSimSecond: steps / time, meanDt: time / steps };

@@ -6,6 +6,7 @@ import { solverOfSetting, type RunSetting, type ValidationCase } from './plan.ts
 import { columnPeriod, compareWithExperiment, hydrostaticError, runSurgeFront, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
 import { median } from './statistics.ts';
 import { blowUpSpeed } from '../physics/timestep.ts';
+import { readDfsphPressure, readPbfMultipliers, readState } from '../sim/probe.ts';
 
 /**
  * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
@@ -51,9 +52,9 @@ const CASE_SETTINGS: Record<ValidationCase, Partial<ParamValues>> = { 'dam-break
 async function solverPressure(sim: Simulation): Promise<Float32Array | undefined> {
   switch (sim.parameters.solver ?? 'wcsph') {
     case 'dfsph':
-      return sim.readDfsphPressure();
+      return readDfsphPressure(sim);
     case 'pbf':
-      return (await sim.readPbfMultipliers()).pressure;
+      return (await readPbfMultipliers(sim)).pressure;
     default:
       return undefined;
   }
@@ -88,7 +89,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
   const curve: { t: number; x: number }[] = [];
   const gpuTimes: number[] = [];
   let wall = 0, steps = 0, time = 0, stable = true;
-  let state = await sim.readState();
+  let state = await readState(sim);
   curve.push({ t: 0, x: surgeFront({ ...state, stride: 4, density: setup.positions.map(() => p.restDensity) }, p.restDensity) });
   while (time < duration && stable) {
     // Steps in chunks whose size follows the current dt, each chunk timed on its own.
@@ -106,7 +107,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     await device.queue.onSubmittedWorkDone();
     wall += (performance.now() - start) / 1000;
     steps += chunk;
-    state = await sim.readState();
+    state = await readState(sim);
     time = state.step.time;
     let maxSpeed = 0, finite = true;
     for (let i = 0; i < state.count; i++) {

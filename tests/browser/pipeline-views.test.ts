@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { usePage } from './harness/page.ts';
 import { floatsOf, imageOf } from './harness/render.ts';
 import type { RenderRequest, RenderResult } from './fixtures/render.ts';
-import type { RenderSettings } from '../../src/render/renderer.ts';
+import type { RenderSettings } from '../../src/render/settings.ts';
 import type { Image } from './harness/png.ts';
 
 const FIXTURE = '/tests/browser/fixtures/render.ts';

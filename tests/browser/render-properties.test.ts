@@ -3,7 +3,7 @@ import { mat4, vec3 } from 'gl-matrix';
 import { usePage } from './harness/page.ts';
 import { floatsOf, imageOf } from './harness/render.ts';
 import type { RenderRequest, RenderResult } from './fixtures/render.ts';
-import type { RenderSettings } from '../../src/render/renderer.ts';
+import type { RenderSettings } from '../../src/render/settings.ts';
 import { OrbitCamera, type OrbitPose } from '../../src/render/camera.ts';
 
 const FIXTURE = '/tests/browser/fixtures/render.ts';
@@ -172,7 +172,7 @@ describe('screen-space rendering properties', () => {
   });
 
   // A close-up, where a particle spans many G-buffer pixels and the flow runs on a grid several
-  // times coarser (src/render/renderer.ts flowPlan): the upsampled depth must be smooth across the
+  // times coarser (src/render/flow-plan.ts flowPlan): the upsampled depth must be smooth across the
   // coarse pixels. With bilinear weights its slope jumped at each of them and the shading showed
   // flat facets; the sign is in the second differences of the smoothed depth, near zero inside a
   // coarse pixel and spiking at its edges: their 99th percentile over their median.

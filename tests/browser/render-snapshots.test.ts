@@ -3,7 +3,7 @@ import { usePage } from './harness/page.ts';
 import { imageOf } from './harness/render.ts';
 import { compareWithSnapshot } from './harness/snapshot.ts';
 import type { RenderResult } from './fixtures/render.ts';
-import { VIEW_MODES } from '../../src/render/passes/shade.ts';
+import { VIEW_MODES } from '../../src/render/settings.ts';
 
 /** Maximum fraction of differing pixels (see harness/snapshot.ts for why it is not zero). */
 const MAX_DIFF = 0.005;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DfsphBudget, encodedIterations } from '../../src/sim/dfsph-budget.ts';
+import { DfsphBudget, encodedIterations } from '../../src/sim/solvers/dfsph-budget.ts';
 import type { SolveStats, StepStateReadback } from '../../src/sim/step-state.ts';
 import { MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS } from '../../src/physics/dfsph.ts';
 

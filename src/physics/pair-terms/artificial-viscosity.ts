@@ -1,9 +1,9 @@
 import { spikyGradFactor } from '../kernels.ts';
-import type { SphParameters } from '../parameters.ts';
+import type { FluidParameters } from '../fluid-parameters.ts';
 import type { PairTerm } from './pair-term.ts';
 
 /** α c h, with the equation of state's speed of sound c = √k (DFSPH keeps k for this alone). */
-function artificialViscosityScale(alpha: number, p: SphParameters): number {
+function artificialViscosityScale(alpha: number, p: FluidParameters): number {
   return alpha * Math.sqrt(p.stiffness) * p.smoothingRadius;
 }
 

@@ -1,5 +1,5 @@
 import type { KernelCoefficients } from '../kernels.ts';
-import type { DerivedConstants, SphParameters } from '../parameters.ts';
+import type { DerivedConstants, FluidParameters } from '../fluid-parameters.ts';
 import type { Solver } from '../solvers.ts';
 
 /**
@@ -17,8 +17,9 @@ import type { Solver } from '../solvers.ts';
  * Pair are declared in shaders/force-terms.wgsl. f must vanish at r = 0: where a neighbour list
  * overflowed, the loop visits the particle itself too.
  */
-// A descriptor is typed with its id and key spelled out (PairTerm<'viscosity', 'viscosity'>): its
-// functions take SphParameters, which is built from the ids, so they cannot be inferred.
+// A descriptor is typed with its id and key spelled out (PairTerm<'viscosity', 'viscosity'>). Its
+// functions take FluidParameters, the parameters without the terms' own coefficients: SphParameters
+// is built from this list, so a descriptor that read it would import its own consumer.
 export interface PairTerm<Id extends string = string, Key extends string = string> {
   /** The SphParameters field holding the term's coefficient, and its name in features, WGSL and the inspector. */
   readonly id: Id;
@@ -31,9 +32,9 @@ export interface PairTerm<Id extends string = string, Key extends string = strin
   /** The solvers that add it (the others leave it out and hide its control). */
   readonly solvers: readonly Solver[];
   /** The values the WGSL reads as pairTerms.<name> (f32), each from the term's coefficient and the parameters. */
-  readonly uniforms: Readonly<Record<string, (coefficient: number, p: SphParameters, c: DerivedConstants) => number>>;
+  readonly uniforms: Readonly<Record<string, (coefficient: number, p: FluidParameters, c: DerivedConstants) => number>>;
   /** The float64 form of the same sum, for src/reference/sph.ts. */
-  reference(coefficient: number, p: SphParameters, c: DerivedConstants): ReferencePairTerm;
+  reference(coefficient: number, p: FluidParameters, c: DerivedConstants): ReferencePairTerm;
 }
 
 export interface PairTermParam<Key extends string = string> {

@@ -1,26 +1,11 @@
 import { cachedBindGroupLayout, cachedPipelineLayout } from '../../gpu/pipeline-cache.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import { createRenderPipeline } from '../../gpu/compute.ts';
-import type { Box } from '../../physics/vec.ts';
 import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import { DENSITY_SLICE } from '../uniforms.ts';
-import type { GridSource } from './grid.ts';
 import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
-
-/** What the slice sums: the particles in the grid's sorted order, and the kernel they were summed with. */
-export interface SliceSource {
-  readonly grid: GridSource;
-  /** vec4f per particle, in the order of the grid's offsets. */
-  readonly positions: GPUBuffer;
-  readonly h: number;
-  /** m · the kernel's scale (src/sim/uniforms.ts kernelsForGpu): ρ = kernelScale · Σ shape(q). */
-  readonly kernelScale: number;
-  /** DFSPH's cubic spline instead of poly6. */
-  readonly cubic: boolean;
-  readonly domain: Box;
-}
 
 /** ρ/ρ0 − 1 at the ends of the slice's colour map: the density colour mode's 5 %. */
 export const SLICE_RANGE = 0.05;

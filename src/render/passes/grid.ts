@@ -7,16 +7,6 @@ import { GRID_VIEW } from '../uniforms.ts';
 import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
 
-/** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */
-export interface GridSource {
-  /** cellCount + 1 u32: each voxel's first sorted slot, the last one N. */
-  readonly cellStart: GPUBuffer;
-  readonly origin: readonly [number, number, number];
-  readonly cellSize: number;
-  readonly dims: readonly [number, number, number];
-  readonly cellCount: number;
-}
-
 /** Particles in a voxel at the top of the overlay's colour map. */
 export const GRID_FULL_COUNT = 4;
 

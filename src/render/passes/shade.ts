@@ -4,9 +4,8 @@ import { renderShaderSource } from '../shaders.ts';
 import { ALPHA_BLEND } from './environment.ts';
 import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
+import type { ViewMode } from '../settings.ts';
 
-export type ViewMode = 'final' | 'spheres' | 'depth' | 'smoothed-depth' | 'normals' | 'thickness';
-export const VIEW_MODES: readonly ViewMode[] = ['final', 'spheres', 'depth', 'smoothed-depth', 'normals', 'thickness'];
 /** VIEW override constant of shaders/shade.wgsl for each view. */
 const VIEW_INDEX: Record<ViewMode, number> = { final: 0, spheres: 1, depth: 2, 'smoothed-depth': 3, normals: 4, thickness: 5 };
 

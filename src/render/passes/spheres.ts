@@ -5,12 +5,7 @@ import { renderShaderSource } from '../shaders.ts';
 import type { SolverPressure } from '../types.ts';
 import type { RenderFrame, RenderPass } from '../frame.ts';
 import { bindGroupByName } from '../../gpu/wgsl-bindings.ts';
-
-/**
- * What colours the particles: uniform water, speed, acceleration, density deviation, pressure, or one of the
- * pipeline's data — the voxel each particle is in, its index after the sort, its neighbour count.
- */
-export type ColorMode = 'uniform' | 'speed' | 'acceleration' | 'density' | 'pressure' | 'voxel' | 'sorted' | 'neighbours';
+import { COLOR_MODE_ATTRIBUTE, type ColorMode } from '../settings.ts';
 
 const POSITION: GPUVertexBufferLayout = {
   arrayStride: 16,
@@ -18,27 +13,14 @@ const POSITION: GPUVertexBufferLayout = {
   attributes: [{ shaderLocation: 0, offset: 0, format: 'float32x4' }],
 };
 const DENSITY: GPUVertexBufferLayout = { arrayStride: 4, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32' }] };
-/** DFSPH's solve stiffness (divergence, density) per particle, for its pressure. */
 /** The solvers' pressure buffers as a third attribute (ParticleSource.solverPressure): DFSPH's stiffness pair, PBF's pressure (w of a vec4). */
 const SOLVER_PRESSURE: Record<SolverPressure['layout'], { layout: GPUVertexBufferLayout; entry: string }> = {
   stiffness: { layout: { arrayStride: 8, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 0, format: 'float32x2' }] }, entry: 'vsSolverStiffness' },
   pressure: { layout: { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 2, offset: 12, format: 'float32' }] }, entry: 'vsSolverPressure' },
 };
 const VELOCITY: GPUVertexBufferLayout = { arrayStride: 16, stepMode: 'instance', attributes: [{ shaderLocation: 1, offset: 0, format: 'float32x4' }] };
-const SECOND_ATTRIBUTE: Record<ColorMode, GPUVertexBufferLayout | null> = {
-  uniform: null,
-  speed: VELOCITY,
-  acceleration: VELOCITY,
-  density: DENSITY,
-  pressure: DENSITY,
-  voxel: null,
-  sorted: null,
-  neighbours: null,
-};
-/** Whether a colour mode reads a per-particle attribute (velocity or density) as a second vertex buffer. */
-export function readsParticleAttribute(mode: ColorMode): boolean {
-  return SECOND_ATTRIBUTE[mode] !== null;
-}
+/** The second vertex buffer's layout for each per-particle attribute a colour mode reads (COLOR_MODE_ATTRIBUTE). */
+const ATTRIBUTE_LAYOUT = { velocities: VELOCITY, density: DENSITY } as const;
 const ENTRY: Record<ColorMode, string> = { uniform: 'vsUniform', speed: 'vsSpeed', acceleration: 'vsAcceleration', density: 'vsDensity', pressure: 'vsPressure', voxel: 'vsVoxel', sorted: 'vsSorted', neighbours: 'vsNeighbours' };
 
 /** A colour mode's pipeline; the pressure mode has one more per solver pressure layout (DFSPH's and PBF's pressure is their solve's). */
@@ -94,7 +76,8 @@ export class SpheresPass implements RenderPass {
   private async build(key: PipelineKey): Promise<void> {
     const solver = key === 'pressure-stiffness' ? SOLVER_PRESSURE.stiffness : key === 'pressure-pressure' ? SOLVER_PRESSURE.pressure : undefined;
     const mode: ColorMode = solver ? 'pressure' : (key as ColorMode);
-    const second = SECOND_ATTRIBUTE[mode];
+    const attribute = COLOR_MODE_ATTRIBUTE[mode];
+    const second = attribute ? ATTRIBUTE_LAYOUT[attribute] : null;
     const buffers = [POSITION, ...(second ? [second] : []), ...(solver ? [solver.layout] : [])];
     const pipeline = await createRenderPipeline(this.device, `spheres (${key})`, renderShaderSource('spheres'), (module) => ({
       layout: mode === 'neighbours' ? this.listsPipelineLayout : this.layout,
@@ -131,8 +114,8 @@ export class SpheresPass implements RenderPass {
     pass.setPipeline(pipeline);
     pass.setBindGroup(0, uniforms);
     pass.setVertexBuffer(0, particles.positions);
-    if (mode === 'speed' || mode === 'acceleration') pass.setVertexBuffer(1, particles.velocities);
-    if (mode === 'density' || mode === 'pressure') pass.setVertexBuffer(1, particles.density);
+    const attribute = COLOR_MODE_ATTRIBUTE[mode];
+    if (attribute) pass.setVertexBuffer(1, particles[attribute]);
     if (solverPressure) pass.setVertexBuffer(2, solverPressure.buffer);
     if (mode === 'neighbours') pass.setBindGroup(1, this.listsGroup(particles.neighbourList));
     pass.draw(4, particles.count);

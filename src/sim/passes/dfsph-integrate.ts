@@ -1,7 +1,8 @@
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
-import { computePass, dfsphOf, type SimResources, type SimStage } from '../stage.ts';
+import { computePass, type SimResources, type SimStage } from '../stage.ts';
+import { dfsphOf } from '../solvers/dfsph-buffers.ts';
 
 type IntegrateFlags = { PISTON: boolean };
 

@@ -3,8 +3,8 @@ import { MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS } from '../../physics
 import type { StepFeatures } from '../features.ts';
 import { ComputeKernel } from '../kernel.ts';
 import { KernelVariants } from '../variants.ts';
-import { SOLVE_CONTROL_BYTES } from '../dfsph-buffers.ts';
-import { computePass, dfsphOf, type SimResources, type SimStage } from '../stage.ts';
+import { SOLVE_CONTROL_BYTES, dfsphOf } from '../solvers/dfsph-buffers.ts';
+import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
 type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
 
@@ -12,7 +12,7 @@ type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
  * One of DFSPH's two solves (Bender & Koschier 2017, Algorithms 2 and 3), on the GPU without a
  * readback, armed by the factor pass (dfsph-factor.wgsl, which also applies the divergence solve's
  * warm start): the density solve's warm start, then `iterations` times
- * (src/sim/dfsph-budget.ts: what the recent steps needed, at most the user's maximum)
+ * (src/sim/solvers/dfsph-budget.ts: what the recent steps needed, at most the user's maximum)
  *   error (dfsph-error.wgsl) → check (dfsph-check.wgsl) → correction (dfsph-apply.wgsl),
  * and a last error and check. The error and correction passes are dispatched indirectly from the
  * solve's control, which the check zeroes once the mean error is below the tolerance: the

@@ -1,8 +1,8 @@
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
-import { PbfBuffers } from '../pbf-buffers.ts';
-import { computePass, pbfOf, type SimResources, type SimStage } from '../stage.ts';
+import { PbfBuffers, pbfOf } from '../solvers/pbf-buffers.ts';
+import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
 type VelocityFlags = { XSPH: boolean };
 

@@ -1,7 +1,8 @@
 import type { GpuProfiler } from '../../gpu/profiler.ts';
 import type { StepFeatures } from '../features.ts';
 import { ComputeKernel } from '../kernel.ts';
-import { computePass, pbfOf, type SimResources, type SimStage } from '../stage.ts';
+import { computePass, type SimResources, type SimStage } from '../stage.ts';
+import { pbfOf } from '../solvers/pbf-buffers.ts';
 
 /**
  * PBF 5, vorticity confinement (shaders/pbf-vorticity.wgsl): the curl of the step's velocities,

@@ -1,6 +1,7 @@
-import type { BufferRegistry } from '../gpu/buffer-registry.ts';
-import { VEC4_BYTES } from './constants.ts';
-import { PBF_PARAMS } from './uniforms.ts';
+import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import { VEC4_BYTES } from '../constants.ts';
+import { PBF_PARAMS } from '../uniforms.ts';
+import type { SimResources } from '../stage.ts';
 
 const STORAGE = GPUBufferUsage.STORAGE;
 
@@ -46,4 +47,10 @@ export class PbfBuffers {
   destroy(): void {
     for (const b of [...this.positions, this.multipliers, this.vorticity, this.params]) this.registry.destroy(b);
   }
+}
+
+/** The PBF buffers of `r`, for a PBF pass (which the simulation binds only with them). */
+export function pbfOf(r: SimResources): PbfBuffers {
+  if (!(r.solver instanceof PbfBuffers)) throw new Error('a PBF pass was bound without the PBF buffers');
+  return r.solver;
 }

@@ -1,5 +1,5 @@
-import { MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS } from '../physics/dfsph.ts';
-import type { SolveStats, StepStateReadback } from './step-state.ts';
+import { MIN_DENSITY_ITERATIONS, MIN_DIVERGENCE_ITERATIONS } from '../../physics/dfsph.ts';
+import type { SolveStats, StepStateReadback } from '../step-state.ts';
 
 /**
  * The corrections a step encodes after one that needed `last`: one more and a quarter more (the

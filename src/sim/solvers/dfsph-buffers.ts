@@ -1,6 +1,7 @@
-import type { BufferRegistry } from '../gpu/buffer-registry.ts';
-import { VEC4_BYTES } from './constants.ts';
-import { DFSPH_PARAMS } from './uniforms.ts';
+import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import { VEC4_BYTES } from '../constants.ts';
+import { DFSPH_PARAMS } from '../uniforms.ts';
+import type { SimResources } from '../stage.ts';
 
 const STORAGE = GPUBufferUsage.STORAGE;
 
@@ -40,4 +41,10 @@ export class DfsphBuffers {
   destroy(): void {
     for (const b of [this.factors, this.stiffness, this.accumulated, this.warmStart, this.errors, this.control, this.params]) this.registry.destroy(b);
   }
+}
+
+/** The DFSPH buffers of `r`, for a DFSPH pass (which the simulation binds only with them). */
+export function dfsphOf(r: SimResources): DfsphBuffers {
+  if (!(r.solver instanceof DfsphBuffers)) throw new Error('a DFSPH pass was bound without the DFSPH buffers');
+  return r.solver;
 }

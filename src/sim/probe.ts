@@ -1,0 +1,126 @@
+import type { Simulation } from './simulation.ts';
+import { DfsphBuffers } from './solvers/dfsph-buffers.ts';
+import { PbfBuffers } from './solvers/pbf-buffers.ts';
+import { decodeStepState, type StepStateReadback } from './step-state.ts';
+
+/**
+ * Readbacks of a simulation's state that wait for the GPU: for tests, the validation runs, the
+ * benchmarks and tools, and the few user actions that read once (a pick, the pipeline view's voxel
+ * offsets) — never the frame loop, whose readbacks do not stall (src/sim/frame-readouts.ts). Each
+ * copies into one staging buffer and maps it; every step state read here is handed to the
+ * simulation (Simulation.observe), as the frame's are.
+ */
+
+/** The particle state read back to the CPU; arrays in the GPU's current order. */
+export interface ParticleReadback {
+  readonly count: number;
+  /** xyzw per particle. */
+  readonly positions: Float32Array;
+  /** xyzw per particle. */
+  readonly velocities: Float32Array;
+  readonly ids: Uint32Array;
+  /** Density at the start of the last step. */
+  readonly density: Float32Array;
+  readonly step: StepStateReadback;
+}
+
+export interface GridReadback {
+  readonly sortedKeys: Uint32Array;
+  readonly sortedSource: Uint32Array;
+  readonly cellStart: Uint32Array;
+}
+
+/** Copies buffers to one staging buffer and maps it. */
+async function readBuffers(device: GPUDevice, sources: readonly GPUBuffer[]): Promise<ArrayBuffer[]> {
+  const total = sources.reduce((s, b) => s + b.size, 0);
+  const staging = device.createBuffer({ label: 'readback', size: total, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+  const encoder = device.createCommandEncoder({ label: 'readback' });
+  let offset = 0;
+  for (const b of sources) {
+    encoder.copyBufferToBuffer(b, 0, staging, offset, b.size);
+    offset += b.size;
+  }
+  device.queue.submit([encoder.finish()]);
+  await staging.mapAsync(GPUMapMode.READ);
+  const all = staging.getMappedRange().slice(0);
+  staging.destroy();
+  offset = 0;
+  return sources.map((b) => {
+    const part = all.slice(offset, offset + b.size);
+    offset += b.size;
+    return part;
+  });
+}
+
+export async function readState(sim: Simulation): Promise<ParticleReadback> {
+  const { device, particles: p, stepState } = sim.gpu;
+  const [positions, velocities, ids, density, step] = await readBuffers(device, [p.current.positions, p.current.velocities, p.current.ids, p.density, stepState]);
+  return {
+    count: p.count,
+    positions: new Float32Array(positions),
+    velocities: new Float32Array(velocities),
+    ids: new Uint32Array(ids),
+    density: new Float32Array(density),
+    step: sim.observe(decodeStepState(step)),
+  };
+}
+
+/** Just the GPU-side step state (dt, time, counters). */
+export async function readStepState(sim: Simulation): Promise<StepStateReadback> {
+  const { device, stepState } = sim.gpu;
+  const [bytes] = await readBuffers(device, [stepState]);
+  return sim.observe(decodeStepState(bytes));
+}
+
+/** The last step's sorted keys and indices (first N entries) and voxel starts. */
+export async function readGrid(sim: Simulation): Promise<GridReadback> {
+  const { device, particles: p, grid } = sim.gpu;
+  const [keys, source, starts] = await readBuffers(device, [p.sortedKeys, p.sortedSource, grid.cellStart]);
+  return {
+    sortedKeys: new Uint32Array(keys).slice(0, p.count),
+    sortedSource: new Uint32Array(source).slice(0, p.count),
+    cellStart: new Uint32Array(starts),
+  };
+}
+
+function dfsphBuffersOf(sim: Simulation, what: string): DfsphBuffers {
+  const buffers = sim.gpu.solver;
+  if (!(buffers instanceof DfsphBuffers)) throw new Error(`${what}: the solver is not DFSPH`);
+  return buffers;
+}
+
+/**
+ * DFSPH's pressure per particle [Pa], in readState()'s order: what the last density solve held,
+ * p_i = ρ_i² S_i/dt (its correction Δv_i = −Σ_j m (S_i + S_j) ∇W_ij is that of the pressure
+ * acceleration −Σ_j m (p_i/ρ_i² + p_j/ρ_j²) ∇W_ij over one step; the warm-start buffer keeps S/dt).
+ */
+export async function readDfsphPressure(sim: Simulation): Promise<Float32Array> {
+  const dfsph = dfsphBuffersOf(sim, 'readDfsphPressure');
+  const { device, particles } = sim.gpu;
+  const [density, warmStart] = await readBuffers(device, [particles.density, dfsph.warmStart]);
+  const rho = new Float32Array(density);
+  const stiffness = new Float32Array(warmStart);
+  return rho.map((r, i) => r * r * stiffness[2 * i + 1]).slice(0, particles.count);
+}
+
+/** DFSPH's factor α' of each particle in the last step, in `current`'s order. */
+export async function readDfsphFactors(sim: Simulation): Promise<Float32Array> {
+  const dfsph = dfsphBuffersOf(sim, 'readDfsphFactors');
+  const [factors] = await readBuffers(sim.gpu.device, [dfsph.factors]);
+  return new Float32Array(factors).filter((_, k) => k % 4 === 3);
+}
+
+/**
+ * PBF's last step per particle, in readState()'s order: the last iteration's multiplier λ_i and
+ * the density ρ_i it was computed from, and the step's pressure p_i = −ρ0 Σ_k λ_i/dt² [Pa]
+ * (src/reference/pbf.ts).
+ */
+export async function readPbfMultipliers(sim: Simulation): Promise<{ lambda: Float32Array; density: Float32Array; pressure: Float32Array }> {
+  const pbf = sim.gpu.solver;
+  if (!(pbf instanceof PbfBuffers)) throw new Error('readPbfMultipliers: the solver is not PBF');
+  const [bytes] = await readBuffers(sim.gpu.device, [pbf.multipliers]);
+  const values = new Float32Array(bytes);
+  const count = sim.particleCount;
+  const component = (c: number) => new Float32Array(count).map((_, i) => values[4 * i + c]);
+  return { lambda: component(0), density: component(1), pressure: component(3) };
+}

@@ -1,0 +1,51 @@
+import type { ParticleBuffers, GridBuffers } from './resources.ts';
+import type { IndexMethod, SortMethod } from './step-passes.ts';
+import type { SphParameters } from '../physics/parameters.ts';
+
+export interface SimulationSetup {
+  readonly params: SphParameters;
+  /** xyz per particle [m]. */
+  readonly positions: Float32Array;
+  /** xyz per particle [m/s]; zero when omitted. */
+  readonly velocities?: Float32Array;
+  readonly sort?: SortMethod;
+  /** How the bitonic path finds each voxel's first slot (default 'slot-step'; src/sim/passes/grid-index.ts). */
+  readonly index?: IndexMethod;
+  /** Compile the user's push into the step (setInteraction then moves it). */
+  readonly interaction?: boolean;
+  /** Voxels per smoothing radius of the GPU grid (1, 2 or 3; default CELLS_PER_H). */
+  readonly cellsPerH?: 1 | 2 | 3;
+  /**
+   * Leave out what the parameters do not use (default true). False compiles every term in and
+   * runs it at zero strength — for measuring what the pruning saves, and for testing that leaving
+   * a term out changes nothing but the cost.
+   */
+  readonly prune?: boolean;
+  /**
+   * Let the density pass hand the force pass a neighbour list (default true). False gives the list
+   * no room, so every particle's force loop walks the grid as before the list existed — for
+   * measuring what the list saves (npm run bench -- --no-list).
+   */
+  readonly neighbourList?: boolean;
+}
+
+/** The grid's voxel offsets and geometry, with the positions in their order (Simulation.voxelOffsets). */
+export interface VoxelOffsets {
+  readonly cellStart: GPUBuffer;
+  readonly origin: readonly [number, number, number];
+  readonly cellSize: number;
+  readonly dims: readonly [number, number, number];
+  readonly cellCount: number;
+  readonly positions?: GPUBuffer;
+}
+
+/** The simulation's GPU state, for readbacks (src/sim/probe.ts) and tools; the passes bind the same buffers. */
+export interface SimulationBuffers {
+  readonly device: GPUDevice;
+  readonly particles: ParticleBuffers;
+  readonly grid: GridBuffers;
+  /** StepState (shaders/common.wgsl). */
+  readonly stepState: GPUBuffer;
+  /** The running solver's own buffers (src/sim/solvers), if it has any. */
+  readonly solver: object | undefined;
+}
