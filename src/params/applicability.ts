@@ -1,6 +1,6 @@
 import type { SceneDescriptor } from '../scenes/types.ts';
 import { PARAMS, type ParamKey, type ParamValues } from './schema.ts';
-import { SOLVERS } from '../physics/solvers.ts';
+import { SOLVERS, solverOfControl } from '../physics/solvers.ts';
 import { pairTermOfKey } from '../physics/pair-terms/index.ts';
 
 /**
@@ -30,24 +30,17 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
     case 'k':
       // DFSPH has no equation of state; k remains the artificial viscosity's c = √k. PBF uses neither.
       return v.solver === 'wcsph' || (v.solver === 'dfsph' && v.av > 0);
-    case 'eta':
-    case 'etav':
-    case 'maxiter':
-      return v.solver === 'dfsph';
-    case 'pbfiter':
-    case 'pbfeps':
-    case 'scorr':
-    case 'xsph':
-    case 'vorticity':
-      return v.solver === 'pbf';
     case 'restitution':
       // DFSPH and PBF keep the velocity their wall projection leaves: no bounce.
       return v.solver === 'wcsph';
     case 'index':
       return v.sort === 'bitonic';
-    default:
-      // A pair term's coefficient, only with the solvers that add it.
+    default: {
+      // A solver's own control only with that solver; a pair term's coefficient only with the solvers that add it.
+      const owner = solverOfControl(key);
+      if (owner) return v.solver === owner;
       return pairTermOfKey(key)?.solvers.includes(v.solver) ?? true;
+    }
   }
 }
 

@@ -1,9 +1,8 @@
 import type { IndexMethod, SortMethod } from '../sim/step-passes.ts';
 import type { ColorMode, SmoothingMethod, ViewMode } from '../render/settings.ts';
 import { CFL_FACTOR, DFSPH_FORCE_FACTOR, FORCE_FACTOR, VISCOUS_FACTOR } from '../physics/timestep.ts';
-import { DFSPH_DEFAULTS } from '../physics/dfsph.ts';
-import { PBF_CFL_FACTOR, PBF_DEFAULTS, PBF_FORCE_FACTOR } from '../physics/pbf.ts';
-import { SOLVERS, type Solver } from '../physics/solvers.ts';
+import { PBF_CFL_FACTOR, PBF_FORCE_FACTOR } from '../physics/pbf.ts';
+import { SOLVER_CONTROLS, SOLVERS, type Solver, type SolverControlKey, type SolverControlValues } from '../physics/solvers.ts';
 import { PAIR_TERMS, type PairTermKey, type PairTermValues } from '../physics/pair-terms/index.ts';
 import { formatNumber } from './format.ts';
 
@@ -12,21 +11,13 @@ import { formatNumber } from './format.ts';
  * The UI panel, URL parsing and validation, the custom element's attributes, the README's table and
  * every error message are generated from it; nothing repeats a range or a default by hand.
  */
-export interface ParamValues extends PairTermValues {
+export interface ParamValues extends PairTermValues, SolverControlValues {
   scene: SceneId;
   particles: number;
   seed: number;
   h: number;
   density: number;
   solver: Solver;
-  eta: number;
-  etav: number;
-  maxiter: number;
-  pbfiter: number;
-  pbfeps: number;
-  scorr: number;
-  xsph: number;
-  vorticity: number;
   k: number;
   p0: number;
   gravity: number;
@@ -98,6 +89,14 @@ export type ParamSpec = NumberSpec | EnumSpec<string> | BooleanSpec;
 export const SCENE_IDS = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank'] as const;
 export type SceneId = (typeof SCENE_IDS)[number];
 
+/** Each solver's own controls, as its module states them (src/physics/solvers.ts: SOLVER_CONTROLS), after the solver's. */
+function solverControlSpecs(): Record<SolverControlKey, NumberSpec> {
+  const specs = {} as Record<SolverControlKey, NumberSpec>;
+  for (const solver of SOLVERS)
+    for (const [key, control] of Object.entries(SOLVER_CONTROLS[solver])) specs[key as SolverControlKey] = { kind: 'number', ...control, group: 'fluid', effect: 'physics' };
+  return specs;
+}
+
 /** Each pairwise force term's control, as its descriptor states it (src/physics/pair-terms). */
 function pairTermSpecs(): Record<PairTermKey, NumberSpec> {
   const specs = {} as Record<PairTermKey, NumberSpec>;
@@ -121,38 +120,7 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
     help: 'wcsph: Müller et al.\'s weakly compressible state equation p = p0 + k(ρ − ρ0), as in the slides (dt limited by the speed of sound); dfsph: divergence-free SPH (Bender & Koschier 2015), dt limited by the flow speed, two Jacobi solves a step (density to the tolerance η; a deep still column needs ~25 corrections a step: docs/solvers.md); pbf: position-based fluids (Macklin & Müller 2013), a few constraint iterations per step, dt limited by the flow speed (docs/solvers.md).',
     group: 'fluid', effect: 'reset',
   },
-  eta: {
-    kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.densityTolerance, min: 0, max: 10, step: 0.001,
-    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean density error (compression; expansion too where the fluid holds a pressure) is at most this (0: always the maximum iterations). Looser is faster: at 1 % (with η_v = 10 %) the dam break runs in about half the time with its front as close to the experiment, but in a deep still column 0.1 % and more let single particles collapse (docs/solvers.md).', group: 'fluid', effect: 'physics',
-  },
-  etav: {
-    kind: 'number', unit: '%', default: 100 * DFSPH_DEFAULTS.divergenceTolerance, min: 0, max: 10, step: 0.01,
-    label: 'divergence tolerance η_v', help: 'DFSPH: the divergence solve stops once the mean density change per step is at most this.', group: 'fluid', effect: 'physics',
-  },
-  maxiter: {
-    kind: 'number', integer: true, unit: '', default: DFSPH_DEFAULTS.maxIterations, min: 2, max: 1000, step: 1,
-    label: 'max solver iterations', help: 'DFSPH: the most corrections either solve applies in one step.', group: 'fluid', effect: 'physics',
-  },
-  pbfiter: {
-    kind: 'number', integer: true, unit: '', default: PBF_DEFAULTS.iterations, min: 1, max: 100, step: 1,
-    label: 'PBF iterations', help: 'PBF: density-constraint iterations per step (each: the multipliers λ, then the position corrections).', group: 'fluid', effect: 'physics',
-  },
-  pbfeps: {
-    kind: 'number', unit: '', default: PBF_DEFAULTS.relaxation, min: 1e-6, max: 100, step: 0.001,
-    label: 'PBF relaxation ε', help: 'PBF: the constraint-force mixing ε of λ = −C/(Σ|∇C|² + ε), as a fraction of a full neighbourhood\'s Σ|∇C|² (larger: softer, slower to reach ρ0).', group: 'fluid', effect: 'physics',
-  },
-  scorr: {
-    kind: 'number', unit: '', default: PBF_DEFAULTS.artificialPressure, min: 0, max: 10, step: 0.01,
-    label: 'PBF artificial pressure k', help: 'PBF: k of Macklin & Müller\'s tensile-instability term s_corr = −k (W(r)/W(0.2h))⁴, which pushes close particles apart (the paper: 0.1; 0: off — the constraint here only corrects compression, so nothing pulls particles together).', group: 'fluid', effect: 'physics',
-  },
-  xsph: {
-    kind: 'number', unit: '', default: PBF_DEFAULTS.xsph, min: 0, max: 1, step: 0.001,
-    label: 'PBF XSPH c', help: 'PBF: the XSPH velocity smoothing v_i += c Σ_j (m/ρ_j)(v_j − v_i) W_ij, PBF\'s viscosity (0: off).', group: 'fluid', effect: 'physics',
-  },
-  vorticity: {
-    kind: 'number', unit: 'm/s', default: PBF_DEFAULTS.vorticity, min: 0, max: 10, step: 0.001,
-    label: 'PBF vorticity confinement ε', help: 'PBF: a_i = ε (N × ω), which gives back the rotation the position projection and XSPH damp (Macklin & Müller 2013, eq. 16; 0: off).', group: 'fluid', effect: 'physics',
-  },
+  ...solverControlSpecs(),
   density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
   k: {
     kind: 'number', unit: 'm²/s²', default: 200, min: 0.01, max: 1e6, step: 1,

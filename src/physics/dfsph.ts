@@ -4,6 +4,7 @@
  * settings both the float64 reference (src/reference/dfsph.ts) and the GPU passes
  * (src/sim/passes/dfsph-*.ts) read. The equations are written out in src/reference/dfsph.ts.
  */
+import type { SolverControl } from './solver-control.ts';
 
 export interface DfsphSettings {
   /** η: the density solve stops once the mean predicted density error is at most this (src/reference/dfsph.ts defines it). */
@@ -19,6 +20,29 @@ export interface DfsphSettings {
  * error 0.1 % per step, at most 100 iterations.
  */
 export const DFSPH_DEFAULTS: DfsphSettings = { densityTolerance: 1e-4, divergenceTolerance: 1e-3, maxIterations: 100 };
+
+/** DFSPH's own controls (the schema shows them with solver=dfsph; src/physics/solvers.ts lists them), in per cent where they are fractions. */
+export const DFSPH_CONTROLS = {
+  eta: {
+    unit: '%', default: 100 * DFSPH_DEFAULTS.densityTolerance, min: 0, max: 10, step: 0.001,
+    label: 'density tolerance η', help: 'DFSPH: the density solve stops once the mean density error (compression; expansion too where the fluid holds a pressure) is at most this (0: always the maximum iterations). Looser is faster: at 1 % (with η_v = 10 %) the dam break runs in about half the time with its front as close to the experiment, but in a deep still column 0.1 % and more let single particles collapse (docs/solvers.md).',
+  },
+  etav: {
+    unit: '%', default: 100 * DFSPH_DEFAULTS.divergenceTolerance, min: 0, max: 10, step: 0.01,
+    label: 'divergence tolerance η_v', help: 'DFSPH: the divergence solve stops once the mean density change per step is at most this.',
+  },
+  maxiter: {
+    integer: true, unit: '', default: DFSPH_DEFAULTS.maxIterations, min: 2, max: 1000, step: 1,
+    label: 'max solver iterations', help: 'DFSPH: the most corrections either solve applies in one step.',
+  },
+} as const satisfies Readonly<Record<string, SolverControl>>;
+
+export type DfsphControlValues = { readonly [K in keyof typeof DFSPH_CONTROLS]: number };
+
+/** The settings the controls give. */
+export function dfsphSettingsOf(v: DfsphControlValues): DfsphSettings {
+  return { densityTolerance: v.eta / 100, divergenceTolerance: v.etav / 100, maxIterations: v.maxiter };
+}
 
 /**
  * Corrections each solve applies at least. The density solve takes two (Bender & Koschier 2017,

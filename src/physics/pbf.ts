@@ -4,6 +4,7 @@
  * (src/sim/passes/pbf-*.ts) read. The step's equations are written out in src/reference/pbf.ts.
  */
 import { kernelCoefficients, poly6, spikyGradFactor } from './kernels.ts';
+import type { SolverControl } from './solver-control.ts';
 
 export interface PbfSettings {
   /** Constraint iterations per step (each: the multipliers λ, then the position corrections). */
@@ -42,6 +43,37 @@ export const VORTICITY_CONFINEMENT = 0.1;
  * the two-sided constraint 0.3 jittered at 9 cm/s and 0.01 blew up; docs/solvers.md).
  */
 export const PBF_DEFAULTS: PbfSettings = { iterations: 4, relaxation: 1, artificialPressure: 0, xsph: 0.01, vorticity: VORTICITY_CONFINEMENT };
+
+/** PBF's own controls (the schema shows them with solver=pbf; src/physics/solvers.ts lists them). */
+export const PBF_CONTROLS = {
+  pbfiter: {
+    integer: true, unit: '', default: PBF_DEFAULTS.iterations, min: 1, max: 100, step: 1,
+    label: 'PBF iterations', help: 'PBF: density-constraint iterations per step (each: the multipliers λ, then the position corrections).',
+  },
+  pbfeps: {
+    unit: '', default: PBF_DEFAULTS.relaxation, min: 1e-6, max: 100, step: 0.001,
+    label: 'PBF relaxation ε', help: 'PBF: the constraint-force mixing ε of λ = −C/(Σ|∇C|² + ε), as a fraction of a full neighbourhood\'s Σ|∇C|² (larger: softer, slower to reach ρ0).',
+  },
+  scorr: {
+    unit: '', default: PBF_DEFAULTS.artificialPressure, min: 0, max: 10, step: 0.01,
+    label: 'PBF artificial pressure k', help: 'PBF: k of Macklin & Müller\'s tensile-instability term s_corr = −k (W(r)/W(0.2h))⁴, which pushes close particles apart (the paper: 0.1; 0: off — the constraint here only corrects compression, so nothing pulls particles together).',
+  },
+  xsph: {
+    unit: '', default: PBF_DEFAULTS.xsph, min: 0, max: 1, step: 0.001,
+    label: 'PBF XSPH c', help: 'PBF: the XSPH velocity smoothing v_i += c Σ_j (m/ρ_j)(v_j − v_i) W_ij, PBF\'s viscosity (0: off).',
+  },
+  vorticity: {
+    unit: 'm/s', default: PBF_DEFAULTS.vorticity, min: 0, max: 10, step: 0.001,
+    label: 'PBF vorticity confinement ε', help: 'PBF: a_i = ε (N × ω), which gives back the rotation the position projection and XSPH damp (Macklin & Müller 2013, eq. 16; 0: off).',
+  },
+} as const satisfies Readonly<Record<string, SolverControl>>;
+
+export type PbfControlValues = { readonly [K in keyof typeof PBF_CONTROLS]: number };
+
+/** The settings the controls give. */
+export function pbfSettingsOf(v: PbfControlValues): PbfSettings {
+  return { iterations: v.pbfiter, relaxation: v.pbfeps, artificialPressure: v.scorr, xsph: v.xsph, vorticity: v.vorticity };
+}
 
 
 /** n of s_corr = −k (W(r)/W(Δq))ⁿ (Macklin & Müller 2013, eq. 13). */

@@ -1,5 +1,7 @@
 import { fillShapes, latticeCount, shapeVolume } from '../physics/fill.ts';
 import type { SphParameters } from '../physics/parameters.ts';
+import { dfsphSettingsOf } from '../physics/dfsph.ts';
+import { pbfSettingsOf } from '../physics/pbf.ts';
 import { PAIR_TERMS, type PairTermCoefficients, type PairTermId } from '../physics/pair-terms/index.ts';
 import { forceSoundSpeed2 } from '../physics/timestep.ts';
 import { PARAMS, schemaDefaults, type ParamValues } from '../params/schema.ts';
@@ -112,8 +114,8 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     domain: scene.domain,
     piston: scene.piston,
     solver: v.solver,
-    dfsph: { densityTolerance: v.eta / 100, divergenceTolerance: v.etav / 100, maxIterations: v.maxiter },
-    pbf: { iterations: v.pbfiter, relaxation: v.pbfeps, artificialPressure: v.scorr, xsph: v.xsph, vorticity: v.vorticity },
+    dfsph: dfsphSettingsOf(v),
+    pbf: pbfSettingsOf(v),
   };
 }
 

@@ -1,6 +1,7 @@
 import type { ParticleBuffers, GridBuffers } from './resources.ts';
 import type { IndexMethod, SortMethod } from './step-passes.ts';
 import type { SphParameters } from '../physics/parameters.ts';
+import type { GridSource } from '../render/types.ts';
 
 export interface SimulationSetup {
   readonly params: SphParameters;
@@ -30,12 +31,7 @@ export interface SimulationSetup {
 }
 
 /** The grid's voxel offsets and geometry, with the positions in their order (Simulation.voxelOffsets). */
-export interface VoxelOffsets {
-  readonly cellStart: GPUBuffer;
-  readonly origin: readonly [number, number, number];
-  readonly cellSize: number;
-  readonly dims: readonly [number, number, number];
-  readonly cellCount: number;
+export interface VoxelOffsets extends GridSource {
   readonly positions?: GPUBuffer;
 }
 

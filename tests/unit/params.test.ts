@@ -5,7 +5,10 @@ import { checkValue, parseParams, toQueryString } from '../../src/params/validat
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { validateParameters } from '../../src/physics/parameters.ts';
 import { buildScene, sceneDefaults, sceneParameters } from '../../src/scenes/setup.ts';
-import { idleValueNotes } from '../../src/params/applicability.ts';
+import { idleValueNotes, paramApplies } from '../../src/params/applicability.ts';
+import { SOLVER_CONTROLS, SOLVERS, solverOfControl } from '../../src/physics/solvers.ts';
+import { DFSPH_DEFAULTS, dfsphSettingsOf } from '../../src/physics/dfsph.ts';
+import { PBF_DEFAULTS, pbfSettingsOf } from '../../src/physics/pbf.ts';
 
 describe('parameter schema', () => {
   it('each scene runs the solver the measurements chose (docs/solvers.md, Defaults): DFSPH, WCSPH in the still tank', () => {
@@ -36,6 +39,27 @@ describe('parameter schema', () => {
         expect(setup.positions[i]).toBeLessThanOrEqual(scene.domain.max[axis]);
       }
     }
+  });
+});
+
+describe("the solvers' own controls (src/physics/solvers.ts)", () => {
+  it('each is a schema parameter with its module\'s range and default, shown only with its solver', () => {
+    const values = schemaDefaults();
+    for (const solver of SOLVERS)
+      for (const [key, control] of Object.entries(SOLVER_CONTROLS[solver])) {
+        const spec = PARAMS[key as keyof typeof PARAMS];
+        expect(spec, key).toMatchObject({ kind: 'number', min: control.min, max: control.max, default: control.default, label: control.label });
+        expect(solverOfControl(key)).toBe(solver);
+        for (const other of SOLVERS) expect(paramApplies(key as keyof typeof PARAMS, { ...values, solver: other }, SCENES['dam-break']), `${key} with ${other}`).toBe(other === solver);
+      }
+    expect(Object.keys(SOLVER_CONTROLS.wcsph)).toEqual([]);
+  });
+
+  it("the controls' defaults give each solver's default settings", () => {
+    const values = schemaDefaults();
+    const close = (a: Record<string, number>, b: Record<string, number>) => Object.keys(b).forEach((k) => expect(a[k], k).toBeCloseTo(b[k], 12));
+    close({ ...dfsphSettingsOf(values) }, { ...DFSPH_DEFAULTS });
+    close({ ...pbfSettingsOf(values) }, { ...PBF_DEFAULTS });
   });
 });
 
