@@ -49,8 +49,10 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
     console.error(message);
     throw new TypeError(message);
   }
-  const given = typeof options.params === 'string' ? parseParams(new URLSearchParams(options.params)) : { values: options.params ?? {}, errors: [] };
-  const { values, errors, notes } = resolveValues([given.values]);
+  const given = typeof options.params === 'string' ? parseParams(new URLSearchParams(options.params)) : { values: options.params ?? {}, errors: [], notes: [] };
+  const resolved = resolveValues([given.values]);
+  const { values, errors } = resolved;
+  const notes = [...given.notes, ...resolved.notes];
   const startErrors = [...given.errors, ...errors];
   for (const e of startErrors) console.warn(e.message);
   for (const note of notes) console.info(note);

@@ -40,6 +40,12 @@ export class SphFluidElement extends HTMLElement {
   /** Values from the page's URL, over the attributes; their errors are shown too. */
   urlValues: Partial<ParamValues> = {};
   urlErrors: ParamError[] = [];
+  /** What the URL's parsing noted (a parameter given twice). */
+  urlNotes: string[] = [];
+  /** The values of the run a Restart replaces: they start the next one, and are no user's to note. */
+  private keptValues: Partial<ParamValues> = {};
+  /** The Restart in progress, if any: a second click joins it. */
+  private restarting?: Promise<void>;
 
   private app?: FluidApp;
   private starting?: Promise<void>;
@@ -182,20 +188,31 @@ export class SphFluidElement extends HTMLElement {
     const attributes = this.attributeValues();
     const reducedMotion = typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
     const motion: Partial<ParamValues> = reducedMotion ? { paused: true } : {};
-    const { values, errors, notes } = resolveValues([this.pageDefaults, motion, attributes.values, this.urlValues]);
-    this.messages.starting([...attributes.errors, ...this.urlErrors, ...errors], notes, reducedMotion && values.paused);
+    const { values, errors, notes } = resolveValues([this.pageDefaults, motion, attributes.values, this.urlValues], this.keptValues);
+    this.messages.starting([...attributes.errors, ...this.urlErrors, ...errors], [...this.urlNotes, ...notes], reducedMotion && values.paused);
+    // A loss while starting (the adapter or device request, compiling, the first frames) comes
+    // before the app exists to be told: it is caught here and handled once the start settles.
+    let lostWhileStarting: string | undefined;
+    const stopWatching = onDeviceLost((message) => (lostWhileStarting ??= message));
     try {
       this.app = await launchApp(this.canvas, values);
       this.messages.started();
     } catch (error) {
-      const message = this.messages.startFailed(error);
-      this.dispatch('sph-error', { message });
+      stopWatching();
+      if (lostWhileStarting !== undefined) this.deviceLost(lostWhileStarting, values);
+      else this.dispatch('sph-error', { message: this.messages.startFailed(error) });
       this.starting = undefined;
       this.resolveReady();
       return;
     }
+    stopWatching();
     if (!this.isConnected) {
       this.stop();
+      return;
+    }
+    if (lostWhileStarting !== undefined) {
+      this.deviceLost(lostWhileStarting);
+      this.resolveReady();
       return;
     }
     this.wire(this.app);
@@ -241,12 +258,7 @@ export class SphFluidElement extends HTMLElement {
           this.syncPanel();
         },
       }),
-      onDeviceLost((message) => {
-        // Stop drawing into a dead device; the values are kept for the restart.
-        this.stopKeepingValues();
-        this.messages.error(message, { label: 'Restart', run: () => void this.restart() });
-        this.dispatch('sph-error', { message });
-      }),
+      onDeviceLost((message) => this.deviceLost(message)),
     );
     for (const w of app.warnings) this.showWarning(w);
     this.syncPanel();
@@ -277,19 +289,33 @@ export class SphFluidElement extends HTMLElement {
     }
   }
 
-  private async restart(): Promise<void> {
-    this.stopKeepingValues();
-    this.urlErrors = [];
-    this.resetReady();
-    this.starting = this.start();
-    await this.starting;
+  /**
+   * The device is gone: stop drawing into it and offer a Restart with the values of this run
+   * (`values`: those a start was begun with, where the loss came before its app).
+   */
+  private deviceLost(message: string, values?: ParamValues): void {
+    this.stopKeepingValues(values);
+    this.messages.error(message, { label: 'Restart', run: () => void this.restart() });
+    this.dispatch('sph-error', { message });
   }
 
-  /** Stops, keeping the current values for the next start (they go in as the URL's, over the attributes). */
-  private stopKeepingValues(): void {
-    const values = this.app?.params;
+  /** Starts again on a new device; while one Restart is in progress, another call joins it. */
+  private restart(): Promise<void> {
+    this.restarting ??= (async () => {
+      this.stopKeepingValues();
+      this.urlErrors = [];
+      this.urlNotes = [];
+      this.resetReady();
+      this.starting = this.start();
+      await this.starting;
+    })().finally(() => (this.restarting = undefined));
+    return this.restarting;
+  }
+
+  /** Stops, keeping the current values (or `values`) for the next start. */
+  private stopKeepingValues(values: ParamValues | undefined = this.app?.params): void {
     this.stop();
-    if (values) this.urlValues = { ...values };
+    if (values) this.keptValues = { ...values };
   }
 
   private stop(): void {

@@ -11,5 +11,6 @@ const parsed = parseParams(new URLSearchParams(location.search));
 element.pageDefaults = { controls: false };
 element.urlValues = parsed.values;
 element.urlErrors = parsed.errors;
+element.urlNotes = parsed.notes;
 element.id = 'fluid';
 document.body.append(element);

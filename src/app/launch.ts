@@ -12,11 +12,16 @@ import { errorText } from './error-text.ts';
 
 /**
  * The values an instance starts with: the scene's defaults, then the embedding page's defaults,
- * then what the user asked for (URL, attributes, options). Invalid entries are returned as errors
- * and leave the value before them in force; valid ones that do not act on the setup (a WCSPH-only
- * value under DFSPH) come back as notes.
+ * then what the user asked for (URL, attributes, options), then `kept`: the values of the run a
+ * Restart replaces. Invalid entries are returned as errors and leave the value before them in
+ * force; valid ones the user gave that do not act on the setup (a WCSPH-only value under DFSPH)
+ * come back as notes (the kept values are every parameter's, given or not, and get none).
  */
-export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>>[]): { values: ParamValues; errors: ParamError[]; notes: string[] } {
+export function resolveValues(
+  given: readonly Partial<Record<ParamKey, unknown>>[],
+  kept: Partial<Record<ParamKey, unknown>> = {},
+): { values: ParamValues; errors: ParamError[]; notes: string[] } {
+  const layers = [...given, kept];
   const errors: ParamError[] = [];
   const merged: Partial<Record<ParamKey, unknown>> = {};
   for (const layer of layers) Object.assign(merged, layer);
@@ -29,8 +34,8 @@ export function resolveValues(layers: readonly Partial<Record<ParamKey, unknown>
     Object.assign(values, checked.values);
     errors.push(...checked.errors);
   }
-  const given = [...new Set(layers.flatMap((layer) => Object.keys(layer).filter((key) => layer[key as ParamKey] !== undefined)))] as ParamKey[];
-  return { values, errors, notes: idleValueNotes(given, values, SCENES[values.scene]) };
+  const givenKeys = [...new Set(given.flatMap((layer) => Object.keys(layer).filter((key) => layer[key as ParamKey] !== undefined)))] as ParamKey[];
+  return { values, errors, notes: idleValueNotes(givenKeys, values, SCENES[values.scene]) };
 }
 
 /** The notes for the values of a change that were accepted but do not act on the setup now in force. */

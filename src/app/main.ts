@@ -10,6 +10,7 @@ const parsed = parseParams(new URLSearchParams(location.search));
 element.pageDefaults = { controls: true }; // the demo page shows the panel; embeds and elements only when asked
 element.urlValues = parsed.values;
 element.urlErrors = parsed.errors;
+element.urlNotes = parsed.notes;
 element.id = 'fluid';
 document.getElementById('stage')!.append(element);
 

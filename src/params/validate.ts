@@ -62,8 +62,21 @@ export function checkValues(entries: Iterable<readonly [string, unknown]>): { va
 }
 
 /** URL parameters (or attributes), checked as checkValues does. */
-export function parseParams(entries: Iterable<[string, string]>): { values: Partial<ParamValues>; errors: ParamError[] } {
-  return checkValues(entries);
+/**
+ * Checks a query string's or the attributes' (name, value) pairs. A name given more than once
+ * gets a note naming its values and the one used (the last valid one, as for any source).
+ */
+export function parseParams(entries: Iterable<[string, string]>): { values: Partial<ParamValues>; errors: ParamError[]; notes: string[] } {
+  const list = [...entries];
+  const checked = checkValues(list);
+  const given = new Map<string, string[]>();
+  for (const [key, raw] of list) given.set(key, [...(given.get(key) ?? []), raw]);
+  const notes: string[] = [];
+  for (const [key, raws] of given) {
+    const used = checked.values[key as ParamKey];
+    if (raws.length > 1 && used !== undefined) notes.push(`"${key}" is given ${raws.length} times (${raws.map((r) => `${key}=${r}`).join(', ')}): ${key}=${String(used)} is used.`);
+  }
+  return { ...checked, notes };
 }
 
 /** The query string that reproduces `values`: the scene, plus every value that differs from `defaults`. */

@@ -8,6 +8,7 @@ import { describe, expect, inject, it } from 'vitest';
 import type { HTTPRequest, Page } from 'puppeteer-core';
 import { usePage } from './harness/page.ts';
 import { screenWaterPixels } from './harness/site.ts';
+import { countGpuObjects } from './harness/gpu-objects.ts';
 
 const FIXTURE = '/tests/browser/fixtures/fault-drills.ts';
 
@@ -19,34 +20,6 @@ const FIXTURE = '/tests/browser/fixtures/fault-drills.ts';
 const LONG_RUN_S = Number(process.env.SPH_LONG_RUN_S ?? 60);
 
 type Live = { buffers: number; textures: number };
-
-/** Installed before any script of the page: counts every GPU buffer and texture created and not destroyed. */
-function countGpuObjects(): void {
-  if (typeof GPUDevice === 'undefined') return;
-  const live = { buffers: new Set<GPUBuffer>(), textures: new Set<GPUTexture>() };
-  (window as unknown as { __liveGpuObjects: typeof live }).__liveGpuObjects = live;
-  const { createBuffer, createTexture } = GPUDevice.prototype;
-  GPUDevice.prototype.createBuffer = function (this: GPUDevice, descriptor: GPUBufferDescriptor) {
-    const buffer = createBuffer.call(this, descriptor);
-    live.buffers.add(buffer);
-    return buffer;
-  };
-  GPUDevice.prototype.createTexture = function (this: GPUDevice, descriptor: GPUTextureDescriptor) {
-    const texture = createTexture.call(this, descriptor);
-    live.textures.add(texture);
-    return texture;
-  };
-  const destroyBuffer = GPUBuffer.prototype.destroy;
-  GPUBuffer.prototype.destroy = function (this: GPUBuffer) {
-    live.buffers.delete(this);
-    return destroyBuffer.call(this);
-  };
-  const destroyTexture = GPUTexture.prototype.destroy;
-  GPUTexture.prototype.destroy = function (this: GPUTexture) {
-    live.textures.delete(this);
-    return destroyTexture.call(this);
-  };
-}
 
 /** The page's JS heap after a full garbage collection [bytes]. */
 async function heapAfterGc(page: Page): Promise<number> {
@@ -162,6 +135,33 @@ describe('fault drills: embedding and security', () => {
     await frame!.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: { simulation: { steps: number } } })?.fluid?.simulation.steps! > 0, { timeout: 90_000 });
     expect(await frame!.evaluate(() => origin)).toBe('null');
     expect(await screenWaterPixels(p, '#frame')).toBeGreaterThan(200);
+  });
+
+  it('served without the CORS header a sandboxed frame needs, embed.html says so on the page, not blank', async () => {
+    const p = page();
+    // The frame's module scripts are fetched with CORS from origin null: answer them as a static host
+    // without Access-Control-Allow-Origin would (the dev server allows that origin).
+    await p.page.setRequestInterception(true);
+    const onRequest = (request: HTTPRequest) => {
+      if (request.headers()['origin'] === 'null')
+        void fetch(request.url()).then(async (response) => request.respond({ status: response.status, contentType: response.headers.get('content-type') ?? 'text/javascript', body: await response.text() }));
+      else void request.continue();
+    };
+    p.page.on('request', onRequest);
+    try {
+      await p.goto('/tests/browser/pages/sandboxed-embed.html');
+      const frame = await (await p.page.$('#frame'))!.contentFrame();
+      await frame!.waitForSelector('.sph-load-failure', { timeout: 60_000 });
+      const text = await frame!.$eval('.sph-load-failure', (e) => e.textContent ?? '');
+      expect(text).toMatch(/sandboxed without allow-same-origin.*Access-Control-Allow-Origin: \*.*allow-same-origin/);
+      const reported = p.errors.splice(0);
+      expect(reported.some((e) => e.includes('The simulation could not load: this frame is sandboxed'))).toBe(true);
+      // The rest is the browser's own report of the refused requests.
+      expect(reported.filter((e) => !e.includes('The simulation could not load') && !/CORS|Access-Control-Allow-Origin|net::ERR_FAILED|request failed/.test(e))).toEqual([]);
+    } finally {
+      p.page.off('request', onRequest);
+      await p.page.setRequestInterception(false);
+    }
   });
 
   it('the demo and the embed page request nothing outside their origin, and run under a policy that forbids eval and new Function', async () => {

@@ -141,15 +141,17 @@ describe('first use: <sph-fluid> in a page', () => {
     await p.run(FIXTURE, 'removeElement', '#wheel');
   });
 
-  it('on a slow device it offers a smaller particle count, from the measured step time, in one click', async () => {
+  it('on a slow device it offers a smaller particle count, from the measured step time, in one click, never under 4,096', async () => {
     const p = page();
-    await p.run(FIXTURE, 'addElement', 'slow', { scene: 'dam-break', particles: '4096' });
-    // 4,096 particles at 500 ms per step: 4,096 · 33.3/500 = 273 → 256.
+    await p.run(FIXTURE, 'addElement', 'slow', { scene: 'dam-break', particles: '16384' });
+    // 17,576 particles at 500 ms per step: 17,576 · 33.3/500 = 1,172 would fit the budget, a scene of
+    // nothing worth seeing: the offer is the fewest it makes, 4,096.
     const r = await p.run<{ message: string | null; action: string | null; particlesBefore: number; particlesAfter: number }>(FIXTURE, 'slowStepsOffer', '#slow', 500);
-    expect(r.message).toMatch(/500 ms per step at 4,\d{3} particles/);
-    expect(r.action).toBe('use 256');
+    expect(r.message).toMatch(/500 ms per step at 17,576 particles.*4,096, the fewest offered/);
+    expect(r.action).toBe('use 4,096');
     expect(r.particlesAfter).toBeLessThan(r.particlesBefore);
-    expect(r.particlesAfter).toBeLessThanOrEqual(300);
+    expect(r.particlesAfter).toBeGreaterThan(3500);
+    expect(r.particlesAfter).toBeLessThanOrEqual(4600);
     await p.run(FIXTURE, 'removeElement', '#slow');
   });
 
