@@ -19,6 +19,17 @@ export async function readTexture(device: GPUDevice, texture: GPUTexture, bytesP
   return out;
 }
 
+/**
+ * The contents of a mappable staging buffer once the GPU has written it: mapped, copied out and
+ * unmapped again, so that the buffer can take the next copy (the frame's readbacks reuse theirs).
+ */
+export async function stagedBytes(staging: GPUBuffer): Promise<ArrayBuffer> {
+  await staging.mapAsync(GPUMapMode.READ);
+  const bytes = staging.getMappedRange().slice(0);
+  staging.unmap();
+  return bytes;
+}
+
 /** Base64 of bytes (to hand binary results from a page to Node). */
 export function toBase64(bytes: Uint8Array): string {
   let s = '';

@@ -1,5 +1,6 @@
 import type { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
+import { stagedBytes } from '../gpu/readback.ts';
 import { StatsPass, type FluidStats } from './passes/stats.ts';
 import type { ParticleBuffers } from './resources.ts';
 import type { SimResources } from './stage.ts';
@@ -88,9 +89,7 @@ export class FrameReadouts {
     const count = p.count;
     return async () => {
       try {
-        await staging.mapAsync(GPUMapMode.READ);
-        const bytes = staging.getMappedRange().slice(0);
-        staging.unmap();
+        const bytes = await stagedBytes(staging);
         return {
           count,
           positions: new Float32Array(bytes, 0, 4 * count),

@@ -1,4 +1,5 @@
 import type { Simulation } from './simulation.ts';
+import { stagedBytes } from '../gpu/readback.ts';
 import { DfsphBuffers } from './solvers/dfsph-buffers.ts';
 import { PbfBuffers } from './solvers/pbf-buffers.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
@@ -41,8 +42,7 @@ async function readBuffers(device: GPUDevice, sources: readonly GPUBuffer[]): Pr
     offset += b.size;
   }
   device.queue.submit([encoder.finish()]);
-  await staging.mapAsync(GPUMapMode.READ);
-  const all = staging.getMappedRange().slice(0);
+  const all = await stagedBytes(staging);
   staging.destroy();
   offset = 0;
   return sources.map((b) => {

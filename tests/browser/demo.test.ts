@@ -74,9 +74,7 @@ describe('demo page with a bad URL parameter', () => {
     const started = await p.run<{ messages: string[] }>(FIXTURE, 'ready', '#fluid');
     expect(started.messages.join('\n')).toMatch(/k=abc is not a number; stiffness k \(k\) accepts 0.01 … 1000000 m²\/s²/);
     p.errors.splice(0); // console.warn of the same message is not an error, but clear any echo
-    const before = await p.run<number>(FIXTURE, 'steps', '#fluid');
-    await p.run(FIXTURE, 'frames', '#fluid', 3);
-    expect(await p.run<number>(FIXTURE, 'steps', '#fluid')).toBeGreaterThan(before);
+    expect(await p.run<boolean>(FIXTURE, 'stepsAdvance', '#fluid', 3)).toBe(true);
   });
 });
 
@@ -137,9 +135,7 @@ describe('errors the user can act on', () => {
     expect(await p.run<string | null>(FIXTURE, 'clickMessageAction', '#fluid')).toBe('Restart');
     const restarted = await p.run<{ particles: number }>(FIXTURE, 'ready', '#fluid');
     expect(restarted.particles).toBeGreaterThan(500);
-    const before = await p.run<number>(FIXTURE, 'steps', '#fluid');
-    await p.run(FIXTURE, 'frames', '#fluid', 3);
-    expect(await p.run<number>(FIXTURE, 'steps', '#fluid')).toBeGreaterThan(before);
+    expect(await p.run<boolean>(FIXTURE, 'stepsAdvance', '#fluid', 3)).toBe(true);
     expect(await screenWaterPixels(p, '#fluid')).toBeGreaterThan(200); // the fluid is drawn again
   });
 

@@ -60,11 +60,8 @@ describe('device loss while starting', () => {
     expect(await p.run<string | null>(DEMO, 'clickMessageAction', '#fluid')).toBe('Restart');
     const restarted = await p.run<{ particles: number }>(DEMO, 'ready', '#fluid');
     expect(restarted.particles).toBeGreaterThan(500);
-    const before = await p.run<number>(DEMO, 'steps', '#fluid');
-    await p.run(DEMO, 'frames', '#fluid', 3);
-    expect(await p.run<number>(DEMO, 'steps', '#fluid')).toBeGreaterThan(before);
+    expect(await p.run<boolean>(DEMO, 'stepsAdvance', '#fluid', 3)).toBe(true);
   });
-
 });
 
 describe('Restart', () => {

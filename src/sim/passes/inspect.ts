@@ -1,6 +1,7 @@
 import { SOLVERS, type Solver } from '../../physics/solvers.ts';
 import { ACCELERATION_TERMS, type AccelerationTerm } from '../../physics/pair-terms/index.ts';
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
+import { stagedBytes } from '../../gpu/readback.ts';
 import type { StepFeatures } from '../features.ts';
 import { INSPECTION } from '../uniforms.ts';
 import { KernelVariants } from '../variants.ts';
@@ -163,9 +164,7 @@ export class InspectPass implements SimStage {
     const staging = this.staging;
     return async () => {
       try {
-        await staging.mapAsync(GPUMapMode.READ);
-        const bytes = staging.getMappedRange().slice(0);
-        staging.unmap();
+        const bytes = await stagedBytes(staging);
         return decodeInspection(bytes.slice(0, INSPECTION.size), new Uint32Array(bytes, INSPECTION.size));
       } finally {
         this.busy = false;

@@ -1,5 +1,6 @@
 import type { BufferRegistry } from '../../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../../gpu/profiler.ts';
+import { stagedBytes } from '../../gpu/readback.ts';
 import { ComputeKernel } from '../kernel.ts';
 import { computePass, type SimResources } from '../stage.ts';
 import { STEP_STATE } from '../uniforms.ts';
@@ -85,9 +86,7 @@ export class StatsPass {
     this.encoded = false;
     this.pending = true;
     try {
-      await this.readback.mapAsync(GPUMapMode.READ);
-      const bytes = this.readback.getMappedRange().slice(0);
-      this.readback.unmap();
+      const bytes = await stagedBytes(this.readback);
       const f = new Float32Array(bytes, 0, 4);
       const u = new Uint32Array(bytes, 0, 4);
       return { maxSpeed: f[0], maxCompression: f[1], meanDeviation: f[2], nonFinite: u[3], step: decodeStepState(bytes.slice(16)) };
