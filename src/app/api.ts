@@ -37,12 +37,35 @@ export interface FluidHandle {
   readonly app: FluidApp;
 }
 
+/** What a value is, in words for a message: null, an array, an element's tag, or its type. */
+function described(value: unknown): string {
+  if (value === null) return 'null';
+  if (Array.isArray(value)) return 'an array';
+  if (typeof Element !== 'undefined' && value instanceof Element) return `a <${value.tagName.toLowerCase()}> element`;
+  return typeof value;
+}
+
+/** The message for a canvas or options argument createFluid cannot use, or null. */
+function wrongArgument(canvas: unknown, options: unknown): string | null {
+  if (typeof HTMLCanvasElement === 'undefined' || !(canvas instanceof HTMLCanvasElement))
+    return `createFluid: the first argument must be a <canvas> element (HTMLCanvasElement) to draw into, got ${described(canvas)}`;
+  if (options !== undefined && (typeof options !== 'object' || options === null || Array.isArray(options)))
+    return `createFluid: options must be an object ({ params, pointer }) or left out, got ${described(options)}`;
+  return null;
+}
+
 /**
  * Starts a simulation in `canvas`. Rejects with a message a user can act on when WebGPU is missing,
  * the device cannot hold the particle count, or a pass fails to build. Several calls on one page
  * share one GPU device.
  */
 export async function createFluid(canvas: HTMLCanvasElement, options: CreateFluidOptions = {}): Promise<FluidHandle> {
+  // Plain JavaScript has no types to stop a wrong argument: each is named before anything uses it.
+  const wrong = wrongArgument(canvas, options);
+  if (wrong) {
+    console.error(wrong);
+    throw new TypeError(wrong);
+  }
   const p: unknown = options.params;
   if (p !== undefined && typeof p !== 'string' && (typeof p !== 'object' || p === null || Array.isArray(p))) {
     const message = `createFluid: options.params must be an object of parameter values or a query string, got ${Array.isArray(p) ? 'an array' : p === null ? 'null' : typeof p} (${String(p)})`;

@@ -334,6 +334,13 @@ export class SphFluidElement extends HTMLElement {
   }
 }
 
+declare global {
+  // document.querySelector('sph-fluid'), createElement('sph-fluid') and the like are typed as the element.
+  interface HTMLElementTagNameMap {
+    'sph-fluid': SphFluidElement;
+  }
+}
+
 export function defineSphFluid(name = ELEMENT_NAME): void {
   if (!customElements.get(name)) customElements.define(name, SphFluidElement);
 }

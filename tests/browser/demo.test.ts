@@ -122,6 +122,21 @@ describe('programmatic API', () => {
   });
 });
 
+describe('createFluid with arguments it cannot use', () => {
+  const page = usePage('/tests/browser/pages/blank.html');
+
+  it('rejects a missing canvas, a <div> and options = null at once, naming the argument and what it must be', async () => {
+    const messages = await page().run<string[]>(FIXTURE, 'apiWrongArguments');
+    expect(messages).toEqual([
+      'TypeError: createFluid: the first argument must be a <canvas> element (HTMLCanvasElement) to draw into, got null',
+      'TypeError: createFluid: the first argument must be a <canvas> element (HTMLCanvasElement) to draw into, got a <div> element',
+      'TypeError: createFluid: options must be an object ({ params, pointer }) or left out, got null',
+    ]);
+    // Each is reported in the console too (console.error: the page's errors, taken here).
+    expect(page().errors.splice(0).filter((e) => e.includes('createFluid:')).length).toBe(3);
+  });
+});
+
 describe('errors the user can act on', () => {
   const noGpu = usePage('/tests/browser/pages/blank.html');
 

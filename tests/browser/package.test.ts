@@ -29,6 +29,11 @@ const TYPE_CHECKS_TS = `import { createFluid } from '${NAME}';
 // untyped import would accept anything).
 // @ts-expect-error params takes parameter values or a query string, not a number
 export const wrongOptions = (canvas: HTMLCanvasElement) => createFluid(canvas, { params: 42 });
+
+// The tag is typed: querySelector('sph-fluid') is the element, with its API.
+export const typedElement = () => document.querySelector('sph-fluid')?.setParams({ k: 400 });
+// @ts-expect-error setParams takes parameter values, not a number
+export const wrongElementCall = () => document.querySelector('sph-fluid')?.setParams(5);
 `;
 
 const INDEX_HTML = `<!doctype html>
