@@ -4,6 +4,8 @@ import type { FluidApp } from './fluid-app.ts';
 import type { FluidAppEvents, FrameStats } from './app-events.ts';
 import { describeStartFailure, idleChangeNotes, launchApp, resolveValues } from './launch.ts';
 import { attachPointer } from './pointer.ts';
+import { exportParticles } from './particle-export.ts';
+import type { ParticleFileFormat } from './particle-files.ts';
 
 export interface CreateFluidOptions {
   /** Parameter values (the same names and checks as the URL parameters), or a query string. */
@@ -27,6 +29,11 @@ export interface FluidHandle {
   readonly isRunning: boolean;
   /** Subscribes to 'stats', 'change', 'error', 'reset', 'pass' or 'inspection'; returns an unsubscribe function. */
   on<K extends keyof FluidAppEvents>(event: K, listener: (payload: FluidAppEvents[K]) => void): () => void;
+  /**
+   * The particles of the current step as a file (PLY binary, CSV, or VTK PolyData for ParaView):
+   * position, velocity, density, pressure and id of each (src/app/particle-files.ts).
+   */
+  export(format: ParticleFileFormat): Promise<Blob>;
   /** Stops the frame loop and frees every GPU buffer and texture of this instance. */
   destroy(): void;
   /** Live GPU buffers of this instance (0 after destroy). */
@@ -94,6 +101,7 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
     pause: () => app.pause(),
     step: (count = 1) => app.step(count),
     stepPass: () => app.stepPass(),
+    export: (format) => exportParticles(app.simulation, app.params, format),
     reset: () => app.reset(),
     setParams: async (changes) => {
       const errors = await app.setParams(changes);

@@ -2,6 +2,7 @@ import type { ParamKey } from '../params/schema.ts';
 import { paramApplies } from '../params/applicability.ts';
 import { SCENES } from '../scenes/catalog.ts';
 import type { FluidApp } from './fluid-app.ts';
+import type { ParticleFileFormat } from './particle-files.ts';
 import { ControlPanel } from './panel.ts';
 import { NARROW_WIDTH } from './styles.ts';
 
@@ -13,6 +14,8 @@ export interface ElementActions {
   step(): void;
   reset(): void;
   copyLink(): void;
+  /** Downloads the current step's particles in `format`. */
+  download(format: ParticleFileFormat): void;
   /** Says, briefly over the canvas, what the next click will do. */
   hint(text: string): void;
 }
@@ -44,6 +47,7 @@ export class ElementControls {
       reset: () => actions.reset(),
       resetCamera: () => app.resetCamera(),
       copyLink: () => actions.copyLink(),
+      download: (format) => actions.download(format),
       pick: () => {
         this.pickArmed = true;
         actions.hint('click a particle to inspect it (or Alt+click at any time)');

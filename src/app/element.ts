@@ -10,6 +10,9 @@ import { ElementReadouts } from './element-readouts.ts';
 import { attachPointer } from './pointer.ts';
 import { onDeviceLost } from './shared-gpu.ts';
 import { ELEMENT_CSS } from './styles.ts';
+import { exportParticles, particleDownload } from './particle-export.ts';
+import type { ParticleFileFormat } from './particle-files.ts';
+import { errorText } from './error-text.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
 
@@ -150,6 +153,12 @@ export class SphFluidElement extends HTMLElement {
     return errors;
   }
 
+  /** The particles of the current step as a file (PLY, CSV or VTK PolyData; src/app/particle-files.ts). */
+  export(format: ParticleFileFormat): Promise<Blob> {
+    if (!this.app) return Promise.reject(new Error('export: the simulation is not running'));
+    return exportParticles(this.app.simulation, this.app.params, format);
+  }
+
   /** A link that reproduces the current setup. */
   link(base = location.href): string {
     if (!this.app) return base;
@@ -233,6 +242,7 @@ export class SphFluidElement extends HTMLElement {
         step: () => this.step(),
         reset: () => void this.reset(),
         copyLink: () => void this.copyLink(),
+        download: (format) => void this.download(format),
         hint,
       }),
       app.events.on('stats', (s) => {
@@ -277,6 +287,22 @@ export class SphFluidElement extends HTMLElement {
   private showWarning(w: AppWarning): void {
     this.messages.warning(w);
     this.dispatch('sph-warning', w);
+  }
+
+  /** Saves the current step's particles as a file the browser downloads. */
+  private async download(format: ParticleFileFormat): Promise<void> {
+    const app = this.app;
+    if (!app) return;
+    try {
+      const { blob, name } = await particleDownload(app.simulation, app.params, format);
+      const anchor = document.createElement('a');
+      anchor.href = URL.createObjectURL(blob);
+      anchor.download = name;
+      anchor.click();
+      setTimeout(() => URL.revokeObjectURL(anchor.href), 0);
+    } catch (error) {
+      this.messages.error(`The particles could not be exported: ${errorText(error)}`);
+    }
   }
 
   private async copyLink(): Promise<void> {

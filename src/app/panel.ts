@@ -1,6 +1,7 @@
 import GUI, { type Controller, type NumberController } from 'lil-gui';
 import { formatNumber } from '../params/format.ts';
 import { PARAMS, PARAM_KEYS, type ParamGroup, type ParamKey, type ParamSpec, type ParamValues } from '../params/schema.ts';
+import { PARTICLE_FILE_FORMATS, PARTICLE_FILE_LABELS, type ParticleFileFormat } from './particle-files.ts';
 
 const GROUP_TITLES: Record<ParamGroup, string> = { scene: 'Scene', fluid: 'Fluid', time: 'Time stepping', render: 'Rendering', page: 'Page' };
 
@@ -11,6 +12,7 @@ export interface PanelActions {
   reset(): void;
   resetCamera(): void;
   copyLink(): void;
+  download(format: ParticleFileFormat): void;
   /** Arms the next click on the canvas to pick a particle to inspect. */
   pick(): void;
 }
@@ -34,6 +36,8 @@ export class ControlPanel {
     this.gui.add(this.model, 'reset').name('reset (R)');
     this.gui.add(this.model, 'resetCamera').name('reset camera');
     this.gui.add(this.model, 'copyLink').name('copy link to this setup');
+    const files = this.gui.addFolder('download the particles').close();
+    for (const format of PARTICLE_FILE_FORMATS) files.add({ [format]: () => actions.download(format) }, format).name(PARTICLE_FILE_LABELS[format]);
     this.gui.add(this.model, 'pick').name('inspect a particle (Alt+click)');
     const folders = new Map<ParamGroup, GUI>();
     for (const key of PARAM_KEYS) {

@@ -1,3 +1,5 @@
+import { solverOf } from '../physics/parameters.ts';
+import { equationOfState } from '../physics/state-equation.ts';
 import type { Simulation } from './simulation.ts';
 import { stagedBytes } from '../gpu/readback.ts';
 import { DfsphBuffers } from './solvers/dfsph-buffers.ts';
@@ -83,6 +85,11 @@ export async function readGrid(sim: Simulation): Promise<GridReadback> {
   };
 }
 
+/** Component c of PBF's (λ, ρ, Σλ, p) per particle. */
+function pbfComponent(values: Float32Array, c: number, count: number): Float32Array {
+  return new Float32Array(count).map((_, i) => values[4 * i + c]);
+}
+
 function dfsphBuffersOf(sim: Simulation, what: string): DfsphBuffers {
   const buffers = sim.gpu.solver;
   if (!(buffers instanceof DfsphBuffers)) throw new Error(`${what}: the solver is not DFSPH`);
@@ -98,9 +105,12 @@ export async function readDfsphPressure(sim: Simulation): Promise<Float32Array> 
   const dfsph = dfsphBuffersOf(sim, 'readDfsphPressure');
   const { device, particles } = sim.gpu;
   const [density, warmStart] = await readBuffers(device, [particles.density, dfsph.warmStart]);
-  const rho = new Float32Array(density);
-  const stiffness = new Float32Array(warmStart);
-  return rho.map((r, i) => r * r * stiffness[2 * i + 1]).slice(0, particles.count);
+  return dfsphPressure(new Float32Array(density), new Float32Array(warmStart), particles.count);
+}
+
+/** p_i = ρ_i² S_i/dt from the densities and the warm-start buffer's (divergence, density) S/dt. */
+function dfsphPressure(density: Float32Array, warmStart: Float32Array, count: number): Float32Array {
+  return density.map((r, i) => r * r * warmStart[2 * i + 1]).slice(0, count);
 }
 
 /** DFSPH's factor α' of each particle in the last step, in `current`'s order. */
@@ -119,8 +129,37 @@ export async function readPbfMultipliers(sim: Simulation): Promise<{ lambda: Flo
   const pbf = sim.gpu.solver;
   if (!(pbf instanceof PbfBuffers)) throw new Error('readPbfMultipliers: the solver is not PBF');
   const [bytes] = await readBuffers(sim.gpu.device, [pbf.multipliers]);
-  const values = new Float32Array(bytes);
-  const count = sim.particleCount;
-  const component = (c: number) => new Float32Array(count).map((_, i) => values[4 * i + c]);
+  const component = (c: number) => pbfComponent(new Float32Array(bytes), c, sim.particleCount);
   return { lambda: component(0), density: component(1), pressure: component(3) };
+}
+
+/** The pressure an incompressible solver holds per particle (DFSPH's solves, PBF's multipliers); undefined for WCSPH, whose is its equation of state's. */
+export async function readSolverPressure(sim: Simulation): Promise<Float32Array | undefined> {
+  switch (solverOf(sim.parameters)) {
+    case 'dfsph':
+      return readDfsphPressure(sim);
+    case 'pbf':
+      return (await readPbfMultipliers(sim)).pressure;
+    default:
+      return undefined;
+  }
+}
+
+/**
+ * The state and the pressure of the same step in one readback (a frame may step between two):
+ * readState's arrays, and each particle's pressure [Pa] as its solver applied it (DFSPH's and
+ * PBF's their own, WCSPH's its equation of state's, src/physics/state-equation.ts).
+ */
+export async function readStateAndPressure(sim: Simulation): Promise<ParticleReadback & { readonly pressure: Float32Array }> {
+  const { device, particles: p, stepState, solver } = sim.gpu;
+  const own = solver instanceof DfsphBuffers ? solver.warmStart : solver instanceof PbfBuffers ? solver.multipliers : undefined;
+  const [positions, velocities, ids, density, step, solverBytes] = await readBuffers(device, [p.current.positions, p.current.velocities, p.current.ids, p.density, stepState, ...(own ? [own] : [])]);
+  const rho = new Float32Array(density);
+  const pressure =
+    solver instanceof DfsphBuffers
+      ? dfsphPressure(rho, new Float32Array(solverBytes), p.count)
+      : solver instanceof PbfBuffers
+        ? pbfComponent(new Float32Array(solverBytes), 3, p.count)
+        : rho.map((r) => equationOfState(r, sim.parameters));
+  return { count: p.count, positions: new Float32Array(positions), velocities: new Float32Array(velocities), ids: new Uint32Array(ids), density: rho, step: sim.observe(decodeStepState(step)), pressure };
 }

@@ -6,7 +6,7 @@ import { solverOfSetting, type RunSetting, type ValidationCase } from './plan.ts
 import { columnPeriod, compareWithExperiment, hydrostaticError, runSurgeFront, stillDepth, surgeFront, type HydrostaticError, type ParticleSample } from './metrics.ts';
 import { median } from './statistics.ts';
 import { blowUpSpeed } from '../physics/timestep.ts';
-import { readDfsphPressure, readPbfMultipliers, readState } from '../sim/probe.ts';
+import { readSolverPressure, readState } from '../sim/probe.ts';
 
 /**
  * The accuracy/cost sweep of the report (npm run report, bench.html): each run simulates one
@@ -48,17 +48,6 @@ export const CASE_DURATION: Record<ValidationCase, number> = { 'dam-break': 0.18
 const CASE_SETTINGS: Record<ValidationCase, Partial<ParamValues>> = { 'dam-break': {}, hydrostatic: { viscosity: 0.5 } };
 
 
-/** The pressure an incompressible solver holds per particle (DFSPH's solves, PBF's multipliers); undefined for WCSPH, whose is its equation of state's. */
-async function solverPressure(sim: Simulation): Promise<Float32Array | undefined> {
-  switch (sim.parameters.solver ?? 'wcsph') {
-    case 'dfsph':
-      return readDfsphPressure(sim);
-    case 'pbf':
-      return (await readPbfMultipliers(sim)).pressure;
-    default:
-      return undefined;
-  }
-}
 
 export async function runValidation(device: GPUDevice, setting: RunSetting, progress?: (fraction: number) => void): Promise<RunResult> {
   const values: ParamValues = {
@@ -117,7 +106,7 @@ export async function runValidation(device: GPUDevice, setting: RunSetting, prog
     }
     stable = finite && maxSpeed < speedLimit && state.step.nonFinite === 0;
     if (setting.case === 'dam-break') curve.push({ t: time, x: runSurgeFront({ ...state, stride: 4 }, p, time) });
-    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4, pressure: await solverPressure(sim) });
+    else if (time >= averageFrom) tankSamples.push({ ...state, stride: 4, pressure: await readSolverPressure(sim) });
     progress?.(Math.min(1, time / duration));
   }
   let error: number | null = null;

@@ -122,6 +122,21 @@ describe('programmatic API', () => {
   });
 });
 
+describe('export', () => {
+  const page = usePage('/tests/browser/pages/blank.html');
+
+  // The files hold the GPU's float32 values: read back, they equal the state of the same step exactly.
+  it.each(['wcsph', 'dfsph', 'pbf'])('PLY, CSV and VTP of a %s step read back equal to the GPU state, particle by particle', async (solver) => {
+    const r = await page().run<{ formats: Record<string, { count: number; type: string; maxDifference: number; idsMatch: boolean }>; count: number }>(FIXTURE, 'exportRoundTrip', `scene=dam-break&particles=1024&solver=${solver}&stats=0`);
+    expect(r.count).toBeGreaterThan(500);
+    expect(r.formats).toEqual({
+      ply: { count: r.count, type: 'application/octet-stream', maxDifference: 0, idsMatch: true },
+      csv: { count: r.count, type: 'text/csv', maxDifference: 0, idsMatch: true },
+      vtp: { count: r.count, type: 'application/xml', maxDifference: 0, idsMatch: true },
+    });
+  });
+});
+
 describe('createFluid with arguments it cannot use', () => {
   const page = usePage('/tests/browser/pages/blank.html');
 
