@@ -1,12 +1,13 @@
 /**
  * npm run shot -- --scene dam-break --time 0.4 --view final --out shot.png   (or --steps 300)
  *                 [--width 1280 --height 720] [--yaw 0.4 --pitch 0.3 --distance 0.5 --fov 0.8]
- *                 [--<any parameter> value, e.g. --particles 32768 --k 400] [--gpu]
+ *                 [--<any parameter> value, e.g. --particles 32768 --k 400] [--export particles.ply|.csv|.vtp] [--gpu]
  *
  * Renders a still headless (SwiftShader unless --gpu), deterministically: seeded fill, a fixed
  * number of steps (--steps) or steps up to a simulated time (--time, in seconds of the GPU's clock,
  * ending within one step past it), then one frame. Parameters are the URL parameters, checked the
- * same way.
+ * same way. --export also writes the last step's particles (PLY, CSV or VTK PolyData, by the
+ * file's extension).
  */
 import { writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
@@ -15,8 +16,9 @@ import { checkValue, checkValues, isParamKey } from '../src/params/validate.ts';
 import { sceneDefaults } from '../src/scenes/setup.ts';
 import { parseArgs, runInHeadlessPage } from '../bench/lib/headless.ts';
 import type { ShotRequest, ShotResult } from './browser/shot.ts';
+import { PARTICLE_FILE_FORMATS, type ParticleFileFormat } from '../src/app/particle-files.ts';
 
-const TOOL_FLAGS = new Set(['steps', 'time', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu']);
+const TOOL_FLAGS = new Set(['steps', 'time', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu', 'export']);
 
 function fail(message: string): never {
   console.error(`shot: ${message}`);
@@ -54,6 +56,12 @@ const request: ShotRequest = {
   camera,
 };
 const out = String(args.get('out') ?? 'shot.png');
+const exportPath = args.has('export') ? String(args.get('export')) : undefined;
+if (exportPath !== undefined) {
+  const format = exportPath.split('.').pop() as ParticleFileFormat;
+  if (!PARTICLE_FILE_FORMATS.includes(format)) fail(`--export ${exportPath}: the file's extension names the format, one of ${PARTICLE_FILE_FORMATS.map((f) => `.${f}`).join(', ')}`);
+  request.export = format;
+}
 
 console.log(`shot: ${values.scene}, ${time !== undefined ? `to t = ${time} s` : `${request.steps} steps`}, view ${values.view}, ${request.width}×${request.height} → ${out}`);
 console.log(`shot: parameters accept the URL names; e.g. --k takes ${describeRange('k')}`);
@@ -67,4 +75,8 @@ const { result } = await runInHeadlessPage<ShotResult>({
 const png = new PNG({ width: request.width, height: request.height });
 png.data = Buffer.from(result.rgba, 'base64');
 writeFileSync(out, PNG.sync.write(png));
+if (exportPath !== undefined && result.exported !== undefined) {
+  writeFileSync(exportPath, Buffer.from(result.exported, 'base64'));
+  console.log(`shot: wrote ${exportPath} (the particles of the last step)`);
+}
 console.log(`shot: wrote ${out} (${result.particles.toLocaleString('en')} particles, ${result.steps} steps, t = ${result.simTime.toFixed(4)} s, ${result.adapter})`);

@@ -9,6 +9,8 @@ import { buildScene } from '../../src/scenes/setup.ts';
 import { Simulation } from '../../src/sim/simulation.ts';
 import { frameInputs } from '../../src/app/frame-inputs.ts';
 import { readStepState } from '../../src/sim/probe.ts';
+import { exportParticles } from '../../src/app/particle-export.ts';
+import type { ParticleFileFormat } from '../../src/app/particle-files.ts';
 
 export interface ShotRequest {
   values: ParamValues;
@@ -19,6 +21,8 @@ export interface ShotRequest {
   width: number;
   height: number;
   camera: Partial<OrbitPose>;
+  /** Also the particles of the last step as a file (src/app/particle-files.ts). */
+  export?: ParticleFileFormat;
 }
 
 export interface ShotResult {
@@ -27,6 +31,8 @@ export interface ShotResult {
   simTime: number;
   steps: number;
   adapter: string;
+  /** The exported file, base64, when one was asked for. */
+  exported?: string;
 }
 
 export async function renderShot(request: ShotRequest): Promise<ShotResult> {
@@ -62,7 +68,8 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   renderer.encode(encoder, target.createView(), frameInputs(sim, setup.params, new OrbitCamera(pose).matrices(request.width / request.height)));
   device.queue.submit([encoder.finish()]);
   const rgba = toBase64(await readTexture(device, target, 4));
-  const result = { rgba, particles: sim.particleCount, simTime: clock.time, steps: sim.steps, adapter: adapterLabel(gpu.adapterDescription) };
+  const exported = request.export ? toBase64(new Uint8Array(await (await exportParticles(sim, v, request.export)).arrayBuffer())) : undefined;
+  const result = { rgba, particles: sim.particleCount, simTime: clock.time, steps: sim.steps, adapter: adapterLabel(gpu.adapterDescription), exported };
   target.destroy();
   renderer.destroy();
   sim.destroy();

@@ -167,6 +167,12 @@ describe('first use: <sph-fluid> in a page', () => {
     expect(r.overlayFraction).toBeLessThan(0.05);
   });
 
+  it('npm run shot -- --export writes the last step\'s particles', async () => {
+    const r = await page().run<{ particles: number; exported: number; finite: boolean }>(FIXTURE, 'shotExport');
+    expect(r.exported).toBe(r.particles);
+    expect(r.finite).toBe(true);
+  });
+
   it('npm run shot -- --time runs to the simulated time, not a step count', async () => {
     const r = await page().run<{ simTime: number; steps: number; maxDt: number }>(FIXTURE, 'shotToTime', 0.03);
     console.log(`shot --time 0.03: t = ${r.simTime} s after ${r.steps} steps`);
