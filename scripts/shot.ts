@@ -14,8 +14,8 @@ import { PNG } from 'pngjs';
 import { describeRange } from '../src/params/schema.ts';
 import { checkValue, checkValues, isParamKey } from '../src/params/validate.ts';
 import { sceneDefaults } from '../src/scenes/setup.ts';
-import { parseArgs, runInHeadlessPage } from '../bench/lib/headless.ts';
-import type { ShotRequest, ShotResult } from './browser/shot.ts';
+import { parseArgs, withHeadlessPage } from '../bench/lib/headless.ts';
+import type { ShotProgress, ShotRequest, ShotResult } from './browser/shot.ts';
 import { PARTICLE_FILE_FORMATS, type ParticleFileFormat } from '../src/app/particle-files.ts';
 
 const TOOL_FLAGS = new Set(['steps', 'time', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu', 'export']);
@@ -65,12 +65,20 @@ if (exportPath !== undefined) {
 
 console.log(`shot: ${values.scene}, ${time !== undefined ? `to t = ${time} s` : `${request.steps} steps`}, view ${values.view}, ${request.width}×${request.height} → ${out}`);
 console.log(`shot: parameters accept the URL names; e.g. --k takes ${describeRange('k')}`);
-const { result } = await runInHeadlessPage<ShotResult>({
-  pagePath: '/scripts/headless/page.html',
-  modulePath: '/scripts/browser/shot.ts',
-  exportName: 'renderShot',
-  arg: request,
-  gpu: args.has('gpu'),
+// The run advances in page calls of at most ADVANCE_S of stepping each, with progress, so that a
+// long run on a slow machine never meets the browser protocol's timeout; a call that moves the
+// clock and the step count not at all ends the run with the reason.
+const ADVANCE_S = 20;
+const SHOT_MODULE = '/scripts/browser/shot.ts';
+const result = await withHeadlessPage({ pagePath: '/scripts/headless/page.html', gpu: args.has('gpu') }, async (call) => {
+  let progress = await call<ShotProgress>(SHOT_MODULE, 'startShot', request);
+  while (!progress.finished) {
+    const before = progress;
+    progress = await call<ShotProgress>(SHOT_MODULE, 'advanceShot', ADVANCE_S);
+    if (!progress.finished && progress.steps === before.steps) fail(`the run stopped at step ${progress.steps}, t = ${progress.simTime} s: no step ran in ${ADVANCE_S} s`);
+    if (!progress.finished && request.time !== undefined && progress.simTime <= before.simTime) fail(`the simulated time does not advance (t = ${progress.simTime} s after ${progress.steps} steps): the time step is 0 or the state is not finite`);
+  }
+  return call<ShotResult>(SHOT_MODULE, 'finishShot', null);
 });
 const png = new PNG({ width: request.width, height: request.height });
 png.data = Buffer.from(result.rgba, 'base64');

@@ -35,29 +35,76 @@ export interface ShotResult {
   exported?: string;
 }
 
-export async function renderShot(request: ShotRequest): Promise<ShotResult> {
+/** A shot in progress in the page, between the page calls that advance it. */
+interface ShotRun {
+  readonly request: ShotRequest;
+  readonly gpu: Awaited<ReturnType<typeof acquireGpu>>;
+  readonly setup: ReturnType<typeof buildScene>;
+  readonly sim: Simulation;
+  clock: Awaited<ReturnType<typeof readStepState>>;
+  done: number;
+}
+
+let current: ShotRun | undefined;
+
+/** Where a shot stands after a page call: whether its steps are done, and how far it got. */
+export interface ShotProgress {
+  readonly finished: boolean;
+  readonly steps: number;
+  readonly simTime: number;
+}
+
+/** Builds the scene and its simulation for `request` (the steps follow in advanceShot calls). */
+export async function startShot(request: ShotRequest): Promise<ShotProgress> {
+  current?.sim.destroy();
   const gpu = await acquireGpu(navigator.gpu);
-  const { device } = gpu;
   const v = request.values;
   const setup = buildScene(v.scene, v);
-  const sim = await Simulation.create(device, { params: setup.params, positions: setup.positions, sort: v.sort, index: v.index });
+  const sim = await Simulation.create(gpu.device, { params: setup.params, positions: setup.positions, sort: v.sort, index: v.index });
   // --inspect: the inspect pass runs in each batch's last step, and the frame draws its overlay.
   if (v.inspect >= 0) await sim.setInspected(v.inspect);
+  current = { request, gpu, setup, sim, clock: await readStepState(sim), done: 0 };
+  return progress(current);
+}
+
+function progress(run: ShotRun): ShotProgress {
+  const { request, clock, done } = run;
+  const finished = done >= request.steps || (request.time !== undefined && clock.time >= request.time);
+  return { finished, steps: done, simTime: clock.time };
+}
+
+/**
+ * Steps the shot for at most `seconds` of wall time (whole batches, each waited for), so that no
+ * page call runs long enough for a protocol timeout: a long run is many calls, each with progress.
+ */
+export async function advanceShot(seconds: number): Promise<ShotProgress> {
+  const run = current;
+  if (!run) throw new Error('advanceShot: no shot started (startShot first)');
+  const { request, setup, sim } = run;
   const batch = 50;
-  let clock = await readStepState(sim);
-  for (let done = 0; done < request.steps; ) {
-    let n = Math.min(batch, request.steps - done);
-    if (request.time !== undefined) {
-      if (clock.time >= request.time) break;
+  const until = performance.now() + 1000 * seconds;
+  while (!progress(run).finished && performance.now() < until) {
+    let n = Math.min(batch, request.steps - run.done);
+    if (request.time !== undefined)
       // No step is longer than `dt` (the fixed step, or the adaptive one's maximum), so this many
       // cannot pass the target; the last is a single step: the run ends less than one step past it.
-      n = Math.min(n, Math.max(1, Math.floor((request.time - clock.time) / setup.params.timeStep)));
-    }
+      n = Math.min(n, Math.max(1, Math.floor((request.time - run.clock.time) / setup.params.timeStep)));
     sim.step(n);
-    clock = await readStepState(sim);
-    done += n;
-    console.log(request.time !== undefined ? `shot: t = ${clock.time.toFixed(4)}/${request.time} s (${done} steps)` : `shot: step ${done}/${request.steps}`);
+    run.clock = await readStepState(sim);
+    run.done += n;
+    console.log(request.time !== undefined ? `shot: t = ${run.clock.time.toFixed(4)}/${request.time} s (${run.done} steps)` : `shot: step ${run.done}/${request.steps}`);
   }
+  return progress(run);
+}
+
+/** Renders the shot's one frame (and its export, if asked for) and frees everything. */
+export async function finishShot(): Promise<ShotResult> {
+  const run = current;
+  if (!run) throw new Error('finishShot: no shot started (startShot first)');
+  current = undefined;
+  const { request, gpu, setup, sim, clock } = run;
+  const { device } = gpu;
+  const v = request.values;
   const format: GPUTextureFormat = 'rgba8unorm';
   const renderer = await Renderer.create(device, format, renderSettings(v, setup));
   renderer.resize(request.width, request.height);
@@ -75,4 +122,11 @@ export async function renderShot(request: ShotRequest): Promise<ShotResult> {
   sim.destroy();
   device.destroy();
   return result;
+}
+
+/** The whole shot in one call (tests, which run short ones). */
+export async function renderShot(request: ShotRequest): Promise<ShotResult> {
+  await startShot(request);
+  while (!(await advanceShot(30)).finished);
+  return finishShot();
 }
