@@ -3,7 +3,7 @@ import type { ParamValues } from '../params/schema.ts';
 import { OrbitCamera, framingPose, type OrbitPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
 import { renderSettings } from '../scenes/render-settings.ts';
-import { buildScene, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
+import { buildScene, buildSceneSliced, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { SceneDescriptor } from '../scenes/types.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { AppWarning, FluidAppEvents } from './app-events.ts';
@@ -12,6 +12,7 @@ import { fixedTimeStepWarning } from './cfl-warning.ts';
 import { Emitter } from './emitter.ts';
 import { errorText } from './error-text.ts';
 import { RunState } from './run-state.ts';
+import type { StartProgress } from './start-progress.ts';
 import { StepScheduler } from './step-scheduler.ts';
 
 /**
@@ -50,16 +51,18 @@ export class AppCore {
     this.run = new RunState(setup.params);
   }
 
-  /** Builds the scene of `values` and the simulation and renderer (drawing into `format`) for it. */
-  static async build(gpu: GpuContext, values: ParamValues, format: GPUTextureFormat): Promise<AppCore> {
-    const setup = buildScene(values.scene, values);
-    const simulation = await Simulation.create(gpu.device, {
-      params: setup.params,
-      positions: setup.positions,
-      sort: values.sort,
-      index: values.index,
-      interaction: pushCompiledIn(setup.scene, values),
-    });
+  /**
+   * Builds the scene of `values` and the simulation and renderer (drawing into `format`) for it.
+   * The fill and the upload run in slices that leave the main thread to the page between them;
+   * `onProgress` hears how far they got.
+   */
+  static async build(gpu: GpuContext, values: ParamValues, format: GPUTextureFormat, onProgress?: (progress: StartProgress) => void): Promise<AppCore> {
+    const setup = await buildSceneSliced(values.scene, values, (fraction) => onProgress?.({ stage: 'filling', particles: values.particles, fraction }));
+    const simulation = await Simulation.create(
+      gpu.device,
+      { params: setup.params, positions: setup.positions, sort: values.sort, index: values.index, interaction: pushCompiledIn(setup.scene, values) },
+      onProgress,
+    );
     const renderer = await Renderer.create(gpu.device, format, renderSettings(values, setup));
     return new AppCore(gpu, simulation, renderer, values, setup);
   }

@@ -40,6 +40,16 @@ export class CenterCard {
     this.element.hidden = false;
   }
 
+  /**
+   * Shows a busy card with `text`, or where one is shown already changes only its text: a start's
+   * progress changes many times a second, and a spinner made anew each time would never turn.
+   */
+  progress(text: string): void {
+    const body = !this.element.hidden && this.card.dataset.busy === 'true' ? this.card.querySelector('.sph-card-text') : null;
+    if (body?.lastChild?.nodeType === Node.TEXT_NODE) body.lastChild.textContent = text;
+    else this.show({ text, busy: true });
+  }
+
   hide(): void {
     this.element.hidden = true;
     this.card.replaceChildren();

@@ -7,6 +7,7 @@ import { CenterCard, Hint } from './card.ts';
 import { describeStartFailure, idleChangeNotes } from './launch.ts';
 import { MessageList, type MessageAction } from './messages.ts';
 import { slowDeviceSuggestion } from './slow-device.ts';
+import { startProgressText, type StartProgress } from './start-progress.ts';
 
 /**
  * What the <sph-fluid> element tells the user in words: the message list (warnings, errors and
@@ -54,6 +55,11 @@ export class ElementMessages {
     this.notes(notes);
     if (reducedMotion) this.list.show('Started paused because the system asks for reduced motion; press play to run.', { severity: 'info', console: false });
     this.card.show({ text: 'compiling shaders…', busy: true });
+  }
+
+  /** How far the start has got, on the card. */
+  progress(p: StartProgress): void {
+    this.card.progress(startProgressText(p));
   }
 
   started(): void {

@@ -204,7 +204,7 @@ export class SphFluidElement extends HTMLElement {
     let lostWhileStarting: string | undefined;
     const stopWatching = onDeviceLost((message) => (lostWhileStarting ??= message));
     try {
-      this.app = await launchApp(this.canvas, values);
+      this.app = await launchApp(this.canvas, values, (p) => this.messages.progress(p));
       this.messages.started();
     } catch (error) {
       stopWatching();

@@ -16,6 +16,7 @@ import { applyInspect, changeParams } from './param-apply.ts';
 import { pickParticle } from './pick.ts';
 import type { Ray, SimulationPace } from './push-geometry.ts';
 import { readState } from '../sim/probe.ts';
+import type { StartProgress } from './start-progress.ts';
 
 /**
  * One simulation with its renderer in one canvas: the page, the custom element and the
@@ -43,9 +44,10 @@ export class FluidApp {
     this.renderer = core.renderer;
   }
 
-  static async create(canvas: HTMLCanvasElement, gpu: GpuContext, values: ParamValues): Promise<FluidApp> {
+  /** Starts the app of `values` in `canvas`; `onProgress` hears how far the start has got (src/app/start-progress.ts). */
+  static async create(canvas: HTMLCanvasElement, gpu: GpuContext, values: ParamValues, onProgress?: (progress: StartProgress) => void): Promise<FluidApp> {
     const { context, format } = canvasContext(canvas, gpu);
-    const core = await AppCore.build(gpu, values, format);
+    const core = await AppCore.build(gpu, values, format, onProgress);
     const app = new FluidApp(canvas, core, new FrameEncoder(core, canvas, context));
     // The statistics reduction also feeds the NaN guard and the dt estimate: always built.
     await core.simulation.readouts.enableStats();

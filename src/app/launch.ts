@@ -9,6 +9,7 @@ import { idleValueNotes } from '../params/applicability.ts';
 import { FluidApp } from './fluid-app.ts';
 import { sharedGpu } from './shared-gpu.ts';
 import { errorText } from './error-text.ts';
+import type { StartProgress } from './start-progress.ts';
 
 /**
  * The values an instance starts with: the scene's defaults, then the embedding page's defaults,
@@ -52,7 +53,8 @@ export function describeStartFailure(error: unknown): string {
   return `The simulation could not start: ${errorText(error)}`;
 }
 
-export async function launchApp(canvas: HTMLCanvasElement, values: ParamValues): Promise<FluidApp> {
+/** Starts the app of `values` on the shared device; `onProgress` hears how far the start has got (the fill, the upload, the shaders). */
+export async function launchApp(canvas: HTMLCanvasElement, values: ParamValues, onProgress?: (progress: StartProgress) => void): Promise<FluidApp> {
   const gpu = await sharedGpu();
-  return FluidApp.create(canvas, gpu, values);
+  return FluidApp.create(canvas, gpu, values, onProgress);
 }

@@ -1,5 +1,6 @@
 import type { Box, Vec3 } from './vec.ts';
 import { mulberry32 } from './random.ts';
+import { runNow, type Sliced } from './sliced.ts';
 
 /** A region of fluid at rest: a box, or a ball. */
 export type FluidShape = ({ readonly kind: 'box' } & Box) | { readonly kind: 'ball'; readonly center: Vec3; readonly radius: number };
@@ -36,6 +37,18 @@ function compressedHeight(y: number, y0: number, top: number, h: HydrostaticStar
   return y0 + Math.log((1 + r * (top - y0)) / (1 + r * (top - y))) / r;
 }
 
+/** Lattice points per axis of a shape's bounding box at spacing s. */
+function latticeDims(box: Box, spacing: number): [number, number, number] {
+  const n = (a: number) => Math.max(0, Math.floor((box.max[a] - box.min[a]) / spacing + 1e-6));
+  return [n(0), n(1), n(2)];
+}
+
+/** Whether lattice point (i, j, k) of a ball's bounding box `box` lies in the ball: the one test the fill and the count share. */
+function inBall(ball: { readonly center: Vec3; readonly radius: number }, box: Box, spacing: number, i: number, j: number, k: number): boolean {
+  const c = ball.center;
+  return Math.hypot(box.min[0] + (i + 0.5) * spacing - c[0], box.min[1] + (j + 0.5) * spacing - c[1], box.min[2] + (k + 0.5) * spacing - c[2]) <= ball.radius;
+}
+
 /**
  * Fills shapes with particles on a cubic lattice of spacing s, the first layer s/2 inside each face
  * of the shape's box (so a block of width a holds a/s particles and touches its walls the way the
@@ -53,35 +66,59 @@ export function fillShapes(
   jitter = 0.05,
   hydrostatic?: HydrostaticStart,
 ): Float32Array {
+  return runNow(fillSlices(shapes, spacing, seed, jitter, hydrostatic));
+}
+
+/**
+ * fillShapes as a sliced job (src/physics/sliced.ts), which may pause after each row of the
+ * lattice: a few million particles take the main thread far longer than a frame.
+ */
+export function* fillSlices(
+  shapes: readonly FluidShape[],
+  spacing: number,
+  seed: number,
+  jitter = 0.05,
+  hydrostatic?: HydrostaticStart,
+): Sliced<Float32Array> {
   if (!(spacing > 0)) throw new RangeError(`particle spacing must be positive, got ${spacing}`);
   const random = mulberry32(seed);
-  const out: number[] = [];
+  const total = latticeCount(shapes, spacing);
+  const out = new Float32Array(3 * total);
+  let n = 0;
   for (const shape of shapes) {
     const box = boundsOf(shape);
-    const counts = [0, 1, 2].map((a) => Math.max(0, Math.floor((box.max[a] - box.min[a]) / spacing + 1e-6)));
+    const counts = latticeDims(box, spacing);
+    const ball = shape.kind === 'ball' ? shape : undefined;
+    const top = box.min[1] + counts[1] * spacing;
+    const lattice = [0, 0, 0];
     for (let k = 0; k < counts[2]; k++)
-      for (let j = 0; j < counts[1]; j++)
+      for (let j = 0; j < counts[1]; j++) {
+        const y = box.min[1] + (j + 0.5) * spacing;
+        // Boxes rest on something and are compressed by their weight; a ball is in free fall.
+        lattice[1] = hydrostatic && !ball ? compressedHeight(y, box.min[1], top, hydrostatic) : y;
+        lattice[2] = box.min[2] + (k + 0.5) * spacing;
         for (let i = 0; i < counts[0]; i++) {
-          const lattice = [i, j, k].map((n, a) => box.min[a] + (n + 0.5) * spacing);
-          if (shape.kind === 'ball' && Math.hypot(...lattice.map((x, a) => x - shape.center[a])) > shape.radius) continue;
-          // Boxes rest on something and are compressed by their weight; a ball is in free fall.
-          if (hydrostatic && shape.kind === 'box') lattice[1] = compressedHeight(lattice[1], box.min[1], box.min[1] + counts[1] * spacing, hydrostatic);
+          if (ball && !inBall(ball, box, spacing, i, j, k)) continue;
+          lattice[0] = box.min[0] + (i + 0.5) * spacing;
           for (let a = 0; a < 3; a++) {
             let x = lattice[a] + (random() * 2 - 1) * jitter * spacing;
             // A box's centres stay s/2 inside its faces, where the walls keep them: the jitter is
             // mirrored there. Put back on the face by the first step instead, a centre would be
             // pressed into its neighbours, which an incompressible solve turns into a velocity
             // ∝ 1/dt (DFSPH at dt ≤ 1e-4 s: 12× its energy budget).
-            if (shape.kind === 'box') {
+            if (!ball) {
               const low = box.min[a] + spacing / 2, high = box.max[a] - spacing / 2;
               if (x < low) x = 2 * low - x;
               else if (x > high) x = 2 * high - x;
             }
-            out.push(x);
+            out[3 * n + a] = x;
           }
+          n++;
         }
+        yield total > 0 ? n / total : 1;
+      }
   }
-  return new Float32Array(out);
+  return out;
 }
 
 /** How many particles fillShapes makes at spacing s (without making them). */
@@ -89,17 +126,39 @@ export function latticeCount(shapes: readonly FluidShape[], spacing: number): nu
   let n = 0;
   for (const shape of shapes) {
     const box = boundsOf(shape);
-    const counts = [0, 1, 2].map((a) => Math.max(0, Math.floor((box.max[a] - box.min[a]) / spacing + 1e-6)));
+    const counts = latticeDims(box, spacing);
     if (shape.kind === 'box') {
       n += counts[0] * counts[1] * counts[2];
       continue;
     }
-    for (let k = 0; k < counts[2]; k++)
-      for (let j = 0; j < counts[1]; j++)
-        for (let i = 0; i < counts[0]; i++) {
-          const d = [i, j, k].map((m, a) => box.min[a] + (m + 0.5) * spacing - shape.center[a]);
-          if (Math.hypot(d[0], d[1], d[2]) <= shape.radius) n++;
-        }
+    for (let k = 0; k < counts[2]; k++) for (let j = 0; j < counts[1]; j++) n += ballRowCount(shape, box, spacing, counts[0], j, k);
+  }
+  return n;
+}
+
+/**
+ * The points of lattice row (j, k) in a ball, by inBall's own test but without testing every point
+ * (the scene setup counts the lattice at many spacings): the row crosses the ball where
+ * |x − cx| ≤ w = √(r² − dy² − dz²). Points two or more spacings inside that chord are in the ball
+ * and points two or more outside it are not, by a margin of at least s² in the squared distance,
+ * which no rounding reaches; the few points near its ends are tested.
+ */
+function ballRowCount(ball: { readonly center: Vec3; readonly radius: number }, box: Box, spacing: number, nx: number, j: number, k: number): number {
+  const c = ball.center;
+  const dy = box.min[1] + (j + 0.5) * spacing - c[1];
+  const dz = box.min[2] + (k + 0.5) * spacing - c[2];
+  const w = Math.sqrt(Math.max(0, ball.radius ** 2 - dy * dy - dz * dz));
+  // Lattice index m of x: x = min + (m + 1/2)·s.
+  const lo = Math.ceil((c[0] - w - box.min[0]) / spacing - 0.5);
+  const hi = Math.floor((c[0] + w - box.min[0]) / spacing - 0.5);
+  const coreLo = Math.max(0, lo + 2);
+  const coreHi = Math.min(nx - 1, hi - 2);
+  let n = 0;
+  for (let m = Math.max(0, lo - 1), last = Math.min(nx - 1, hi + 1); m <= last; m++) {
+    if (m === coreLo && coreLo <= coreHi) {
+      n += coreHi - coreLo + 1;
+      m = coreHi;
+    } else if (inBall(ball, box, spacing, m, j, k)) n++;
   }
   return n;
 }

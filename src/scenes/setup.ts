@@ -1,4 +1,5 @@
-import { fillShapes, latticeCount, shapeVolume } from '../physics/fill.ts';
+import { fillSlices, latticeCount, shapeVolume } from '../physics/fill.ts';
+import { runNow, runSliced, type Sliced } from '../physics/sliced.ts';
 import type { SphParameters } from '../physics/parameters.ts';
 import { dfsphSettingsOf } from '../physics/dfsph.ts';
 import { pbfSettingsOf } from '../physics/pbf.ts';
@@ -51,12 +52,19 @@ function wallToWall(scene: SceneDescriptor): number[] {
 
 /**
  * Lattice spacing that fills the scene's fluid with as close to `particles` particles as the
- * lattice allows. Where fluid spans the tank wall to wall, s = L/n for the shortest such L (the
- * scenes' other spans are whole multiples of it) and n is picked for the closest count; otherwise
- * it starts from s = (V/N)^(1/3) and bisects on the actual lattice count (whole layers per axis make
- * the count a step function of s, so it is the nearest step, not exactly N).
+ * lattice allows, and never more than the `particles` parameter's maximum (at the top of the range
+ * the nearest lattice may lie above it: the count then rounds down). Where fluid spans the tank
+ * wall to wall, s = L/n for the shortest such L (the scenes' other spans are whole multiples of it)
+ * and n is picked for the closest count; otherwise it starts from s = (V/N)^(1/3) and bisects on the
+ * actual lattice count (whole layers per axis make the count a step function of s, so it is the
+ * nearest step, not exactly N).
  */
 export function spacingFor(scene: SceneDescriptor, particles: number): number {
+  const cap = PARAMS.particles.max;
+  const error = (s: number) => {
+    const count = latticeCount(scene.fluid, s);
+    return count > cap ? Infinity : Math.abs(count - particles);
+  };
   const volume = scene.fluid.reduce((sum, shape) => sum + shapeVolume(shape), 0);
   const guess = Math.cbrt(volume / particles);
   const spans = wallToWall(scene);
@@ -64,23 +72,22 @@ export function spacingFor(scene: SceneDescriptor, particles: number): number {
     const shortest = Math.min(...spans);
     const n0 = Math.max(1, Math.round(shortest / guess));
     let best = shortest / n0;
-    for (let n = Math.max(1, n0 - 3); n <= n0 + 3; n++) {
-      const s = shortest / n;
-      if (Math.abs(latticeCount(scene.fluid, s) - particles) < Math.abs(latticeCount(scene.fluid, best) - particles)) best = s;
-    }
+    for (let n = Math.max(1, n0 - 3); n <= n0 + 3; n++) if (error(shortest / n) < error(best)) best = shortest / n;
+    // Every lattice near N above the cap: the next sparser ones until one fits.
+    for (let n = Math.round(shortest / best) - 1; error(best) === Infinity && n >= 1; n--) best = shortest / n;
     return best;
   }
   let lo = guess * 0.8; // dense: more particles than asked
-  let hi = guess * 1.25; // sparse: fewer
-  let best = guess;
-  let bestError = Math.abs(latticeCount(scene.fluid, guess) - particles);
+  let hi = guess * 1.25; // sparse: fewer (and so within the cap)
+  let best = error(guess) < Infinity ? guess : hi;
+  let bestError = error(best);
   for (let iteration = 0; iteration < 30; iteration++) {
     const mid = 0.5 * (lo + hi);
     const count = latticeCount(scene.fluid, mid);
-    const error = Math.abs(count - particles);
-    if (error < bestError) {
+    const e = error(mid);
+    if (e < bestError) {
       best = mid;
-      bestError = error;
+      bestError = e;
     }
     if (count > particles) lo = mid;
     else hi = mid;
@@ -132,11 +139,25 @@ export function sceneParameters(id: SceneId, v: ParamValues): SphParameters {
   return sphParameters(SCENES[id], v);
 }
 
+/** The scene `id` at the given values, filled with its particles. */
 export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
+  return runNow(sceneSlices(id, v));
+}
+
+/**
+ * buildScene pausing into the event loop between slices of the fill (src/physics/sliced.ts), for a
+ * page: `onProgress` hears the fraction filled (only when the fill takes more than one slice).
+ */
+export function buildSceneSliced(id: SceneId, v: ParamValues, onProgress?: (fraction: number) => void): Promise<SceneSetup> {
+  return runSliced(sceneSlices(id, v), onProgress);
+}
+
+function* sceneSlices(id: SceneId, v: ParamValues): Sliced<SceneSetup> {
   const scene = SCENES[id];
   const params = sphParameters(scene, v);
   // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart): compressed by its weight
   // with WCSPH, at ρ0 throughout with DFSPH and PBF (incompressible).
   const hydrostatic = v.solver === 'wcsph' ? { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) } : undefined;
-  return { scene, params, positions: fillShapes(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic), requestedParticles: v.particles };
+  const positions = yield* fillSlices(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic);
+  return { scene, params, positions, requestedParticles: v.particles };
 }

@@ -1,8 +1,12 @@
 import type { BufferRegistry } from '../gpu/buffer-registry.ts';
+import type { Sliced } from '../physics/sliced.ts';
 import { SCAN_CHUNK, VEC4_BYTES } from './constants.ts';
 
 const STORAGE = GPUBufferUsage.STORAGE;
 const COPY = GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST;
+
+/** Particles a slice of ParticleBuffers.upload packs and writes (1 MiB of vec4s): a small part of a slice of the main thread. */
+const UPLOAD_SLICE = 1 << 16;
 
 /** Position, velocity and id of every particle, in one order. */
 export interface ParticleStateBuffers {
@@ -67,20 +71,42 @@ export class ParticleBuffers {
    * Writes a fill: positions and velocities (xyz per particle; zero velocities when omitted) as the
    * vec4s of `current`, the ids 0 … N−1 and the density ρ0. Before the first step no density has
    * been summed: ρ0 reads as "no deviation" (the density colour, the spray's isolation test), where
-   * zeros would read as every particle alone.
+   * zeros would read as every particle alone. A sliced job (src/physics/sliced.ts): it packs and
+   * writes UPLOAD_SLICE particles at a time, each slice once the GPU process has taken in the one
+   * before, so that a few million particles neither hold the main thread nor need a second copy of
+   * the whole state.
    */
-  upload(queue: GPUQueue, positions: Float32Array, velocities: Float32Array | undefined, restDensity: number): void {
+  *upload(device: GPUDevice, positions: Float32Array, velocities: Float32Array | undefined, restDensity: number): Sliced<void> {
     const n = this.count;
-    const pos4 = new Float32Array(4 * n);
-    const vel4 = new Float32Array(4 * n);
-    for (let i = 0; i < n; i++) {
-      pos4.set(positions.subarray(3 * i, 3 * i + 3), 4 * i);
-      if (velocities) vel4.set(velocities.subarray(3 * i, 3 * i + 3), 4 * i);
+    const queue = device.queue;
+    if (!velocities) {
+      // Zeros need no transfer: the GPU clears them.
+      const encoder = device.createCommandEncoder({ label: 'zero velocities' });
+      encoder.clearBuffer(this.current.velocities);
+      queue.submit([encoder.finish()]);
     }
-    queue.writeBuffer(this.current.positions, 0, pos4);
-    queue.writeBuffer(this.current.velocities, 0, vel4);
-    queue.writeBuffer(this.current.ids, 0, new Uint32Array(n).map((_, i) => i));
-    queue.writeBuffer(this.density, 0, new Float32Array(n).fill(restDensity));
+    const slice = Math.min(n, UPLOAD_SLICE);
+    const pos4 = new Float32Array(4 * slice);
+    const vel4 = new Float32Array(velocities ? 4 * slice : 0);
+    const ids = new Uint32Array(slice);
+    const density = new Float32Array(slice).fill(restDensity);
+    for (let first = 0; first < n; first += slice) {
+      // The first wait also covers the buffers' creation, which can keep the GPU process busy for long.
+      yield () => queue.onSubmittedWorkDone();
+      const m = Math.min(slice, n - first);
+      for (let i = 0; i < m; i++) {
+        const from = 3 * (first + i);
+        for (let a = 0; a < 3; a++) pos4[4 * i + a] = positions[from + a];
+        if (velocities) for (let a = 0; a < 3; a++) vel4[4 * i + a] = velocities[from + a];
+        ids[i] = first + i;
+      }
+      // TypedArray offsets and sizes are in elements.
+      queue.writeBuffer(this.current.positions, first * VEC4_BYTES, pos4, 0, 4 * m);
+      if (velocities) queue.writeBuffer(this.current.velocities, first * VEC4_BYTES, vel4, 0, 4 * m);
+      queue.writeBuffer(this.current.ids, first * 4, ids, 0, m);
+      queue.writeBuffer(this.density, first * 4, density, 0, m);
+      yield (first + m) / n;
+    }
   }
 
   /** Resizes the neighbour list for a new stride (h/spacing changed); true when it did, and passes must rebind. */

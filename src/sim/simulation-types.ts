@@ -30,6 +30,13 @@ export interface SimulationSetup {
   readonly neighbourList?: boolean;
 }
 
+/**
+ * How far Simulation.create has got: writing the particles, in slices that pause into the event
+ * loop (src/physics/sliced.ts; the fraction written, heard only when it takes more than one slice),
+ * then compiling the passes.
+ */
+export type CreateProgress = { readonly stage: 'uploading'; readonly fraction: number } | { readonly stage: 'compiling' };
+
 /** The grid's voxel offsets and geometry, with the positions in their order (Simulation.voxelOffsets). */
 export interface VoxelOffsets extends GridSource {
   readonly positions?: GPUBuffer;

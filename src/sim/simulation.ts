@@ -2,6 +2,7 @@ import { BufferRegistry } from '../gpu/buffer-registry.ts';
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import { gridForDomain, type GridSpec } from '../physics/grid.ts';
 import { deriveConstants, solverOf, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
+import { runNow, runSliced, type Sliced } from '../physics/sliced.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
 import type { ParticleSource } from '../render/types.ts';
 import { TankWalls } from './boundaries/tank-walls.ts';
@@ -18,12 +19,12 @@ import { GPU_SOLVERS, type GpuSolver } from './solvers/index.ts';
 import type { SimResources, SimStage } from './stage.ts';
 import { buildStepPasses, StepPassSets, type IndexMethod, type SortMethod } from './step-passes.ts';
 import type { StepStateReadback } from './step-state.ts';
-import type { SimulationBuffers, SimulationSetup, VoxelOffsets } from './simulation-types.ts';
+import type { CreateProgress, SimulationBuffers, SimulationSetup, VoxelOffsets } from './simulation-types.ts';
 import { StepCursor } from './step-cursor.ts';
 import { NO_INTERACTION, SIM_PARAMS, STEP_STATE, neighbourStride, packSimParams, type Interaction } from './uniforms.ts';
 
 export type { IndexMethod, SortMethod, StepStateReadback };
-export type { SimulationBuffers, SimulationSetup, VoxelOffsets } from './simulation-types.ts';
+export type { CreateProgress, SimulationBuffers, SimulationSetup, VoxelOffsets } from './simulation-types.ts';
 export type { ParticleSnapshot } from './frame-readouts.ts';
 export type { Inspection } from './particle-inspection.ts';
 
@@ -93,12 +94,13 @@ export class Simulation {
     this.particles = new ParticleBuffers(this.buffers, count, this.listStride(setup.params));
     this.grid = new GridBuffers(this.buffers, this.gpuGrid.cellCount);
     this.solver = this.createSolver();
-    this.uploadParticles(setup.positions, setup.velocities);
     this.writeParams();
   }
 
-  static async create(device: GPUDevice, setup: SimulationSetup): Promise<Simulation> {
+  static async create(device: GPUDevice, setup: SimulationSetup, onProgress?: (progress: CreateProgress) => void): Promise<Simulation> {
     const sim = new Simulation(device, setup);
+    await runSliced(sim.uploadParticles(setup.positions, setup.velocities), (fraction) => onProgress?.({ stage: 'uploading', fraction }));
+    onProgress?.({ stage: 'compiling' });
     sim.timestep = await TimestepPass.create(device, sim.buffers, sim.features);
     sim.timestep.bind(sim.resources);
     await sim.passesFor(sim.sort);
@@ -275,7 +277,7 @@ export class Simulation {
       this.particles.destroy();
       this.particles = new ParticleBuffers(this.buffers, count, this.listStride(this.params));
     }
-    this.uploadParticles(positions, velocities);
+    runNow(this.uploadParticles(positions, velocities));
     if (resized) {
       this.rebind();
       this.writeParams();
@@ -388,10 +390,9 @@ export class Simulation {
     this.device.queue.writeBuffer(this.stepState, STEP_STATE.field('dt').offset, new Float32Array([dt]));
   }
 
-  private uploadParticles(positions: Float32Array, velocities?: Float32Array): void {
-    const q = this.device.queue;
-    this.particles.upload(q, positions, velocities, this.params.restDensity);
-    q.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
+  private *uploadParticles(positions: Float32Array, velocities?: Float32Array): Sliced<void> {
+    yield* this.particles.upload(this.device, positions, velocities, this.params.restDensity);
+    this.device.queue.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
     // The step state's counters start again from zero: the solver's state restarts with them.
     this.solver.restart(this.particles.count);
     this.writeTimeStep();

@@ -4,7 +4,8 @@ import { formatNumber } from '../../src/params/format.ts';
 import { checkValue, parseParams, toQueryString } from '../../src/params/validate.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { validateParameters } from '../../src/physics/parameters.ts';
-import { buildScene, sceneDefaults, sceneParameters } from '../../src/scenes/setup.ts';
+import { buildScene, sceneDefaults, sceneParameters, spacingFor } from '../../src/scenes/setup.ts';
+import { latticeCount } from '../../src/physics/fill.ts';
 import { idleValueNotes, paramApplies } from '../../src/params/applicability.ts';
 import { SOLVER_CONTROLS, SOLVERS, solverOfControl } from '../../src/physics/solvers.ts';
 import { DFSPH_DEFAULTS, dfsphSettingsOf } from '../../src/physics/dfsph.ts';
@@ -110,6 +111,16 @@ describe('values that do not act on the setup', () => {
 });
 
 describe('scene lattices', () => {
+  it("never fill more than the particles parameter's maximum: at the top of the range the lattice rounds down", () => {
+    const max = PARAMS.particles.max;
+    for (const id of SCENE_IDS) {
+      const count = latticeCount(SCENES[id].fluid, spacingFor(SCENES[id], max));
+      expect(count, id).toBeLessThanOrEqual(max);
+      // The nearest lattice within the cap: no further than a few per cent below it.
+      expect(count, id).toBeGreaterThan(0.9 * max);
+    }
+  });
+
   it('fluid that spans the tank wall to wall has its first and last layers s/2 from both walls', () => {
     for (const id of ['hydrostatic', 'dam-break', 'wave-tank'] as const) {
       const setup = buildScene(id, { ...sceneDefaults(id), particles: 3000, gravity: 0, seed: 0 });

@@ -76,7 +76,10 @@ class DfsphGpuSolver implements GpuSolver {
       this.state.destroy();
       this.state = new DfsphBuffers(this.context.buffers, count);
     }
-    this.context.device.queue.writeBuffer(this.state.warmStart, 0, new Float32Array(2 * count));
+    // Cleared on the GPU: a few million zeros written from the CPU would hold the main thread.
+    const encoder = this.context.device.createCommandEncoder({ label: 'dfsph restart' });
+    encoder.clearBuffer(this.state.warmStart);
+    this.context.device.queue.submit([encoder.finish()]);
     // The step state's solve counters start again from zero: so does what the budget learnt.
     this.budget.reset();
     this.applyBudget();
