@@ -1,4 +1,3 @@
-import { solverOf } from '../physics/parameters.ts';
 import { equationOfState } from '../physics/state-equation.ts';
 import type { Simulation } from './simulation.ts';
 import { stagedBytes } from '../gpu/readback.ts';
@@ -133,16 +132,20 @@ export async function readPbfMultipliers(sim: Simulation): Promise<{ lambda: Flo
   return { lambda: component(0), density: component(1), pressure: component(3) };
 }
 
-/** The pressure an incompressible solver holds per particle (DFSPH's solves, PBF's multipliers); undefined for WCSPH, whose is its equation of state's. */
+/** Where the running solver keeps a pressure of its own and how to read it (DFSPH's solves, PBF's multipliers); undefined for WCSPH. */
+function ownPressure(sim: Simulation): { buffer: GPUBuffer; decode(bytes: ArrayBuffer, density: Float32Array): Float32Array } | undefined {
+  const { solver, particles } = sim.gpu;
+  if (solver instanceof DfsphBuffers) return { buffer: solver.warmStart, decode: (bytes, density) => dfsphPressure(density, new Float32Array(bytes), particles.count) };
+  if (solver instanceof PbfBuffers) return { buffer: solver.multipliers, decode: (bytes) => pbfComponent(new Float32Array(bytes), 3, particles.count) };
+  return undefined;
+}
+
+/** The pressure an incompressible solver holds per particle, in readState()'s order; undefined for WCSPH, whose is its equation of state's. */
 export async function readSolverPressure(sim: Simulation): Promise<Float32Array | undefined> {
-  switch (solverOf(sim.parameters)) {
-    case 'dfsph':
-      return readDfsphPressure(sim);
-    case 'pbf':
-      return (await readPbfMultipliers(sim)).pressure;
-    default:
-      return undefined;
-  }
+  const own = ownPressure(sim);
+  if (!own) return undefined;
+  const [density, bytes] = await readBuffers(sim.gpu.device, [sim.gpu.particles.density, own.buffer]);
+  return own.decode(bytes, new Float32Array(density));
 }
 
 /**
@@ -151,15 +154,10 @@ export async function readSolverPressure(sim: Simulation): Promise<Float32Array 
  * PBF's their own, WCSPH's its equation of state's, src/physics/state-equation.ts).
  */
 export async function readStateAndPressure(sim: Simulation): Promise<ParticleReadback & { readonly pressure: Float32Array }> {
-  const { device, particles: p, stepState, solver } = sim.gpu;
-  const own = solver instanceof DfsphBuffers ? solver.warmStart : solver instanceof PbfBuffers ? solver.multipliers : undefined;
-  const [positions, velocities, ids, density, step, solverBytes] = await readBuffers(device, [p.current.positions, p.current.velocities, p.current.ids, p.density, stepState, ...(own ? [own] : [])]);
+  const { device, particles: p, stepState } = sim.gpu;
+  const own = ownPressure(sim);
+  const [positions, velocities, ids, density, step, solverBytes] = await readBuffers(device, [p.current.positions, p.current.velocities, p.current.ids, p.density, stepState, ...(own ? [own.buffer] : [])]);
   const rho = new Float32Array(density);
-  const pressure =
-    solver instanceof DfsphBuffers
-      ? dfsphPressure(rho, new Float32Array(solverBytes), p.count)
-      : solver instanceof PbfBuffers
-        ? pbfComponent(new Float32Array(solverBytes), 3, p.count)
-        : rho.map((r) => equationOfState(r, sim.parameters));
+  const pressure = own ? own.decode(solverBytes, rho) : rho.map((r) => equationOfState(r, sim.parameters));
   return { count: p.count, positions: new Float32Array(positions), velocities: new Float32Array(velocities), ids: new Uint32Array(ids), density: rho, step: sim.observe(decodeStepState(step)), pressure };
 }

@@ -1,4 +1,4 @@
-import { dfsphSettings, type DerivedConstants, type SphParameters } from '../../physics/parameters.ts';
+import { dfsphSettings, type SphParameters } from '../../physics/parameters.ts';
 import type { SolverPressure } from '../../render/types.ts';
 import { WORKGROUP_SIZE } from '../constants.ts';
 import type { StepFeatures } from '../features.ts';
@@ -60,7 +60,7 @@ class DfsphGpuSolver implements GpuSolver {
     return { before: [], after };
   }
 
-  write(params: SphParameters, _constants: DerivedConstants): void {
+  write(params: SphParameters): void {
     const maximum = dfsphSettings(params).maxIterations;
     if (maximum !== dfsphSettings(this.params).maxIterations) this.budget.setMaximum(maximum);
     this.params = params;
