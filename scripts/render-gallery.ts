@@ -17,7 +17,7 @@ import type { SceneId } from '../src/scenes/types.ts';
 import { parseArgs, withHeadlessPage } from '../bench/lib/headless.ts';
 
 /** Simulated time of each scene's picture [s]: its flow well under way. */
-const SCENE_TIME: Record<SceneId, number> = { 'dam-break': 0.3, 'double-dam-break': 0.25, drop: 0.22, hydrostatic: 0.05, 'wave-tank': 0.9 };
+const SCENE_TIME: Record<SceneId, number> = { 'dam-break': 0.3, 'double-dam-break': 0.25, drop: 0.22, hydrostatic: 0.05, 'wave-tank': 0.9, obstacle: 0.35, floating: 0.6 };
 const VARIANTS: Record<string, Partial<ParamValues>> = { default: {}, 'narrow-range': { smoothing: 'narrow-range' }, spheres: { iterations: 0 } };
 const MODULE = '/scripts/browser/render-gallery.ts';
 

@@ -64,6 +64,10 @@ struct StepState {
   densityIterationsTotal: u32,
   divergenceUnconverged: u32,
   densityUnconverged: u32,
+  insideBodies: atomic<u32>, // fluid centres a step left inside a body and put back (body-contact.wgsl)
+  // The momentum those put-backs took from the fluid, per body (linear xyz, angular xyz; 8 bodies),
+  // in fixed point for the atomics (body-contact.wgsl), handed to the bodies by body-integrate.wgsl.
+  bodyImpulses: array<atomic<i32>, 48>,
 }
 
 // Position and velocity of the x = min wall at time t (the piston; PISTON passes only).
@@ -107,6 +111,13 @@ fn finite(x: f32) -> bool {
 // Equation of state p = p0 + k(ρ − ρ0) (Harada et al. 2007), floored at minPressure.
 fn pressureOf(rho: f32) -> f32 {
   return max(params.restPressure + params.stiffness * (rho - params.restDensity), params.minPressure);
+}
+
+// WCSPH's pressure of a body's boundary particle b seen by fluid particle i (d = x_i − x_b):
+// particle i's carried on along gravity, p_b = max(p_i + 2ρ_i g·(x_b − x_i), p_min)
+// (force-terms.wgsl says why; body-forces.wgsl uses the same).
+fn boundaryPressure(pI: f32, rhoI: f32, d: vec3f) -> f32 {
+  return max(pI - 2.0 * rhoI * dot(params.gravity, d), params.minPressure);
 }
 
 // poly6Shape and cubicShape, the kernels' shapes in q = r/h: shaders/kernel-shapes.wgsl, compiled

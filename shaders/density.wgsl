@@ -1,5 +1,6 @@
 // 2.0 Density: ρ_i = Σ_j m W(|x_i − x_j|) over the voxels within h of particle i (self included),
-// plus the ghost walls' density with GHOST_WALLS; W is poly6, or with CUBIC_KERNEL the cubic
+// plus the ghost walls' density with GHOST_WALLS and with BODIES the bodies' boundary particles,
+// Σ_b Ψ_b W(|x_i − x_b|) with Ψ_b = ρ0 V_b (Akinci et al. 2012, eq. 5; body-loop.wgsl); W is poly6, or with CUBIC_KERNEL the cubic
 // spline DFSPH differentiates (src/physics/kernels.ts). The voxels of a row along x are
 // contiguous in sorted order, so one range is read per row: 9 rows of 3 voxels of h, or 25 of 5
 // voxels of h/2 (SEARCH_RADIUS).
@@ -10,6 +11,7 @@
 override GHOST_WALLS: bool = false;
 override CUBIC_KERNEL: bool = false;
 override PISTON: bool = false;
+override BODIES: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;   // sorted
@@ -28,6 +30,22 @@ override PISTON: bool = false;
 // branch: past the list's capacity every further index lands on one spare slot, and the count says
 // the list overflowed.
 
+
+struct Particle {
+  x: vec3f,
+}
+
+struct BoundarySums {
+  volumeShape: f32,  // Σ_b V_b · (the kernel's shape at q_ib)
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  if (CUBIC_KERNEL) {
+    (*sums).volumeShape += b.volume * cubicShape(sqrt(b.r2) * params.invH);
+  } else {
+    (*sums).volumeShape += b.volume * poly6Shape(b.r2 * params.invH * params.invH);
+  }
+}
 
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
@@ -75,9 +93,15 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     if (PISTON) { xMin = pistonPosition(state.pistonTime); }
     sum += ghostTerms(xi, xMin).density;
   }
+  var boundary = 0.0;
+  if (BODIES) {
+    var bodySums = BoundarySums(0.0);
+    forEachBoundaryNeighbour(&bodySums, Particle(xi), xi);
+    boundary = params.restDensity * bodySums.volumeShape * select(params.poly6Scaled, params.cubicScaled, CUBIC_KERNEL);
+  }
   // More neighbours than room: a count past the capacity tells the force pass to walk the grid.
   neighbourList[base] = found;
-  let rho = params.mass * sum;
+  let rho = params.mass * sum + boundary;
   density[i] = rho;
   let invRho = 1.0 / rho;
   packedPositions[i] = vec4f(xi, invRho);

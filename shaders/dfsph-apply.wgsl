@@ -10,6 +10,7 @@
 
 override DENSITY_SOLVE: bool = false;
 override WARM_START: bool = false;
+override BODIES: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)
@@ -44,6 +45,17 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   (*sums).gradient += ((me.s + stiffnessOf(j)) * cubicPairFactor(r2)) * d;
 }
 
+// The bodies' boundary particles take the particle's own stiffness, as the ghosts do:
+// Δv_i −= s_i Σ_b Ψ_b ∇W_ib (body-loop.wgsl).
+struct BoundarySums {
+  gradient: vec3f,  // Σ_b V_b ∇W_ib / cubicGradScale()
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  if (b.r2 == 0.0) { return; }
+  (*sums).gradient += (b.volume * cubicPairFactor(b.r2)) * b.d;
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
@@ -51,7 +63,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let me = Particle(packedPositions[i].xyz, stiffnessOf(i));
   var sums = PairSums(vec3f(0.0));
   forEachNeighbour(&sums, me, i);
-  let dv = -params.mass * (cubicGradScale() * sums.gradient + me.s * factors[i].xyz);
+  var dv = -params.mass * (cubicGradScale() * sums.gradient + me.s * factors[i].xyz);
+  if (BODIES) {
+    var boundary = BoundarySums(vec3f(0.0));
+    forEachBoundaryNeighbour(&boundary, me, me.x);
+    dv -= (me.s * params.restDensity * cubicGradScale()) * boundary.gradient;
+  }
   let v = velocities[i];
   velocities[i] = vec4f(v.xyz + dv, v.w);
   if (!WARM_START) {

@@ -22,6 +22,7 @@
 override DENSITY_SOLVE: bool = false;
 override GHOST_WALLS: bool = false;
 override PISTON: bool = false;
+override BODIES: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)
@@ -70,6 +71,17 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   (*sums).change += cubicPairFactor(r2) * dot(me.v - vj, d);
 }
 
+// The bodies' boundary particles move with their bodies: Σ_b Ψ_b (v_i − v_b)·∇W_ib joins the rate
+// (Bender & Koschier 2017, eq. 20, with Ψ_b = ρ0 V_b; body-loop.wgsl).
+struct BoundarySums {
+  change: f32,  // Σ_b V_b (v_i − v_b)·∇W_ib / cubicGradScale()
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  if (b.r2 == 0.0) { return; }
+  (*sums).change += b.volume * cubicPairFactor(b.r2) * dot(me.v - b.v, b.d);
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
@@ -88,7 +100,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     let xMin = pistonPosition(state.pistonTime);
     if (xi.x - xMin < params.domainMax.x - xi.x) { wallVelocity.x = pistonVelocity(state.pistonTime); }
   }
-  let rate = params.mass * (cubicGradScale() * sums.change + dot(vi - wallVelocity, factor.xyz));
+  var rate = params.mass * (cubicGradScale() * sums.change + dot(vi - wallVelocity, factor.xyz));
+  if (BODIES) {
+    var boundary = BoundarySums(0.0);
+    forEachBoundaryNeighbour(&boundary, Particle(xi, vi), xi);
+    rate += params.restDensity * cubicGradScale() * boundary.change;
+  }
   var s = 0.0;
   var error = 0.0;
   let dt = state.dt;

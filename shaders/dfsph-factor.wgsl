@@ -14,6 +14,7 @@
 
 override GHOST_WALLS: bool = false;
 override PISTON: bool = false;
+override BODIES: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)
@@ -58,6 +59,17 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   (*sums).warm += warmStartOf(j, pj).x * g;
 }
 
+// The bodies' boundary particles (body-loop.wgsl) enter the gradient as the mass Ψ_b = ρ0 V_b
+// each, and not the squares: within a step's solves they do not move (Bender & Koschier 2017, §4).
+struct BoundarySums {
+  gradient: vec3f,  // Σ_b Ψ_b ∇W_ib
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  if (b.r2 == 0.0) { return; }
+  (*sums).gradient += (params.restDensity * b.volume * cubicGradScale() * cubicPairFactor(b.r2)) * b.d;
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
@@ -74,7 +86,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   var xMin = params.domainMin.x;
   if (PISTON) { xMin = pistonPosition(state.pistonTime); }
   let ghost = ghostTerms(xi, xMin).force;
-  let total = sums.gradient + params.mass * ghost;
+  var total = sums.gradient + params.mass * ghost;
+  if (BODIES) {
+    var boundary = BoundarySums(vec3f(0.0));
+    forEachBoundaryNeighbour(&boundary, Particle(xi), xi);
+    total += boundary.gradient;
+  }
   let denominator = dot(total, total) + sums.squares;
   // A particle with no neighbour and no wall within h has nothing to correct (α' = 0).
   let bound = min(1.0, dfsph.neighbourBound / max(sums.count, 1.0));

@@ -8,6 +8,7 @@
 // each particle accumulated this step for the next step's warm start (in the same order).
 
 override PISTON: bool = false;
+override BODIES: bool = false;  // selects the body contact's part (src/sim/shaders.ts)
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;  // sorted (x, 1/ρ)

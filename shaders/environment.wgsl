@@ -12,24 +12,9 @@ override SHADOW: bool = false;
 @group(0) @binding(1) var lightThickness: texture_2d<f32>;
 @group(0) @binding(2) var environmentSampler: sampler;
 
-struct ViewRayOut {
-  @builtin(position) clip: vec4f,
-  @location(0) ndc: vec2f,
-}
-
-@vertex
-fn vsEnvironment(@builtin(vertex_index) vertex: u32) -> ViewRayOut {
-  let p = fullscreenCorner(vertex);
-  var out: ViewRayOut;
-  out.clip = vec4f(p, 0.0, 1.0);
-  out.ndc = p;
-  return out;
-}
-
 @fragment
 fn fsEnvironment(in: ViewRayOut) -> @location(0) vec4f {
-  let h = render.inverseProjection * vec4f(in.ndc, 1.0, 1.0);
-  let dir = normalize(viewToWorldDirection(h.xyz / h.w));
+  let dir = viewRayDirection(in.ndc);
   let eye = render.inverseView[3].xyz;
   let t = floorDistance(eye, dir);
   // A pixel's size on the floor, in tiles.

@@ -14,6 +14,7 @@ override INTERACTION: bool = false;
 override PISTON: bool = false;
 override GHOST_WALLS: bool = false;
 override PRESSURE: bool = true;
+override BODIES: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> packedPositions: array<vec4f>;   // sorted (x, 1/ρ)
@@ -65,6 +66,31 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   addPairTerms(&(*sums).terms, me, pair);
 }
 
+// The bodies' boundary particles b (Akinci et al. 2012, eq. 10 and 11, body-loop.wgsl), each the
+// mass Ψ_b = ρ0 V_b of fluid at rest, in the fluid's own symmetrised pair with ρ_b = ρ_i:
+//   pressure  a_i −= Σ_b Ψ_b (p_i + p_b)/(2ρ_i²) ∇W_spiky(x_i − x_b)
+//   friction  a_i += (μ/ρ_i) Σ_b V_b (v_b − v_i) ∇²W_visc   (the viscosity term with ρ_b = ρ0, m_b = Ψ_b)
+// The boundary particle's pressure is particle i's carried on along gravity (Adami et al. 2012),
+// p_b = max(p_i + 2ρ_i g·(x_b − x_i), p_min) (boundaryPressure): the factor 2 because this
+// symmetrised force balances gravity at twice the hydrostatic pressure (docs/physics.md). Mirrored
+// as p_b = p_i instead, a box's bottom face (fluid below it) felt 5 % too much and its top face 4 %
+// too little, and a submerged box 15 % more than its buoyancy. The body feels the reverse of both
+// terms (body-forces.wgsl).
+struct BoundarySums {
+  pressure: vec3f,   // Σ_b V_b (p_i + p_b)/2 ∇W_spiky
+  friction: vec3f,   // Σ_b V_b (v_b − v_i) ∇²W_visc
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  if (b.r2 == 0.0) { return; }
+  let invR = inverseSqrt(b.r2);
+  let w = 1.0 - b.r2 * invR * params.invH;
+  let pI = 2.0 * me.halfP;
+  let mean = 0.5 * (pI + boundaryPressure(pI, me.rho, b.d));
+  (*sums).pressure += (b.volume * mean * params.spikyGradScaled * w * w * invR) * b.d;
+  (*sums).friction += (b.volume * params.viscLaplacianScaled * w) * (b.v - me.v);
+}
+
 // Each term's acceleration of sorted particle i [m/s²] (zero where compiled out; gravity is
 // params.gravity), and the particle's own state they were computed from.
 struct Accelerations {
@@ -75,6 +101,7 @@ struct Accelerations {
   pressure: vec3f,
   pairTerms: PairTermVectors,
   push: vec3f,
+  bodies: vec3f,     // the bodies' pressure (WCSPH) and friction
 }
 
 fn accelerationsOf(i: u32) -> Accelerations {
@@ -86,7 +113,13 @@ fn accelerationsOf(i: u32) -> Accelerations {
   let me = Particle(xi, vi, rhoI, 0.5 * pI);
   var sums = PairSums(vec3f(0.0), noPairTerms());
   forEachNeighbour(&sums, me, i);
-  var out = Accelerations(xi, vi, rhoI, pI, vec3f(0.0), pairTermAccelerations(me, sums.terms), vec3f(0.0));
+  var out = Accelerations(xi, vi, rhoI, pI, vec3f(0.0), pairTermAccelerations(me, sums.terms), vec3f(0.0), vec3f(0.0));
+  if (BODIES) {
+    var boundary = BoundarySums(vec3f(0.0), vec3f(0.0));
+    forEachBoundaryNeighbour(&boundary, me, xi);
+    out.bodies = (params.kinematicViscosity * params.restDensity / rhoI) * boundary.friction;
+    if (PRESSURE) { out.bodies -= (params.restDensity / (rhoI * rhoI)) * boundary.pressure; }
+  }
   if (PRESSURE) {
     var pressureSum = sums.pressure;
     if (GHOST_WALLS) {

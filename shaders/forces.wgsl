@@ -23,6 +23,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
   let terms = accelerationsOf(i);
   // Summed in the order the reference sums them.
   var a = terms.pressure + pairTermTotal(terms.pairTerms) + params.gravity;
+  if (BODIES) { a += terms.bodies; }
   if (INTERACTION) { a += terms.push; }
   let dt = state.dt;
   let v = terms.v + a * dt;

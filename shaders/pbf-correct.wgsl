@@ -7,6 +7,7 @@
 override GHOST_WALLS: bool = false;
 override PISTON: bool = false;
 override ARTIFICIAL_PRESSURE: bool = true;
+override BODIES: bool = false;
 
 @group(0) @binding(0) var<uniform> params: SimParams;
 @group(0) @binding(1) var<storage, read> positions: array<vec4f>;        // sorted, this iteration's
@@ -39,6 +40,19 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   (*sums).correction += (weight * params.spikyGradScaled * w * w / r) * d;
 }
 
+// The bodies' boundary particles take the particle's own λ (pbf-lambda.wgsl): Δx_i += V_b λ_i ∇W_ib,
+// written here as (ρ0 V_b/m) λ_i ∇W_ib inside the (m/ρ0) of the fluid's correction.
+struct BoundarySums {
+  gradient: vec3f,  // Σ_b V_b ∇W_ib / spikyGradScaled
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  if (b.r2 == 0.0) { return; }
+  let r = sqrt(b.r2);
+  let w = 1.0 - r * params.invH;
+  (*sums).gradient += (b.volume * w * w / r) * b.d;
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
@@ -53,8 +67,16 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     if (PISTON) { xMin = pistonPosition(state.pistonTime); }
     correction += lambda * ghostTerms(xi, xMin).force;
   }
+  if (BODIES) {
+    var boundary = BoundarySums(vec3f(0.0));
+    forEachBoundaryNeighbour(&boundary, Particle(xi, lambda, i), xi);
+    correction += (lambda * params.restDensity / params.mass * params.spikyGradScaled) * boundary.gradient;
+  }
   var low = params.domainMin + vec3f(params.wallInset);
   if (PISTON) { low.x = pistonPosition(state.pistonTime + state.dt) + params.wallInset; }
   let high = params.domainMax - vec3f(params.wallInset);
-  positionsOut[i] = vec4f(clamp(xi + (params.mass / params.restDensity) * correction, low, high), 0.0);
+  var x = clamp(xi + (params.mass / params.restDensity) * correction, low, high);
+  // Out of any body a correction left it in (body-contact.wgsl; the velocity follows the positions).
+  if (BODIES) { x = bodyProjection(x, state.dt); }
+  positionsOut[i] = vec4f(x, 0.0);
 }

@@ -10,6 +10,7 @@
 
 override GHOST_WALLS: bool = false;
 override PISTON: bool = false;
+override BODIES: bool = false;
 override FIRST_ITERATION: bool = false;  // the step's sum of λ starts here
 
 @group(0) @binding(0) var<uniform> params: SimParams;
@@ -46,6 +47,22 @@ fn addPair(sums: ptr<function, PairSums>, me: Particle, j: u32) {
   (*sums).squares += dot(g, g);
 }
 
+// The bodies' boundary particles (body-loop.wgsl) add Ψ_b = ρ0 V_b each to the density and
+// V_b ∇W_ib to the constraint's gradient; they do not move with the correction (Macklin & Müller
+// 2013 with Akinci et al. 2012's boundary).
+struct BoundarySums {
+  shape: f32,       // Σ_b V_b W_ib / poly6Scaled
+  gradient: vec3f,  // Σ_b V_b ∇W_ib
+}
+
+fn addBoundary(sums: ptr<function, BoundarySums>, me: Particle, b: BoundaryNeighbour) {
+  (*sums).shape += b.volume * poly6Shape(b.r2 * params.invH * params.invH);
+  if (b.r2 == 0.0) { return; }
+  let r = sqrt(b.r2);
+  let w = 1.0 - r * params.invH;
+  (*sums).gradient += (b.volume * params.spikyGradScaled * w * w / r) * b.d;
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) workgroups: vec3u) {
   let i = threadIndex(gid, workgroups);
@@ -62,6 +79,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) work
     let ghost = ghostTerms(xi, xMin);
     rho += params.mass * ghost.density;
     gradient += (params.mass / params.restDensity) * ghost.force;
+  }
+  if (BODIES) {
+    var boundary = BoundarySums(0.0, vec3f(0.0));
+    forEachBoundaryNeighbour(&boundary, Particle(xi, i), xi);
+    rho += params.restDensity * params.poly6Scaled * boundary.shape;
+    gradient += boundary.gradient;
   }
   let targetDensity = max(params.restDensity, predictedDensity[i] - state.dt * pbf.decompressionRate);
   let constraint = max(rho - targetDensity, 0.0) / params.restDensity;

@@ -49,6 +49,35 @@ fn fullscreenCorner(vertex: u32) -> vec2f {
   return vec2f(f32((vertex << 1u) & 2u), f32(vertex & 2u)) * 2.0 - 1.0;
 }
 
+// A full-screen triangle whose fragments know their view ray (vsViewRay → viewRayDirection): the
+// passes that trace the world per pixel (environment.wgsl, bodies-render.wgsl).
+struct ViewRayOut {
+  @builtin(position) clip: vec4f,
+  @location(0) ndc: vec2f,
+}
+
+@vertex
+fn vsViewRay(@builtin(vertex_index) vertex: u32) -> ViewRayOut {
+  let p = fullscreenCorner(vertex);
+  var out: ViewRayOut;
+  out.clip = vec4f(p, 0.0, 1.0);
+  out.ndc = p;
+  return out;
+}
+
+// The world direction of the view ray through a point in normalised device coordinates.
+fn viewRayDirection(ndc: vec2f) -> vec3f {
+  let h = render.inverseProjection * vec4f(ndc, 1.0, 1.0);
+  return normalize(viewToWorldDirection(h.xyz / h.w));
+}
+
+// A G-buffer depth at pixel p (0 outside the G-buffer: no fluid).
+fn loadDepth(texture: texture_2d<f32>, p: vec2i) -> f32 {
+  let size = vec2i(render.gbufferSize);
+  if (any(p < vec2i(0)) || any(p >= size)) { return 0.0; }
+  return textureLoad(texture, p, 0).r;
+}
+
 // View-space position of a G-buffer pixel centre at linear depth z (distance along −z).
 fn viewPosition(pixel: vec2f, z: f32) -> vec3f {
   let ndc = vec2f(pixel.x / render.gbufferSize.x * 2.0 - 1.0, 1.0 - pixel.y / render.gbufferSize.y * 2.0);

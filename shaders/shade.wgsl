@@ -34,11 +34,6 @@ fn vsRect(@builtin(vertex_index) vertex: u32) -> @builtin(position) vec4f {
   return vec4f(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0);
 }
 
-fn loadDepth(texture: texture_2d<f32>, p: vec2i) -> f32 {
-  let size = vec2i(render.gbufferSize);
-  if (any(p < vec2i(0)) || any(p >= size)) { return 0.0; }
-  return textureLoad(texture, p, 0).r;
-}
 
 // Normal from the depth: of the two one-sided differences along each axis, take the one whose
 // depth changes less, so a silhouette's far side does not tilt the normal.

@@ -1,4 +1,4 @@
-// Shared by the passes that move particles (forces, dfsph-integrate) and DFSPH's error pass, which
+// Shared by the passes that move particles (forces, dfsph-integrate, pbf-correct) and DFSPH's error pass, which
 // declare `state` and the PISTON override. The box walls of src/reference/sph.ts (applyWalls), axis by axis (which
 // handles edges and corners): a centre closer than s/2 to a face is put back at s/2 and its normal
 // velocity relative to the wall reflected with restitution e. The piston is where it will be at the
@@ -47,5 +47,6 @@ fn wallContact(x: vec3f, v: vec3f, dt: f32) -> WallContact {
   out = select(out, -params.restitution * out, above & (out > vec3f(0.0)));
   let inside = clamp(x, low, high);
   if (any(abs(x - inside) > vec3f(params.h))) { atomicAdd(&state.escaped, 1u); }
-  return WallContact(inside, out);
+  // Bodies in the water (body-contact.wgsl; a stub without them).
+  return bodyContact(inside, out);
 }

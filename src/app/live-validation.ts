@@ -3,11 +3,27 @@ import type { SceneDescriptor } from '../scenes/types.ts';
 import type { ParticleSnapshot, Simulation } from '../sim/simulation.ts';
 import { SURGE_N2_2, MARTIN_MOYCE_A } from '../validation/martin-moyce.ts';
 import { dimensionless, hydrostaticError, runSurgeFront, stillDepth } from '../validation/metrics.ts';
+import { BodyReadouts, type BodyReadback } from '../sim/body-readouts.ts';
 
 /** The live error of a scene that has a reference, for the stats overlay. */
 export type LiveError =
   | { readonly kind: 'dam-break'; readonly T: number; readonly Z: number; readonly experimentZ: number | null }
-  | { readonly kind: 'hydrostatic'; readonly pressureL2: number; readonly gradientRatio: number; readonly densityMax: number; readonly densityMean: number; readonly meanSpeed: number };
+  | { readonly kind: 'hydrostatic'; readonly pressureL2: number; readonly gradientRatio: number; readonly densityMax: number; readonly densityMean: number; readonly meanSpeed: number }
+  | LiveBodies;
+
+/**
+ * A scene with bodies: each body's force from the fluid (a fixed one's, the obstacle's load) or its
+ * height and speed, and the history of the first body's |F| over the last BODY_HISTORY readings.
+ */
+export interface LiveBodies {
+  readonly kind: 'bodies';
+  readonly bodies: readonly { readonly label: string; readonly fixed: boolean; readonly force: readonly number[]; readonly height: number; readonly speed: number }[];
+  readonly history: readonly number[];
+  readonly peak: number;
+}
+
+/** Readings of the force history the overlay draws. */
+export const BODY_HISTORY = 24;
 
 /** Z of the experiment at T by linear interpolation (null outside the measured range). */
 export function experimentAt(T: number): number | null {
@@ -26,12 +42,17 @@ export function experimentAt(T: number): number | null {
  */
 export class LiveValidation {
   private last = -Infinity;
+  private bodyReadouts?: { sim: Simulation; readouts: BodyReadouts };
+  private history: number[] = [];
+  private peak = 0;
 
   constructor(private readonly intervalMs = 500) {}
 
   /** Encodes a snapshot when one is due; returns the function that yields the error after submit. */
   encode(encoder: GPUCommandEncoder, sim: Simulation, scene: SceneDescriptor, params: SphParameters, now: number): (() => Promise<LiveError | null>) | null {
-    if (!scene.reference || now - this.last < this.intervalMs) return null;
+    if (now - this.last < this.intervalMs) return null;
+    if (scene.bodies && sim.gpu.bodies) return this.encodeBodies(encoder, sim, scene);
+    if (!scene.reference) return null;
     const read = sim.readouts.encodeSnapshot(encoder);
     if (!read) return null;
     this.last = now;
@@ -41,6 +62,30 @@ export class LiveValidation {
 
   reset(): void {
     this.last = -Infinity;
+    this.history = [];
+    this.peak = 0;
+  }
+
+  private encodeBodies(encoder: GPUCommandEncoder, sim: Simulation, scene: SceneDescriptor): (() => Promise<LiveError | null>) | null {
+    if (this.bodyReadouts?.sim !== sim) this.bodyReadouts = { sim, readouts: new BodyReadouts((descriptor) => sim.buffers.create(descriptor)) };
+    const read = this.bodyReadouts.readouts.encode(encoder, sim.gpu.bodies!);
+    if (!read) return null;
+    this.last = performance.now();
+    const labels = (scene.bodies ?? []).map((b) => b.label);
+    return async () => this.measureBodies(await read(), labels);
+  }
+
+  private measureBodies(bodies: readonly BodyReadback[], labels: readonly string[]): LiveBodies {
+    const first = bodies[0];
+    const load = first ? Math.hypot(...first.force) : 0;
+    this.history = [...this.history, load].slice(-BODY_HISTORY);
+    this.peak = Math.max(this.peak, load);
+    return {
+      kind: 'bodies',
+      bodies: bodies.map((b, k) => ({ label: labels[k] ?? `body ${k + 1}`, fixed: b.mass === 0, force: b.force, height: b.position[1], speed: Math.hypot(...b.velocity) })),
+      history: this.history,
+      peak: this.peak,
+    };
   }
 }
 

@@ -1,5 +1,6 @@
 import { CFL_WARNING } from './cfl-warning.ts';
 import type { FrameStats } from './app-events.ts';
+import type { LiveBodies } from './live-validation.ts';
 import { RollingMedian } from './median.ts';
 import { DIVERGENCE_DENSE_RATIO } from '../physics/dfsph.ts';
 import { DECOMPRESSION_RATE } from '../physics/decompression.ts';
@@ -131,6 +132,7 @@ export class StatsOverlay {
       rows.push(`front Z = x/a ${v.Z.toFixed(2)} at T = ${v.T.toFixed(2)}; Martin & Moyce: ${v.experimentZ !== null ? v.experimentZ.toFixed(2) : 'not measured at this T'}`);
     if (v?.kind === 'hydrostatic')
       rows.push(`p/2 vs ρ0 g (H − y) now: error ${pct(v.pressureL2)}, ∇p ratio ${v.gradientRatio.toFixed(2)}, density max ${pct(v.densityMax)} / mean ${pct(v.densityMean)}, mean speed ${v.meanSpeed.toFixed(3)} m/s`);
+    if (v?.kind === 'bodies') rows.push(...bodyRows(v));
     if (s.cfl !== null) rows.push(`CFL ${s.cfl.toFixed(2)}${s.cflWarning ? ` ⚠ above ${CFL_WARNING}: dt too large for k` : ''}`);
     this.lines.replaceChildren(...rows.map((text) => this.row(text)));
     if (this.expanded) this.breakdown.replaceChildren(...s.passes.map((p) => this.row(`${p.label} ${p.ms.toFixed(3)} ms`)));
@@ -152,4 +154,16 @@ export class StatsOverlay {
     div.textContent = text;
     return div;
   }
+}
+
+/** The bodies' rows: a fixed body's load from the fluid with its history as a sparkline, a free body's height and speed. */
+function bodyRows(v: LiveBodies): string[] {
+  const bars = '▁▂▃▄▅▆▇█';
+  const top = Math.max(v.peak, 1e-9);
+  const spark = v.history.map((f) => bars[Math.min(bars.length - 1, Math.floor((f / top) * bars.length))]).join('');
+  return v.bodies.map((b, k) =>
+    b.fixed
+      ? `${b.label}: force of the water (${b.force.map((f) => f.toFixed(3)).join(', ')}) N${k === 0 ? ` ${spark} peak ${v.peak.toFixed(3)} N` : ''}`
+      : `${b.label}: height ${(100 * b.height).toFixed(1)} cm, speed ${b.speed.toFixed(2)} m/s, force of the water ${Math.hypot(...b.force).toFixed(3)} N`,
+  );
 }

@@ -7,14 +7,15 @@
  *
  * Offsets follow the WGSL alignment rules (WGSL spec, "Alignment and Size"): scalars align to 4,
  * vec2 to 8, vec3 and vec4 to 16 (a vec3 is 12 bytes, so a scalar may follow it in the same 16),
- * mat4x4f to 16 (64 bytes, column-major, as gl-matrix stores it), array<vec4f, N> to 16 (16N bytes);
+ * mat4x4f to 16 (64 bytes, column-major, as gl-matrix stores it), array<vec4f, N> to 16 (16N bytes),
+ * array<i32, N> (or of atomic<i32>) to 4 (4N bytes);
  * the struct's size is rounded up to its largest alignment. The padding is implicit, as in WGSL:
  * no struct declares pad fields, and `pack` leaves the gaps zero.
  */
 import { wgslCode } from './wgsl-bindings.ts';
 
 export type WgslScalarType = 'f32' | 'u32' | 'i32';
-export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f' | `array<vec4f, ${number}>`;
+export type WgslFieldType = WgslScalarType | `vec${2 | 3 | 4}${'f' | 'u' | 'i'}` | 'mat4x4f' | `array<vec4f, ${number}>` | `array<i32, ${number}>`;
 
 export interface FieldLayout {
   readonly name: string;
@@ -37,6 +38,11 @@ export interface StructLayout<Name extends string = string> {
 export function fieldShape(type: WgslFieldType): { components: number; scalar: WgslScalarType; align: number; size: number } {
   if (type === 'f32' || type === 'u32' || type === 'i32') return { components: 1, scalar: type, align: 4, size: 4 };
   if (type === 'mat4x4f') return { components: 16, scalar: 'f32', align: 16, size: 64 };
+  const scalars = /^array<i32, (\d+)>$/.exec(type);
+  if (scalars) {
+    const n = Number(scalars[1]);
+    return { components: n, scalar: 'i32', align: 4, size: 4 * n };
+  }
   const array = /^array<vec4f, (\d+)>$/.exec(type);
   if (array) {
     const n = Number(array[1]);
@@ -134,10 +140,12 @@ function normaliseType(type: string): string {
   const vec = /^vec([234])<(f32|u32|i32)>$/.exec(t);
   if (vec) return `vec${vec[1]}${vec[2][0]}`;
   if (t === 'atomic<u32>' || t === 'atomic<i32>') return t.slice(7, 10);
+  const atomics = /^array<atomic<i32>, ?(\d+)>$/.exec(t);
+  if (atomics) return `array<i32, ${atomics[1]}>`;
   return t === 'mat4x4<f32>' ? 'mat4x4f' : t;
 }
 
-const FIELD_TYPE = /^(f32|u32|i32|vec[234][fui]|mat4x4f|array<vec4f, \d+>)$/;
+const FIELD_TYPE = /^(f32|u32|i32|vec[234][fui]|mat4x4f|array<vec4f, \d+>|array<i32, \d+>)$/;
 
 /** The host layout of `struct structName` as the WGSL source declares it. */
 export function reflectStruct(code: string, structName: string): StructLayout {

@@ -35,6 +35,10 @@ export function paramApplies(key: ParamKey, v: ParamValues, scene: SceneDescript
       return v.solver === 'wcsph';
     case 'index':
       return v.sort === 'bitonic';
+    case 'boxdensity':
+    case 'balldensity':
+    case 'plankdensity':
+      return scene.bodies?.some((body) => typeof body.density === 'object' && body.density.param === key) ?? false;
     default: {
       // A solver's own control only with that solver; a pair term's coefficient only with the solvers that add it.
       const owner = solverOfControl(key);

@@ -17,6 +17,9 @@ export interface ParamValues extends PairTermValues, SolverControlValues {
   seed: number;
   h: number;
   density: number;
+  boxdensity: number;
+  balldensity: number;
+  plankdensity: number;
   solver: Solver;
   k: number;
   p0: number;
@@ -86,7 +89,7 @@ export type ParamSpec = NumberSpec | EnumSpec<string> | BooleanSpec;
  * The scenes' ids, in the order the panel lists them. They are the schema's (the `scene` parameter's
  * options); src/scenes/catalog.ts describes one scene for each, and its type requires every id.
  */
-export const SCENE_IDS = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank'] as const;
+export const SCENE_IDS = ['dam-break', 'double-dam-break', 'drop', 'hydrostatic', 'wave-tank', 'obstacle', 'floating'] as const;
 export type SceneId = (typeof SCENE_IDS)[number];
 
 /** Each solver's own controls, as its module states them (src/physics/solvers.ts: SOLVER_CONTROLS), after the solver's. */
@@ -122,6 +125,9 @@ export const PARAMS: { readonly [K in ParamKey]: SpecOf<ParamValues[K]> } = {
   },
   ...solverControlSpecs(),
   density: { kind: 'number', unit: 'kg/m³', default: 1000, min: 1, max: 20000, step: 1, label: 'rest density ρ0', help: 'Density of the fluid at rest.', group: 'fluid', effect: 'reset' },
+  boxdensity: { kind: 'number', unit: 'kg/m³', default: 500, min: 50, max: 10000, step: 10, label: 'box density', help: 'Density of the floating scene\'s box (it floats below ρ0, sinks above).', group: 'scene', effect: 'reset' },
+  balldensity: { kind: 'number', unit: 'kg/m³', default: 1500, min: 50, max: 10000, step: 10, label: 'ball density', help: 'Density of the floating scene\'s ball.', group: 'scene', effect: 'reset' },
+  plankdensity: { kind: 'number', unit: 'kg/m³', default: 700, min: 50, max: 10000, step: 10, label: 'plank density', help: 'Density of the floating scene\'s plank.', group: 'scene', effect: 'reset' },
   k: {
     kind: 'number', unit: 'm²/s²', default: 200, min: 0.01, max: 1e6, step: 1,
     label: 'stiffness k', help: 'p = p0 + k(ρ − ρ0): the equation of state\'s speed of sound is √k, the symmetrised pressure force\'s √(k/2). Stiffer is less compressible and needs a smaller dt.', group: 'fluid', effect: 'physics',

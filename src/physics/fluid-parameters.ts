@@ -5,6 +5,7 @@ import type { WallTable } from './walls.ts';
 import type { DfsphSettings } from './dfsph.ts';
 import type { Solver } from './solvers.ts';
 import type { PbfSettings } from './pbf.ts';
+import type { BodySpec } from './bodies.ts';
 
 /**
  * The physical parameters of one SPH run, in SI units, but for the pair terms' coefficients: what
@@ -61,6 +62,8 @@ export interface FluidParameters {
   readonly dfsph?: DfsphSettings;
   /** PBF's iterations, relaxation, artificial pressure and XSPH (PBF_DEFAULTS where omitted). */
   readonly pbf?: PbfSettings;
+  /** Bodies in the water (src/physics/bodies.ts): obstacles and floating bodies; none when omitted. */
+  readonly bodies?: readonly BodySpec[];
 }
 
 /** Everything computed once from the parameters (on the CPU) and shared by the reference and the GPU. */

@@ -21,6 +21,8 @@ export interface RenderFeatures {
   readonly shadow: boolean;
   /** Isolated and fast particles drawn as spray. */
   readonly spray: boolean;
+  /** The bodies in the water drawn (final view). */
+  readonly bodiesDrawn: boolean;
   readonly slice: boolean;
   readonly grid: boolean;
   readonly inspector: boolean;
@@ -41,11 +43,12 @@ export function renderFeatures(s: RenderSettings): RenderFeatures {
   const slice = s.slice;
   const environment = s.view === 'final';
   const spray = environment && s.spray;
+  const bodiesDrawn = environment && s.bodies;
   const smoothedView = s.view === 'final' || s.view === 'smoothed-depth' || s.view === 'normals';
   const narrowRange = s.smoothing === 'narrow-range' && smoothedView;
   if (!s.prune) {
     const flow = !narrowRange;
-    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, slice, grid, inspector, perParticleColor };
+    return { thickness: true, flow, iterations: flow ? Math.max(s.smoothingIterations, UNPRUNED_ITERATIONS) : 0, narrowRange, environment, shadow: environment, spray, bodiesDrawn, slice, grid, inspector, perParticleColor };
   }
   const flow = s.smoothing === 'curvature-flow' && s.smoothingIterations > 0 && smoothedView;
   return {
@@ -57,6 +60,7 @@ export function renderFeatures(s: RenderSettings): RenderFeatures {
     environment,
     shadow: environment && s.absorption > 0,
     spray,
+    bodiesDrawn,
     slice,
     grid,
     inspector,

@@ -14,6 +14,7 @@ import type { GridPass } from './passes/grid.ts';
 import type { InspectorPass } from './passes/inspector.ts';
 import type { NarrowRangePass } from './passes/narrow-range.ts';
 import type { ShadePass } from './passes/shade.ts';
+import type { BodiesPass } from './passes/bodies.ts';
 import type { SpheresPass } from './passes/spheres.ts';
 
 /** The passes a Renderer holds; the overlays are built the first time they are shown. */
@@ -28,6 +29,7 @@ export interface FramePassSet {
   slice?: DensitySlicePass;
   grid?: GridPass;
   inspector?: InspectorPass;
+  bodies?: BodiesPass;
 }
 
 /** The passes a frame of these features and this flow plan encodes, in order. */
@@ -44,7 +46,9 @@ export function framePasses(p: FramePassSet, n: RenderFeatures, plan: FlowPlan):
     [p.resample.upsample, coarse],
     [p.narrowRange, n.narrowRange],
     [p.environment, n.environment],
+    [p.bodies?.behind, n.bodiesDrawn],
     [p.shade, true],
+    [p.bodies?.over, n.bodiesDrawn],
     [p.shade.spray, n.spray],
     [p.slice, n.slice],
     [p.grid, n.grid],

@@ -8,6 +8,7 @@ import { framePasses, type FramePassSet } from './pass-list.ts';
 import { CurvatureFlowPass } from './passes/curvature-flow.ts';
 import { DensitySlicePass } from './passes/density-slice.ts';
 import { EnvironmentPass } from './passes/environment.ts';
+import { BodiesPass } from './passes/bodies.ts';
 import { FlowResamplePass } from './passes/flow-resample.ts';
 import { FluidRectPass } from './passes/fluid-rect.ts';
 import { GridPass } from './passes/grid.ts';
@@ -78,11 +79,15 @@ export class Renderer {
     const next = { ...this.settings, ...settings };
     checkRenderSettings(next);
     const p = this.passes;
-    await Promise.all([p.spheres.prepare(next.colorMode), p.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined, next.grid ? this.prepareGrid() : undefined, next.slice ? this.prepareSlice() : undefined]);
+    await Promise.all([p.spheres.prepare(next.colorMode), p.shade.prepare(next.view), next.inspect ? this.prepareInspector() : undefined, next.grid ? this.prepareGrid() : undefined, next.slice ? this.prepareSlice() : undefined, next.bodies ? this.prepareBodies() : undefined]);
     const rescale = next.resolutionScale !== this.settings.resolutionScale;
     this.settings = next;
     const [width, height] = this.targets.outputSize;
     if (rescale && width > 0) this.resize(width, height);
+  }
+
+  private async prepareBodies(): Promise<void> {
+    this.passes.bodies ??= await BodiesPass.create(this.device, this.format);
   }
 
   private async prepareSlice(): Promise<void> {

@@ -51,6 +51,8 @@ export interface RenderSettings {
   colorRange: number;
   /** Draw the tank: its edges, and in the final view its walls as glass. */
   showTank: boolean;
+  /** The scene has bodies in the water (drawn in the final view from ParticleSource.bodies). */
+  bodies: boolean;
   /** Isolated and fast particles drawn white as spray (final view). */
   spray: boolean;
   /** Draw the occupied voxels of the simulation's grid over the view. */
@@ -87,6 +89,7 @@ export const DEFAULT_RENDER_SETTINGS: RenderSettings = {
   absorption: 120,
   colorRange: 1,
   showTank: true,
+  bodies: false,
   spray: true,
   grid: false,
   slice: false,

@@ -16,8 +16,10 @@ import grid from '../../shaders/grid.wgsl?raw';
 import densitySlice from '../../shaders/density-slice.wgsl?raw';
 import kernelShapes from '../../shaders/kernel-shapes.wgsl?raw';
 import { ARROW_COLOR_WGSL } from './inspector-terms.ts';
+import bodiesRender from '../../shaders/bodies-render.wgsl?raw';
+import bodyShapes from '../../shaders/body-shapes.wgsl?raw';
 
-const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange, spray, inspector, grid, 'density-slice': densitySlice } as const;
+const PASS_SOURCES = { spheres, 'fluid-rect': fluidRect, 'curvature-flow': curvatureFlow, shade, background, 'flow-resample': flowResample, environment, 'narrow-range': narrowRange, spray, inspector, grid, 'density-slice': densitySlice, 'bodies-render': bodiesRender } as const;
 
 export type RenderShaderName = keyof typeof PASS_SOURCES;
 /** Every render pass's shader. */
@@ -31,6 +33,8 @@ const GENERATED: Partial<Record<RenderShaderName, string>> = {
   grid: COLOR_MAP_WGSL,
   // The slice sums the simulation's kernels (shaders/kernel-shapes.wgsl, shared with its passes).
   'density-slice': `${COLOR_MAP_WGSL}${kernelShapes}`,
+  // The bodies are drawn from the simulation's body table (shaders/body-shapes.wgsl, shared with its passes).
+  'bodies-render': bodyShapes,
 };
 
 export function renderShaderSource(name: RenderShaderName): string {

@@ -30,6 +30,8 @@ export interface ParticleSource {
    * DFSPH's, vec2f (divergence, density) S/dt, p = ρ² · y; 'pressure' is PBF's, vec4f with p [Pa] in w.
    */
   readonly solverPressure?: SolverPressure;
+  /** The bodies in the water: the simulation's body table (shaders/body-shapes.wgsl, BodyTable), a uniform buffer. */
+  readonly bodies?: GPUBuffer;
 }
 
 /** What the overlay reads of the simulation's grid: its voxel offsets and where its voxels are. */

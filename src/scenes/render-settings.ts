@@ -19,6 +19,7 @@ export function renderSettings(v: ParamValues, setup: Pick<SceneSetup, 'scene' |
     cullToFluid: v.cull,
     absorption: v.absorption,
     spray: v.spray,
+    bodies: (setup.params.bodies?.length ?? 0) > 0,
     grid: v.grid,
     slice: v.slice,
     inspect: v.inspect >= 0,

@@ -1,4 +1,5 @@
 import { fillSlices, latticeCount, shapeVolume } from '../physics/fill.ts';
+import { outsideBodies } from '../physics/bodies.ts';
 import { runNow, runSliced, type Sliced } from '../physics/sliced.ts';
 import type { SphParameters } from '../physics/parameters.ts';
 import { dfsphSettingsOf } from '../physics/dfsph.ts';
@@ -123,6 +124,7 @@ export function sphParameters(scene: SceneDescriptor, v: ParamValues): SphParame
     solver: v.solver,
     dfsph: dfsphSettingsOf(v),
     pbf: pbfSettingsOf(v),
+    bodies: scene.bodies?.map((body) => ({ ...body, density: typeof body.density === 'object' ? v[body.density.param] : body.density })),
   };
 }
 
@@ -141,7 +143,12 @@ export function sceneParameters(id: SceneId, v: ParamValues): SphParameters {
 
 /** The scene `id` at the given values, filled with its particles. */
 export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
-  return runNow(sceneSlices(id, v));
+  return runNow(sceneSlices(SCENES[id], v));
+}
+
+/** A scene given as a descriptor (a variation of one of the catalog's, for tests and tools), filled with its particles. */
+export function buildSceneFrom(scene: SceneDescriptor, v: ParamValues): SceneSetup {
+  return runNow(sceneSlices(scene, v));
 }
 
 /**
@@ -149,15 +156,16 @@ export function buildScene(id: SceneId, v: ParamValues): SceneSetup {
  * page: `onProgress` hears the fraction filled (only when the fill takes more than one slice).
  */
 export function buildSceneSliced(id: SceneId, v: ParamValues, onProgress?: (fraction: number) => void): Promise<SceneSetup> {
-  return runSliced(sceneSlices(id, v), onProgress);
+  return runSliced(sceneSlices(SCENES[id], v), onProgress);
 }
 
-function* sceneSlices(id: SceneId, v: ParamValues): Sliced<SceneSetup> {
-  const scene = SCENES[id];
+function* sceneSlices(scene: SceneDescriptor, v: ParamValues): Sliced<SceneSetup> {
   const params = sphParameters(scene, v);
   // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart): compressed by its weight
   // with WCSPH, at ρ0 throughout with DFSPH and PBF (incompressible).
   const hydrostatic = v.solver === 'wcsph' ? { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) } : undefined;
-  const positions = yield* fillSlices(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic);
+  const filled = yield* fillSlices(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic);
+  // No fluid where a body is (nor within half a spacing of its surface).
+  const positions = params.bodies ? outsideBodies(filled, params.bodies, params.particleSpacing / 2) : filled;
   return { scene, params, positions, requestedParticles: v.particles };
 }

@@ -1,6 +1,7 @@
 import type { FluidShape } from '../physics/fill.ts';
 import type { Box } from '../physics/vec.ts';
 import type { ParamValues, SceneId } from '../params/schema.ts';
+import type { BodySpec } from '../physics/bodies.ts';
 
 export type { SceneId };
 
@@ -24,6 +25,14 @@ export interface SceneDescriptor {
   readonly piston?: { readonly amplitude: number; readonly period: number };
   /** Whether the user may push the fluid (a still tank for measurement does not offer it). */
   readonly interaction: boolean;
+  /** Bodies in the water, a density either given or read from a parameter (src/physics/bodies.ts). */
+  readonly bodies?: readonly SceneBody[];
   /** The measured reference this scene can be checked against (see the report). */
   readonly reference?: 'martin-moyce-1952' | 'hydrostatic';
 }
+
+/** The parameters that set a body's density (the floating scene's bodies). */
+export type BodyDensityKey = 'boxdensity' | 'balldensity' | 'plankdensity';
+
+/** A body of a scene: its density fixed, 'fixed' (an obstacle), or the value of a parameter. */
+export type SceneBody = Omit<BodySpec, 'density'> & { readonly density: BodySpec['density'] | { readonly param: BodyDensityKey } };

@@ -25,6 +25,8 @@ export interface StepFeatures {
   readonly artificialPressure: boolean;
   /** PBF: the vorticity confinement (off when ε = 0). */
   readonly vorticity: boolean;
+  /** Bodies in the water (src/sim/boundaries/bodies.ts): their boundary terms, contact and passes. */
+  readonly bodies: boolean;
 }
 
 export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatures {
@@ -40,6 +42,7 @@ export function stepFeatures(p: SphParameters, interaction: boolean): StepFeatur
     xsph: pbf !== undefined && pbf.xsph > 0,
     artificialPressure: pbf !== undefined && pbf.artificialPressure > 0,
     vorticity: pbf !== undefined && pbf.vorticity > 0,
+    bodies: (p.bodies?.length ?? 0) > 0,
   };
 }
 

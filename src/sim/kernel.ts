@@ -1,6 +1,6 @@
 import { bindBuffers, computeBindGroupLayout, createComputePipeline, dispatchThreads, type BindingKind } from '../gpu/compute.ts';
 import { reflectBindings } from '../gpu/wgsl-bindings.ts';
-import { cachedPipeline } from '../gpu/pipeline-cache.ts';
+import { cachedBindGroupLayout, cachedPipeline } from '../gpu/pipeline-cache.ts';
 import { WORKGROUP_SIZE } from './constants.ts';
 import { simShaderSource, type SimShaderName } from './shaders.ts';
 
@@ -12,11 +12,14 @@ export type BoundBuffer = GPUBuffer | { buffer: GPUBuffer; size: number };
  * made for it. The passes in src/sim/passes are built from these; nothing here is created per frame.
  * The layout is the shader's own: group 0's bindings as the WGSL declares them
  * (src/gpu/wgsl-bindings.ts), and buffers are bound by those names. A kernel compiled with the
- * ghost walls also has group 1: the wall table.
+ * ghost walls also has group 1: the wall table; one compiled with bodies has group 2: the body
+ * table and the boundary particles (bodyGroupLayout; group 1 is then empty where there are no ghost walls).
  */
 export class ComputeKernel {
   private groups: GPUBindGroup[] = [];
   private wallsGroup?: GPUBindGroup;
+  private bodiesGroup?: GPUBindGroup;
+  private emptyGroup?: GPUBindGroup;
 
   private constructor(
     private readonly device: GPUDevice,
@@ -26,6 +29,7 @@ export class ComputeKernel {
     /** Group 0's binding names, in binding order. */
     private readonly bindingNames: readonly string[],
     private readonly wallsLayout: GPUBindGroupLayout | undefined,
+    private readonly bodies: boolean,
   ) {}
 
   static async create(
@@ -39,11 +43,14 @@ export class ComputeKernel {
       constants?: Record<string, number>;
       /** Compile with the ghost-wall terms (shaders/ghost-walls.wgsl, bind group 1). */
       ghostWalls?: boolean;
+      /** Compile with the bodies' terms (shaders/bodies.wgsl, bind group 2). */
+      bodies?: boolean;
     },
   ): Promise<ComputeKernel> {
     const constants = { WORKGROUP_SIZE, ...options.constants };
     const ghostWalls = options.ghostWalls ?? false;
-    const code = simShaderSource(options.shader, { ghostWalls });
+    const bodies = options.bodies ?? false;
+    const code = simShaderSource(options.shader, { ghostWalls, bodies });
     const entryPoint = options.entryPoint ?? 'main';
     // The label names the variant, so a recorded frame shows which terms were compiled.
     const variant = Object.entries(constants)
@@ -60,16 +67,18 @@ export class ComputeKernel {
     const { pipeline, layout, wallsLayout } = await cachedPipeline(device, key, async () => {
       const layout = computeBindGroupLayout(device, options.label, kinds);
       const wallsLayout = ghostWalls ? computeBindGroupLayout(device, `${options.label} walls`, ['uniform']) : undefined;
+      const groups = wallsLayout ? [layout, wallsLayout] : [layout];
+      if (bodies) groups.push(...(wallsLayout ? [] : [emptyGroupLayout(device)]), bodyGroupLayout(device));
       const pipeline = await createComputePipeline(device, {
         label,
         code,
         entryPoint,
-        layout: device.createPipelineLayout({ label, bindGroupLayouts: wallsLayout ? [layout, wallsLayout] : [layout] }),
+        layout: device.createPipelineLayout({ label, bindGroupLayouts: groups }),
         constants,
       });
       return { pipeline, layout, wallsLayout };
     });
-    return new ComputeKernel(device, label, pipeline, layout, names, wallsLayout);
+    return new ComputeKernel(device, label, pipeline, layout, names, wallsLayout, bodies);
   }
 
   /**
@@ -89,6 +98,11 @@ export class ComputeKernel {
   /** The wall table for a kernel compiled with the ghost walls (ignored otherwise). */
   bindWalls(table: GPUBuffer | undefined): void {
     if (this.wallsLayout && table) this.wallsGroup = bindBuffers(this.device, `${this.label} walls`, this.wallsLayout, [table]);
+  }
+
+  /** The bodies' group (RigidBodies.group) for a kernel compiled with bodies (ignored otherwise). */
+  bindBodies(group: GPUBindGroup | undefined): void {
+    if (this.bodies) this.bodiesGroup = group;
   }
 
   /** Dispatches `threads` threads with bind group `group` (and its dynamic offset, if it has one). */
@@ -112,5 +126,25 @@ export class ComputeKernel {
       if (!this.wallsGroup) throw new Error(`${this.label}: compiled with ghost walls but no wall table is bound`);
       pass.setBindGroup(1, this.wallsGroup);
     }
+    if (this.bodies) {
+      if (!this.bodiesGroup) throw new Error(`${this.label}: compiled with bodies but no body table is bound`);
+      if (!this.wallsLayout) pass.setBindGroup(1, (this.emptyGroup ??= this.device.createBindGroup({ label: `${this.label} no walls`, layout: emptyGroupLayout(this.device), entries: [] })));
+      pass.setBindGroup(2, this.bodiesGroup);
+    }
   }
+}
+
+/** Bind group 2 of a pass compiled with bodies (shaders/bodies.wgsl): the body table (uniform) and the boundary particles (a float texture). */
+export function bodyGroupLayout(device: GPUDevice): GPUBindGroupLayout {
+  return cachedBindGroupLayout(device, {
+    label: 'bodies',
+    entries: [
+      { binding: 0, visibility: GPUShaderStage.COMPUTE, buffer: { type: 'uniform' } },
+      { binding: 1, visibility: GPUShaderStage.COMPUTE, texture: { sampleType: 'unfilterable-float' } },
+    ],
+  });
+}
+
+function emptyGroupLayout(device: GPUDevice): GPUBindGroupLayout {
+  return cachedBindGroupLayout(device, { label: 'empty', entries: [] });
 }

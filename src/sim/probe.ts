@@ -4,6 +4,9 @@ import { stagedBytes } from '../gpu/readback.ts';
 import { DfsphBuffers } from './solvers/dfsph-buffers.ts';
 import { PbfBuffers } from './solvers/pbf-buffers.ts';
 import { decodeStepState, type StepStateReadback } from './step-state.ts';
+import { decodeBodyTable, type BodyReadback } from './body-readouts.ts';
+
+export type { BodyReadback };
 
 /**
  * Readbacks of a simulation's state that wait for the GPU: for tests, the validation runs, the
@@ -160,4 +163,12 @@ export async function readStateAndPressure(sim: Simulation): Promise<ParticleRea
   const rho = new Float32Array(density);
   const pressure = own ? own.decode(solverBytes, rho) : rho.map((r) => equationOfState(r, sim.parameters));
   return { count: p.count, positions: new Float32Array(positions), velocities: new Float32Array(velocities), ids: new Uint32Array(ids), density: rho, step: sim.observe(decodeStepState(step)), pressure };
+}
+
+/** The bodies' state and the fluid's force on each boundary particle (empty without bodies). */
+export async function readBodies(sim: Simulation): Promise<{ bodies: BodyReadback[]; boundaryForces: Float32Array }> {
+  const { device, bodies } = sim.gpu;
+  if (!bodies) return { bodies: [], boundaryForces: new Float32Array(0) };
+  const [table, forces] = await readBuffers(device, [bodies.states, bodies.forces]);
+  return { bodies: decodeBodyTable(table), boundaryForces: new Float32Array(forces) };
 }

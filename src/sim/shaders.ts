@@ -37,6 +37,14 @@ import pbfLambda from '../../shaders/pbf-lambda.wgsl?raw';
 import pbfCorrect from '../../shaders/pbf-correct.wgsl?raw';
 import pbfVelocity from '../../shaders/pbf-velocity.wgsl?raw';
 import pbfVorticity from '../../shaders/pbf-vorticity.wgsl?raw';
+import bodies from '../../shaders/bodies.wgsl?raw';
+import bodyShapes from '../../shaders/body-shapes.wgsl?raw';
+import bodyLoop from '../../shaders/body-loop.wgsl?raw';
+import bodyLoopOff from '../../shaders/body-loop-off.wgsl?raw';
+import bodyContact from '../../shaders/body-contact.wgsl?raw';
+import bodyContactOff from '../../shaders/body-contact-off.wgsl?raw';
+import bodyForces from '../../shaders/body-forces.wgsl?raw';
+import bodyIntegrate from '../../shaders/body-integrate.wgsl?raw';
 import { pairTermsWgsl } from './pair-terms.ts';
 
 const PASS_SOURCES = {
@@ -62,17 +70,23 @@ const PASS_SOURCES = {
   'pbf-correct': pbfCorrect,
   'pbf-velocity': pbfVelocity,
   'pbf-vorticity': pbfVorticity,
+  'body-forces': bodyForces,
+  'body-integrate': bodyIntegrate,
 } as const;
 
 export type SimShaderName = keyof typeof PASS_SOURCES;
 /** Every simulation pass's shader. */
 export const SIM_SHADER_NAMES = Object.keys(PASS_SOURCES) as SimShaderName[];
 
-/** The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their stub. */
-type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common' | 'pbf-common' | 'inspection';
+/**
+ * The shared parts a pass is compiled after, in order; 'walls' is the ghost-wall terms or their
+ * stub, 'body-loop' the bodies' boundary neighbours or its stub. Every pass with 'wall-contact' also
+ * gets the bodies' contact (or its stub), and the body table comes with either where bodies are on.
+ */
+type Part = 'common' | 'neighbour-rows' | 'walls' | 'neighbour-visit' | 'force-terms' | 'wall-contact' | 'dfsph-common' | 'pbf-common' | 'inspection' | 'body-loop' | 'body-table';
 
 const NEIGHBOUR_LOOP: readonly Part[] = ['common', 'neighbour-rows', 'walls'];
-const DFSPH_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'dfsph-common', 'neighbour-visit'];
+const DFSPH_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'dfsph-common', 'neighbour-visit', 'body-loop'];
 const PBF_LOOP: readonly Part[] = [...NEIGHBOUR_LOOP, 'pbf-common', 'neighbour-visit'];
 
 /** Passes not listed compile after common.wgsl alone. */
@@ -80,32 +94,39 @@ const PARTS: Partial<Record<SimShaderName, readonly Part[]>> = {
   // These do not bind SimParams.
   'prefix-sum': [],
   'bitonic-sort': [],
-  density: NEIGHBOUR_LOOP,
-  forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'wall-contact'],
-  inspect: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'inspection'],
+  density: [...NEIGHBOUR_LOOP, 'body-loop'],
+  forces: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'body-loop', 'wall-contact'],
+  inspect: [...NEIGHBOUR_LOOP, 'neighbour-visit', 'force-terms', 'body-loop', 'inspection'],
   'dfsph-factor': DFSPH_LOOP,
   'dfsph-error': [...DFSPH_LOOP, 'wall-contact'],
   'dfsph-apply': DFSPH_LOOP,
   'dfsph-check': ['common', 'dfsph-common'],
   'dfsph-integrate': ['common', 'wall-contact'],
-  'pbf-lambda': PBF_LOOP,
-  'pbf-correct': PBF_LOOP,
+  'pbf-lambda': [...PBF_LOOP, 'body-loop'],
+  'pbf-correct': [...PBF_LOOP, 'body-loop', 'wall-contact'],
   'pbf-velocity': PBF_LOOP,
   'pbf-vorticity': PBF_LOOP,
+  'body-forces': ['common', 'neighbour-rows', 'body-table'],
+  'body-integrate': ['common', 'body-table'],
 };
 
-export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean } = {}): string {
+export function simShaderSource(name: SimShaderName, options: { ghostWalls?: boolean; bodies?: boolean } = {}): string {
+  const on = options.bodies ?? false;
   const sources: Record<Part, string> = {
     common: `${common}\n${kernelShapes}`,
     'neighbour-rows': neighbourRows,
     walls: options.ghostWalls ? ghostWalls : ghostWallsOff,
     'neighbour-visit': neighbourVisit,
     'force-terms': `${pairTermsWgsl()}\n${forceTerms}`,
-    'wall-contact': wallContact,
+    'wall-contact': `${wallContact}\n${on ? bodyContact : bodyContactOff}`,
+    'body-loop': on ? bodyLoop : bodyLoopOff,
+    'body-table': `${bodyShapes}\n${bodies}`,
     'dfsph-common': dfsphCommon,
     'pbf-common': pbfCommon,
     inspection,
   };
-  const parts = [dispatch, ...(PARTS[name] ?? ['common']).map((part) => sources[part])];
+  const listed = PARTS[name] ?? ['common'];
+  const needsTable = on && listed.some((part) => part === 'body-loop' || part === 'wall-contact') && !listed.includes('body-table');
+  const parts = [dispatch, ...(needsTable ? [...listed, 'body-table' as const] : listed).map((part) => sources[part])];
   return `${parts.join('\n')}\n// ---- ${name}.wgsl ----\n${PASS_SOURCES[name]}`;
 }

@@ -2,6 +2,7 @@ import type { ParticleBuffers, GridBuffers } from './resources.ts';
 import type { IndexMethod, SortMethod } from './step-passes.ts';
 import type { SphParameters } from '../physics/parameters.ts';
 import type { GridSource } from '../render/types.ts';
+import type { BodyResources } from './boundaries/bodies.ts';
 
 export interface SimulationSetup {
   readonly params: SphParameters;
@@ -51,4 +52,6 @@ export interface SimulationBuffers {
   readonly stepState: GPUBuffer;
   /** The running solver's own buffers (src/sim/solvers), if it has any. */
   readonly solver: object | undefined;
+  /** The bodies' buffers, in a scene with bodies (src/sim/boundaries/bodies.ts). */
+  readonly bodies: BodyResources | undefined;
 }

@@ -5,7 +5,7 @@ import { deriveConstants, solverOf, type DerivedConstants, type SphParameters } 
 import { runNow, runSliced, type Sliced } from '../physics/sliced.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
 import type { ParticleSource } from '../render/types.ts';
-import { TankWalls } from './boundaries/tank-walls.ts';
+import { Boundaries } from './boundaries/boundaries.ts';
 import { checkCapacity } from './capacity.ts';
 import { Checkpoints } from './checkpoints.ts';
 import { CELLS_PER_H } from './constants.ts';
@@ -48,7 +48,7 @@ export class Simulation {
   private readonly paramsBuffer: GPUBuffer;
   private readonly pairTermsBuffer: GPUBuffer;
   private readonly stepState: GPUBuffer;
-  private readonly walls: TankWalls;
+  readonly boundaries: Boundaries; // the tank's walls and, in a scene with them, the bodies
   private solver: GpuSolver;
   private interaction: Interaction = NO_INTERACTION;
   private interactionCompiled: boolean;
@@ -86,7 +86,7 @@ export class Simulation {
     this.paramsBuffer = this.buffers.create({ label: 'sim params', size: SIM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.pairTermsBuffer = this.buffers.create({ label: 'pair-term params', size: PAIR_TERM_PARAMS.size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
     this.stepState = this.buffers.create({ label: 'step state', size: STEP_STATE.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
-    this.walls = new TankWalls(device, this.buffers);
+    this.boundaries = new Boundaries(device, this.buffers, this.cellsPerH);
     const p = () => this.particles;
     this.checkpoints = new Checkpoints(device, this.buffers, () => [p().current.positions, p().current.velocities, p().current.ids, p().density, this.stepState], () => this.writeTimeStep());
     this.readouts = new FrameReadouts(device, this.buffers, () => ({ particles: this.particles, stepState: this.stepState, resources: this.resources, observe: (s) => this.observe(s) }));
@@ -107,12 +107,8 @@ export class Simulation {
     return sim;
   }
 
-  get particleCount(): number {
-    return this.particles.count;
-  }
-  get parameters(): SphParameters {
-    return this.params;
-  }
+  get particleCount(): number { return this.particles.count; }
+  get parameters(): SphParameters { return this.params; }
   get derived(): DerivedConstants {
     return this.constants;
   }
@@ -132,7 +128,7 @@ export class Simulation {
 
   /** The GPU state, for readbacks (src/sim/probe.ts): never written from outside. */
   get gpu(): SimulationBuffers {
-    return { device: this.device, particles: this.particles, grid: this.grid, stepState: this.stepState, solver: this.solver.buffers };
+    return { device: this.device, particles: this.particles, grid: this.grid, stepState: this.stepState, solver: this.solver.buffers, bodies: this.resources.bodies };
   }
 
   /**
@@ -150,6 +146,7 @@ export class Simulation {
       neighbourStride: this.particles.neighbourStride,
       count: this.particles.count,
       solverPressure: this.solver.pressure,
+      bodies: this.boundaries.bodies?.uniformTable,
       // Mid-step the inspection (of the last step, in its order) does not match the buffers.
       inspection: inspector && this.cursor.done === 0 ? { buffer: inspector.buffer, neighbours: inspector.neighbours, capacity: inspector.capacity } : undefined,
     };
@@ -191,10 +188,8 @@ export class Simulation {
     return this.cursor.done;
   }
 
-  /** Whether a step can be encoded now: not while a change of solver or sort builds the new passes. */
-  get stepsReady(): boolean {
-    return this.stepPasses.get(this.sort) !== undefined && this.timestep !== undefined;
-  }
+  /** Whether a step can be encoded now: not while a change of solver, bodies or sort builds the new passes. */
+  get stepsReady(): boolean { return this.stepPasses.get(this.sort) !== undefined && this.timestep !== undefined; }
 
   /** Encodes and submits `count` steps. */
   step(count = 1, profiler?: GpuProfiler): void {
@@ -215,13 +210,14 @@ export class Simulation {
     const grid = gridForDomain(params.domain, params.smoothingRadius / this.cellsPerH);
     checkCapacity(this.device.limits, this.particles.count, grid.cellCount, this.listStride(params));
     const solverChanged = solverOf(params) !== solverOf(this.params);
+    // Bodies come or go with the scene: their passes join or leave the step.
+    if (solverChanged || stepFeatures(params, false).bodies !== this.features.bodies) this.stepPasses.clear();
     this.params = params;
     this.constants = constants;
     this.gpuGrid = grid;
     let rebind = this.particles.setNeighbourStride(this.listStride(params));
     if (solverChanged) {
       // Another solver's passes and buffers: drop this one's, build the other's.
-      this.stepPasses.clear();
       this.solver.destroy();
       this.solver = this.createSolver();
       rebind = true;
@@ -332,6 +328,7 @@ export class Simulation {
     this.timestep?.destroy();
     this.stepPasses.clear();
     this.solver.destroy();
+    this.boundaries.destroy();
     this.buffers.destroyAll();
   }
 
@@ -342,7 +339,8 @@ export class Simulation {
   }
 
   private get resources(): SimResources {
-    return { params: this.paramsBuffer, pairTerms: this.pairTermsBuffer, stepState: this.stepState, walls: this.walls.buffer, particles: this.particles, grid: this.grid, solver: this.solver.buffers };
+    const bodies = this.boundaries.bodyResources(() => this.solver.bodyPressure(this.particles));
+    return { params: this.paramsBuffer, pairTerms: this.pairTermsBuffer, stepState: this.stepState, walls: this.boundaries.walls.buffer, bodies, particles: this.particles, grid: this.grid, solver: this.solver.buffers };
   }
 
   private createSolver(): GpuSolver {
@@ -357,7 +355,7 @@ export class Simulation {
   }
 
   private async passesFor(sort: SortMethod): Promise<void> {
-    await this.stepPasses.build(sort, () => buildStepPasses(this.device, this.buffers, sort, this.index, this.features, this.cellsPerH, this.solver), this.resources);
+    await this.stepPasses.build(sort, () => buildStepPasses(this.device, this.buffers, sort, this.index, this.features, this.cellsPerH, this.solver, this.boundaries), this.resources);
   }
 
   private rebind(): void {
@@ -378,7 +376,7 @@ export class Simulation {
     q.writeBuffer(this.paramsBuffer, 0, packSimParams(this.params, this.constants, this.gpuGrid, this.particles.count, this.interaction, this.particles.neighbourStride));
     q.writeBuffer(this.pairTermsBuffer, 0, packPairTermParams(this.params, this.constants));
     this.solver.write(this.params, this.constants);
-    if (this.walls.write(this.features, this.constants)) this.rebind();
+    if (this.boundaries.write(this.features, this.constants, this.params)) this.rebind();
   }
 
   /**
@@ -395,6 +393,7 @@ export class Simulation {
     this.device.queue.writeBuffer(this.stepState, 0, new ArrayBuffer(STEP_STATE.size));
     // The step state's counters start again from zero: the solver's state restarts with them.
     this.solver.restart(this.particles.count);
+    this.boundaries.restart();
     this.writeTimeStep();
   }
 }

@@ -1,5 +1,6 @@
 import type { GpuProfiler } from '../gpu/profiler.ts';
 import type { GridBuffers, ParticleBuffers } from './resources.ts';
+import type { BodyResources } from './boundaries/bodies.ts';
 
 /** What the passes bind to: the uniform parameters and the current particle and grid buffers. */
 export interface SimResources {
@@ -10,6 +11,8 @@ export interface SimResources {
   readonly stepState: GPUBuffer;
   /** WallTable (shaders/ghost-walls.wgsl), a uniform buffer; only while ghost walls are in use. */
   readonly walls?: GPUBuffer;
+  /** The bodies in the water (src/sim/boundaries/bodies.ts); only in scenes that have them. */
+  readonly bodies?: BodyResources;
   readonly particles: ParticleBuffers;
   readonly grid: GridBuffers;
   /**

@@ -33,7 +33,8 @@ export function isFeatured(stage: SimStage): stage is FeaturedStage {
  * Builds a step's passes: the solver's passes around the shared front half (Harada et al. 2007),
  *   counting path: grid-insert → prefix-sum → counting-scatter → reorder → density
  *   bitonic path:  bitonic-sort (keys + stages) → grid-index → reorder → density
- * (src/sim/solvers/gpu-solver.ts: SolverStages says where each solver's passes stand).
+ * (src/sim/solvers/gpu-solver.ts: SolverStages says where each solver's passes stand), then the
+ * boundary sources' (src/sim/boundaries: the bodies' forces and step).
  */
 export async function buildStepPasses(
   device: GPUDevice,
@@ -43,8 +44,11 @@ export async function buildStepPasses(
   features: StepFeatures,
   cellsPerH: 1 | 2 | 3,
   solver: GpuSolver,
+  boundaries: { createStages(features: StepFeatures): Promise<SimStage[]> },
 ): Promise<StepPasses> {
-  const [reorder, density, stages] = await Promise.all([ReorderPass.create(device), DensityPass.create(device, features, cellsPerH), solver.createStages(features)]);
+  const [reorder, density, solverStages, boundaryStages] = await Promise.all([ReorderPass.create(device), DensityPass.create(device, features, cellsPerH), solver.createStages(features), boundaries.createStages(features)]);
+  // The boundary sources' passes (the bodies' forces and step) follow the solver's.
+  const stages = { before: solverStages.before, after: [...solverStages.after, ...boundaryStages] };
   if (sort === 'counting') {
     const [insert, scan, scatter] = await Promise.all([GridInsertPass.create(device), PrefixSumPass.create(device, registry), CountingScatterPass.create(device)]);
     return { passes: [...stages.before, insert, scan, scatter, reorder, density, ...stages.after], destroy: () => scan.destroy() };

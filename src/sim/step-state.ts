@@ -7,6 +7,8 @@ export interface StepStateReadback {
   readonly time: number;
   readonly steps: number;
   readonly escaped: number;
+  /** Fluid centres that steps left inside a body and put back on its surface, summed over all steps. */
+  readonly insideBodies: number;
   readonly nonFinite: number;
   /** Which limit set the last dt (adaptive stepping). */
   readonly limitedBy: TimeStepLimit;
@@ -37,6 +39,7 @@ export function decodeStepState(bytes: ArrayBuffer): StepStateReadback {
     time: f('time'),
     steps: u('steps'),
     escaped: u('escaped'),
+    insideBodies: u('insideBodies'),
     nonFinite: u('nonFinite'),
     limitedBy: TIME_STEP_LIMITS[u('limitedBy')] ?? 'sound',
     solves: {

@@ -7,7 +7,9 @@ import pbfCommonWgsl from '../../shaders/pbf-common.wgsl?raw';
 import ghostWallsWgsl from '../../shaders/ghost-walls.wgsl?raw';
 import prefixSumWgsl from '../../shaders/prefix-sum.wgsl?raw';
 import bitonicSortWgsl from '../../shaders/bitonic-sort.wgsl?raw';
+import bodyShapesWgsl from '../../shaders/body-shapes.wgsl?raw';
 import { pbfConstants } from '../physics/pbf.ts';
+import { MAX_BODIES } from '../physics/bodies.ts';
 import { DECOMPRESSION_RATE } from '../physics/decompression.ts';
 import { dfsphSettings, pbfSettings, wallInset, type DerivedConstants, type SphParameters } from '../physics/parameters.ts';
 import { kinematicViscosity, soundSpeed } from '../physics/timestep.ts';
@@ -31,6 +33,9 @@ export const WALL_TABLE = reflectStruct(ghostWallsWgsl, 'WallTable');
 export const SCAN_LEVEL = reflectStruct(prefixSumWgsl, 'ScanLevel');
 /** Host layout of `struct BitonicStage` in shaders/bitonic-sort.wgsl. */
 export const BITONIC_STAGE = reflectStruct(bitonicSortWgsl, 'BitonicStage');
+/** Host layout of `struct Body` in shaders/body-shapes.wgsl (the body table: a vec4u header, then MAX_BODIES of these). */
+export const BODY = reflectStruct(bodyShapesWgsl, 'Body');
+export const BODY_TABLE_BYTES = 16 + MAX_BODIES * BODY.size;
 
 /**
  * The kernels' factors in terms of q = r/h, for float32: the paper's forms carry h⁹ and h⁶, which
@@ -184,6 +189,7 @@ export const SIM_UNIFORM_STRUCTS = [
   { layout: DFSPH_PARAMS, shader: 'dfsph-common.wgsl' },
   { layout: PBF_PARAMS, shader: 'pbf-common.wgsl' },
   { layout: INSPECTION, shader: 'inspection.wgsl' },
+  { layout: BODY, shader: 'body-shapes.wgsl' },
   // Generated from the pair terms' descriptors: the source is the generated code, not a file.
   { layout: PAIR_TERM_PARAMS, shader: 'src/sim/pair-terms.ts', source: pairTermsWgsl() },
 ] as const satisfies readonly { layout: StructLayout; shader: string; source?: string }[];

@@ -10,6 +10,7 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
   private current?: ComputeKernel;
   private buffers?: Readonly<Record<string, BoundBuffer>>[];
   private walls?: GPUBuffer;
+  private bodies?: GPUBindGroup;
 
   constructor(
     private readonly device: GPUDevice,
@@ -23,9 +24,10 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
     if (!kernel) {
       const constants: Record<string, number> = { ...this.options.constants };
       for (const [name, on] of Object.entries(flags)) constants[name] = on ? 1 : 0;
-      kernel = await ComputeKernel.create(this.device, { ...this.options, constants, ghostWalls: flags.GHOST_WALLS === true });
+      kernel = await ComputeKernel.create(this.device, { ...this.options, constants, ghostWalls: flags.GHOST_WALLS === true, bodies: flags.BODIES === true });
       if (this.buffers) kernel.bind(...this.buffers);
       kernel.bindWalls(this.walls);
+      kernel.bindBodies(this.bodies);
       this.kernels.set(key, kernel);
     }
     this.current = kernel;
@@ -41,6 +43,12 @@ export class KernelVariants<Flags extends Record<string, boolean>> {
   bindWalls(table: GPUBuffer | undefined): void {
     this.walls = table;
     for (const kernel of this.kernels.values()) kernel.bindWalls(table);
+  }
+
+  /** The bodies' group (RigidBodies.group) for the variants compiled with bodies. */
+  bindBodies(group: GPUBindGroup | undefined): void {
+    this.bodies = group;
+    for (const kernel of this.kernels.values()) kernel.bindBodies(group);
   }
 
   /** The label of the variant in use (it names its constants). */

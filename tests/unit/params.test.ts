@@ -12,9 +12,9 @@ import { DFSPH_DEFAULTS, dfsphSettingsOf } from '../../src/physics/dfsph.ts';
 import { PBF_DEFAULTS, pbfSettingsOf } from '../../src/physics/pbf.ts';
 
 describe('parameter schema', () => {
-  it('each scene runs the solver the measurements chose (docs/solvers.md, Defaults): DFSPH, WCSPH in the still tank', () => {
+  it('each scene runs the solver the measurements chose (docs/solvers.md, Defaults): DFSPH, WCSPH in the still tank; the scenes with bodies DFSPH (the solver whose Archimedes test holds, docs/bodies.md)', () => {
     const solvers = Object.fromEntries(SCENE_IDS.map((id) => [id, sceneDefaults(id).solver]));
-    expect(solvers).toEqual({ 'dam-break': 'dfsph', 'double-dam-break': 'dfsph', drop: 'dfsph', hydrostatic: 'wcsph', 'wave-tank': 'dfsph' });
+    expect(solvers).toEqual({ 'dam-break': 'dfsph', 'double-dam-break': 'dfsph', drop: 'dfsph', hydrostatic: 'wcsph', 'wave-tank': 'dfsph', obstacle: 'dfsph', floating: 'dfsph' });
   });
 
   it('every default is inside its own range and accepted by the validator', () => {

@@ -14,6 +14,7 @@ const SPEC: Record<string, { align: number; size: number }> = {
   'array<vec4f, 8>': { align: 16, size: 128 },
   'array<vec4f, 16>': { align: 16, size: 256 },
   'array<vec4f, 1024>': { align: 16, size: 16384 },
+  'array<i32, 48>': { align: 4, size: 192 },
 };
 
 describe('host struct layouts, reflected from their WGSL declarations, follow the spec', () => {

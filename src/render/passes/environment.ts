@@ -46,7 +46,7 @@ export class EnvironmentPass implements RenderPass {
     const world = (shadow: boolean) =>
       createRenderPipeline(device, `environment (shadow ${shadow ? 'on' : 'off'})`, code, (module) => ({
         layout: pipelineLayout,
-        vertex: { module, entryPoint: 'vsEnvironment' },
+        vertex: { module, entryPoint: 'vsViewRay' },
         fragment: { module, entryPoint: 'fsEnvironment', targets: [{ format: ENVIRONMENT_FORMAT }], constants: { SHADOW: shadow ? 1 : 0 } },
       }));
     const [withShadow, withoutShadow, farGlass] = await Promise.all([

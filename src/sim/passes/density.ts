@@ -3,7 +3,7 @@ import type { StepFeatures } from '../features.ts';
 import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type DensityFlags = { GHOST_WALLS: boolean; PISTON: boolean; CUBIC_KERNEL: boolean };
+type DensityFlags = { GHOST_WALLS: boolean; PISTON: boolean; CUBIC_KERNEL: boolean; BODIES: boolean };
 
 /** 2.0 Density by poly6 (the cubic spline with DFSPH, src/physics/kernels.ts) over the voxels within h of each particle (27 of h or 125 of h/2), plus the ghost walls when used. */
 export class DensityPass implements SimStage {
@@ -27,7 +27,7 @@ export class DensityPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls, CUBIC_KERNEL: f.solver === 'dfsph' });
+    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls, CUBIC_KERNEL: f.solver === 'dfsph', BODIES: f.bodies });
   }
 
   bind(r: SimResources): void {
@@ -35,6 +35,7 @@ export class DensityPass implements SimStage {
     const p = r.particles;
     this.kernels.bind({ params: r.params, positions: p.sorted.positions, cellStart: r.grid.cellStart, density: p.density, state: r.stepState, velocities: p.sorted.velocities, packedPositions: p.packedPositions, packedVelocities: p.packedVelocities, neighbourList: p.neighbourList });
     this.kernels.bindWalls(r.walls);
+    this.kernels.bindBodies(r.bodies?.group);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

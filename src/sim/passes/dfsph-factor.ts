@@ -4,7 +4,7 @@ import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 import { dfsphOf } from '../solvers/dfsph-buffers.ts';
 
-type FactorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+type FactorFlags = { GHOST_WALLS: boolean; PISTON: boolean; BODIES: boolean };
 
 /**
  * DFSPH 2.1: the factor α' of both solves, the walls' gradient sum, both solves' warm start and the
@@ -30,7 +30,7 @@ export class DfsphFactorPass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls });
+    return this.kernels.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls, BODIES: f.bodies });
   }
 
   bind(r: SimResources): void {
@@ -39,6 +39,7 @@ export class DfsphFactorPass implements SimStage {
     const d = dfsphOf(r);
     this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, cellStart: r.grid.cellStart, neighbourList: p.neighbourList, state: r.stepState, factors: d.factors, accumulated: d.accumulated, warmStart: d.warmStart, sortedSource: p.sortedSource, dfsph: d.params, velocities: p.packedVelocities, control: d.control });
     this.kernels.bindWalls(r.walls);
+    this.kernels.bindBodies(r.bodies?.group);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -4,7 +4,7 @@ import { KernelVariants } from '../variants.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 import { dfsphOf } from '../solvers/dfsph-buffers.ts';
 
-type IntegrateFlags = { PISTON: boolean };
+type IntegrateFlags = { PISTON: boolean; BODIES: boolean };
 
 /** DFSPH 4.0: positions from the density solve's velocities, the walls, the warm start kept (shaders/dfsph-integrate.wgsl). */
 export class DfsphIntegratePass implements SimStage {
@@ -26,7 +26,7 @@ export class DfsphIntegratePass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.kernels.select({ PISTON: f.piston });
+    return this.kernels.select({ PISTON: f.piston, BODIES: f.bodies });
   }
 
   bind(r: SimResources): void {
@@ -34,6 +34,7 @@ export class DfsphIntegratePass implements SimStage {
     const p = r.particles;
     const d = dfsphOf(r);
     this.kernels.bind({ params: r.params, packedPositions: p.packedPositions, velocities: p.current.velocities, positionsOut: p.current.positions, state: r.stepState, accumulated: d.accumulated, warmStart: d.warmStart });
+    this.kernels.bindBodies(r.bodies?.group);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

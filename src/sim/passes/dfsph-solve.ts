@@ -6,7 +6,7 @@ import { KernelVariants } from '../variants.ts';
 import { SOLVE_CONTROL_BYTES, dfsphOf } from '../solvers/dfsph-buffers.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
-type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean };
+type ErrorFlags = { GHOST_WALLS: boolean; PISTON: boolean; BODIES: boolean };
 
 /**
  * One of DFSPH's two solves (Bender & Koschier 2017, Algorithms 2 and 3), on the GPU without a
@@ -25,9 +25,9 @@ export class DfsphSolvePass implements SimStage {
   readonly label: string;
   private resources?: SimResources;
   private readonly error: KernelVariants<ErrorFlags>;
-  private readonly apply: KernelVariants<Record<string, never>>;
+  private readonly apply: KernelVariants<{ BODIES: boolean }>;
   /** The density solve's warm start (the divergence solve's is the factor pass's). */
-  private readonly warm?: KernelVariants<Record<string, never>>;
+  private readonly warm?: KernelVariants<{ BODIES: boolean }>;
 
   private constructor(
     device: GPUDevice,
@@ -43,7 +43,7 @@ export class DfsphSolvePass implements SimStage {
       constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density },
     });
     const correction = (warm: number) =>
-      new KernelVariants<Record<string, never>>(device, {
+      new KernelVariants<{ BODIES: boolean }>(device, {
         label: warm ? `${solve} warm start` : `${solve} correction`,
         shader: 'dfsph-apply',
         constants: { SEARCH_RADIUS: searchRadius, DENSITY_SOLVE: density, WARM_START: warm },
@@ -57,12 +57,13 @@ export class DfsphSolvePass implements SimStage {
     const options = { shader: 'dfsph-check', constants } as const;
     const check = await ComputeKernel.create(device, { ...options, label: `${solve} check`, entryPoint: 'check' });
     const pass = new DfsphSolvePass(device, solve, searchRadius, check);
-    await Promise.all([pass.setFeatures(features), pass.apply.select({}), pass.warm?.select({})]);
+    await pass.setFeatures(features);
     return pass;
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    return this.error.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls });
+    const bodies = { BODIES: f.bodies };
+    return Promise.all([this.error.select({ GHOST_WALLS: f.ghostWalls, PISTON: f.piston && f.ghostWalls, ...bodies }), this.apply.select(bodies), this.warm?.select(bodies)]).then(() => undefined);
   }
 
   /** Corrections encoded per step (re-read at every encode, so a new budget needs no rebuild). */
@@ -76,6 +77,7 @@ export class DfsphSolvePass implements SimStage {
     const loop = { params: r.params, packedPositions: p.packedPositions, cellStart: r.grid.cellStart, neighbourList: p.neighbourList };
     this.error.bind({ ...loop, state: r.stepState, factors: d.factors, velocities, stiffness: d.stiffness, errors: d.errors, dfsph: d.params, accumulated: d.accumulated });
     this.error.bindWalls(r.walls);
+    for (const kernels of [this.error, this.apply, this.warm]) kernels?.bindBodies(r.bodies?.group);
     const correction = { ...loop, factors: d.factors, stiffness: d.stiffness, velocities, accumulated: d.accumulated };
     this.apply.bind(correction);
     this.warm?.bind(correction);

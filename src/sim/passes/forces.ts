@@ -5,7 +5,7 @@ import { pairTermFlags } from '../pair-terms.ts';
 import { computePass, type SimResources, type SimStage } from '../stage.ts';
 
 /** The override constants of shaders/force-terms.wgsl (and each pair term's): which terms the features compile in. */
-export type ForceTermFlags = { INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; PRESSURE: boolean } & Record<string, boolean>;
+export type ForceTermFlags = { INTERACTION: boolean; PISTON: boolean; GHOST_WALLS: boolean; PRESSURE: boolean; BODIES: boolean } & Record<string, boolean>;
 type ForceFlags = ForceTermFlags & { INTEGRATE: boolean };
 
 /** The force terms a step with these features computes (the force pass's and the inspector's). */
@@ -16,6 +16,7 @@ export function forceTermFlags(f: StepFeatures): ForceTermFlags {
     PISTON: f.piston,
     GHOST_WALLS: f.ghostWalls,
     PRESSURE: f.solver === 'wcsph',
+    BODIES: f.bodies,
   };
 }
 
@@ -57,6 +58,7 @@ export class ForcesPass implements SimStage {
     const { current, packedPositions, packedVelocities, neighbourList } = r.particles;
     this.kernels.bind({ params: r.params, pairTerms: r.pairTerms, packedPositions, packedVelocities, cellStart: r.grid.cellStart, positionsOut: current.positions, velocitiesOut: current.velocities, state: r.stepState, neighbourList });
     this.kernels.bindWalls(r.walls);
+    this.kernels.bindBodies(r.bodies?.group);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -145,6 +145,7 @@ export class InspectPass implements SimStage {
     const p = r.particles;
     this.kernels.bind({ params: r.params, pairTerms: r.pairTerms, packedPositions: p.packedPositions, packedVelocities: p.packedVelocities, cellStart: r.grid.cellStart, currentVelocities: p.current.velocities, sortedIds: p.sorted.ids, state: r.stepState, neighbourList: p.neighbourList, inspection: this.buffer, inspectedNeighbours: this.neighbours, startVelocities: p.sorted.velocities });
     this.kernels.bindWalls(r.walls);
+    this.kernels.bindBodies(r.bodies?.group);
   }
 
   encode(encoder: GPUCommandEncoder): void {

@@ -39,7 +39,7 @@ export class PbfSolvePass implements SimStage {
   }
 
   setFeatures(f: StepFeatures): Promise<void> {
-    const walls = { GHOST_WALLS: f.ghostWalls, PISTON: f.piston };
+    const walls = { GHOST_WALLS: f.ghostWalls, PISTON: f.piston, BODIES: f.bodies };
     return Promise.all([
       this.firstLambda.select({ ...walls, FIRST_ITERATION: true }),
       this.lambda.select({ ...walls, FIRST_ITERATION: false }),
@@ -58,9 +58,11 @@ export class PbfSolvePass implements SimStage {
     for (const lambda of [this.firstLambda, this.lambda]) {
       lambda.bind(...sources.map((positions) => ({ ...loop, positions, multipliers: b.multipliers, predictedDensity: p.density })));
       lambda.bindWalls(r.walls);
+      lambda.bindBodies(r.bodies?.group);
     }
     this.correct.bind(...sources.map((positions, g) => ({ ...loop, positions, multipliers: b.multipliers, positionsOut: targets[g] })));
     this.correct.bindWalls(r.walls);
+    this.correct.bindBodies(r.bodies?.group);
   }
 
   encode(encoder: GPUCommandEncoder, profiler?: GpuProfiler): void {

@@ -41,6 +41,10 @@ class DfsphGpuSolver implements GpuSolver {
     return this.state;
   }
 
+  bodyPressure(): GPUBuffer {
+    return this.state.accumulated;
+  }
+
   /** DFSPH's stiffness S/dt of each particle's last density solve, p = ρ² S/dt (the pressure colour). */
   get pressure(): SolverPressure {
     return { buffer: this.state.warmStart, layout: 'stiffness' };

@@ -5,6 +5,7 @@ import type { SolverPressure } from '../../render/types.ts';
 import type { StepFeatures } from '../features.ts';
 import type { SimStage } from '../stage.ts';
 import type { StepStateReadback } from '../step-state.ts';
+import type { ParticleBuffers } from '../resources.ts';
 
 /** What a solver's GPU side is built from: the device, the simulation's buffer registry, the grid's resolution. */
 export interface SolverContext {
@@ -42,6 +43,12 @@ export interface GpuSolver {
   observe(step: StepStateReadback): void;
   /** New particles of `count` (its buffers are remade when the count changed): what it carried between steps starts again. */
   restart(count: number): void;
+  /**
+   * The buffer the bodies' forces read each fluid particle's pressure coefficient from, in sorted
+   * order (shaders/body-forces.wgsl, coefficientOf: p/(2ρ) in w of the packed velocities for
+   * WCSPH, the accumulated stiffness for DFSPH, the multipliers' pressure for PBF).
+   */
+  bodyPressure(particles: ParticleBuffers): GPUBuffer;
   /** What the pressure colour reads, where the solver holds a pressure of its own. */
   readonly pressure: SolverPressure | undefined;
   destroy(): void;

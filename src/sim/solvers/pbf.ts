@@ -35,6 +35,10 @@ class PbfGpuSolver implements GpuSolver {
     return this.state;
   }
 
+  bodyPressure(): GPUBuffer {
+    return this.state.multipliers;
+  }
+
   /** The step's pressure p = −ρ0 Σλ/dt² in the multipliers' w (the pressure colour). */
   get pressure(): SolverPressure {
     return { buffer: this.state.multipliers, layout: 'pressure' };

@@ -14,6 +14,8 @@ export const WCSPH_SOLVER: GpuSolverPlugin = {
       id: 'wcsph',
       buffers: undefined,
       pressure: undefined,
+      // p/(2ρ) in w of the density pass's packed velocities.
+      bodyPressure: (particles) => particles.packedVelocities,
       createStages: async (features) => ({ before: [], after: [await ForcesPass.create(context.device, features, context.cellsPerH)] }),
       write: () => undefined,
       observe: () => undefined,
