@@ -4,7 +4,10 @@ import base from './vite.config.ts';
 
 const root = import.meta.dirname;
 
-/** npm run build:lib: one ES module with everything bundled (gl-matrix, lil-gui), plus .d.ts files. */
+/**
+ * npm run build:lib: one ES module with everything bundled (gl-matrix, lil-gui, and mediabunny,
+ * which the pages load only when a clip is recorded), plus .d.ts files.
+ */
 export default mergeConfig(
   base,
   defineConfig({
@@ -13,7 +16,7 @@ export default mergeConfig(
       outDir: 'dist-lib',
       emptyOutDir: true,
       lib: { entry: resolve(root, 'src/lib.ts'), formats: ['es'], fileName: () => 'sph-fluid.js' },
-      rollupOptions: { input: resolve(root, 'src/lib.ts') },
+      rollupOptions: { input: resolve(root, 'src/lib.ts'), output: { inlineDynamicImports: true } },
     },
   }),
 );

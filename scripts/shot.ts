@@ -2,12 +2,15 @@
  * npm run shot -- --scene dam-break --time 0.4 --view final --out shot.png   (or --steps 300)
  *                 [--width 1280 --height 720] [--yaw 0.4 --pitch 0.3 --distance 0.5 --fov 0.8]
  *                 [--<any parameter> value, e.g. --particles 32768 --k 400] [--export particles.ply|.csv|.vtp] [--gpu]
+ * npm run shot -- --video clip.webm --time 2 [--fps 30] [the options above]
  *
- * Renders a still headless (SwiftShader unless --gpu), deterministically: seeded fill, a fixed
+ * Renders a still headless (PNG, or JPEG where --out ends in .jpg) (SwiftShader unless --gpu), deterministically: seeded fill, a fixed
  * number of steps (--steps) or steps up to a simulated time (--time, in seconds of the GPU's clock,
  * ending within one step past it), then one frame. Parameters are the URL parameters, checked the
  * same way. --export also writes the last step's particles (PLY, CSV or VTK PolyData, by the
- * file's extension).
+ * file's extension). --video records a clip of --time simulated seconds from the start instead,
+ * frame-exact (src/app/video-recording.ts): frame i shows t = i/fps however long it took to make;
+ * --out then writes its last frame only when given.
  */
 import { writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
@@ -17,8 +20,9 @@ import { sceneDefaults } from '../src/scenes/setup.ts';
 import { parseArgs, withHeadlessPage } from '../bench/lib/headless.ts';
 import type { ShotProgress, ShotRequest, ShotResult } from './browser/shot.ts';
 import { PARTICLE_FILE_FORMATS, type ParticleFileFormat } from '../src/app/particle-files.ts';
+import { RECORD_LIMITS } from '../src/app/video-recording.ts';
 
-const TOOL_FLAGS = new Set(['steps', 'time', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu', 'export']);
+const TOOL_FLAGS = new Set(['steps', 'time', 'out', 'width', 'height', 'yaw', 'pitch', 'distance', 'fov', 'gpu', 'export', 'video', 'fps']);
 
 function fail(message: string): never {
   console.error(`shot: ${message}`);
@@ -55,7 +59,15 @@ const request: ShotRequest = {
   height: number('height', 720, 16, 8192, true),
   camera,
 };
-const out = String(args.get('out') ?? 'shot.png');
+const videoPath = args.has('video') ? String(args.get('video')) : undefined;
+if (videoPath !== undefined) {
+  if (!videoPath.endsWith('.webm')) fail(`--video ${videoPath}: the clip is WebM, so its name must end in .webm`);
+  if (time === undefined) fail('--video needs --time, the clip\'s length in simulated seconds (it starts at t = 0)');
+  if (args.has('steps')) fail('--video takes --time (the clip\'s length), not --steps');
+  request.video = { fps: number('fps', 30, RECORD_LIMITS.fps.min, RECORD_LIMITS.fps.max, true) };
+  if (time < RECORD_LIMITS.seconds.min || time > RECORD_LIMITS.seconds.max) fail(`--time ${time}: a clip is ${RECORD_LIMITS.seconds.min} … ${RECORD_LIMITS.seconds.max} s long`);
+} else if (args.has('fps')) fail('--fps is for --video');
+const out = args.has('out') || videoPath === undefined ? String(args.get('out') ?? 'shot.png') : undefined;
 const exportPath = args.has('export') ? String(args.get('export')) : undefined;
 if (exportPath !== undefined) {
   const format = exportPath.split('.').pop() as ParticleFileFormat;
@@ -63,7 +75,11 @@ if (exportPath !== undefined) {
   request.export = format;
 }
 
-console.log(`shot: ${values.scene}, ${time !== undefined ? `to t = ${time} s` : `${request.steps} steps`}, view ${values.view}, ${request.width}×${request.height} → ${out}`);
+// A poster or a still for a web page: JPEG at quality 0.88 is a tenth of the PNG, with no visible loss on the water.
+const jpeg = out !== undefined && /\.jpe?g$/i.test(out);
+if (jpeg) request.jpeg = 0.88;
+const what = request.video ? `a clip of ${time} s at ${request.video.fps} fps` : time !== undefined ? `to t = ${time} s` : `${request.steps} steps`;
+console.log(`shot: ${values.scene}, ${what}, view ${values.view}, ${request.width}×${request.height} → ${[videoPath, out].filter(Boolean).join(', ')}`);
 console.log(`shot: parameters accept the URL names; e.g. --k takes ${describeRange('k')}`);
 // The run advances in page calls of at most ADVANCE_S of stepping each, with progress, so that a
 // long run on a slow machine never meets the browser protocol's timeout; a call that moves the
@@ -80,11 +96,18 @@ const result = await withHeadlessPage({ pagePath: '/scripts/headless/page.html',
   }
   return call<ShotResult>(SHOT_MODULE, 'finishShot', null);
 });
-const png = new PNG({ width: request.width, height: request.height });
-png.data = Buffer.from(result.rgba, 'base64');
-writeFileSync(out, PNG.sync.write(png));
+if (out !== undefined && jpeg && result.jpeg) writeFileSync(out, Buffer.from(result.jpeg, 'base64'));
+else if (out !== undefined) {
+  const png = new PNG({ width: request.width, height: request.height });
+  png.data = Buffer.from(result.rgba, 'base64');
+  writeFileSync(out, PNG.sync.write(png));
+}
+if (videoPath !== undefined && result.video) {
+  writeFileSync(videoPath, Buffer.from(result.video.webm, 'base64'));
+  console.log(`shot: wrote ${videoPath} (${result.video.frames} frames at ${request.video?.fps} fps: ${time} s)`);
+}
 if (exportPath !== undefined && result.exported !== undefined) {
   writeFileSync(exportPath, Buffer.from(result.exported, 'base64'));
   console.log(`shot: wrote ${exportPath} (the particles of the last step)`);
 }
-console.log(`shot: wrote ${out} (${result.particles.toLocaleString('en')} particles, ${result.steps} steps, t = ${result.simTime.toFixed(4)} s, ${result.adapter})`);
+console.log(`shot: ${out !== undefined ? `wrote ${out} ` : ''}(${result.particles.toLocaleString('en')} particles, ${result.steps} steps, t = ${result.simTime.toFixed(4)} s, ${result.adapter})`);

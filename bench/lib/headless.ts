@@ -7,17 +7,23 @@ export interface HeadlessRun<T> {
   readonly browserVersion: string;
 }
 
+const JOBS_MODULE = '/scripts/headless/page-jobs.ts';
+/** The longest a single protocol call waits for a page job [s]. */
+const POLL_S = 10;
+/** The longest a page job may run without a console line before the run ends with that reason [s]. */
+const SILENCE_S = 900;
+
 /** Calls `exportName(arg)` of a module in the open page. */
 export type PageCall = <T>(modulePath: string, exportName: string, arg: unknown) => Promise<T>;
 
 /**
  * Serves the app, opens `pagePath` in headless Chromium (SwiftShader, or the real GPU with `gpu`)
- * and hands `body` a function that calls exports of modules in the page, one call at a time (each
- * call may take minutes: a long sweep is many calls, not one). Console lines from the page are
+ * and hands `body` a function that calls exports of modules in the page, one call at a time (a call
+ * may run for hours: it is waited for in short polls, each a protocol call of its own). Console lines from the page are
  * echoed as progress; page errors abort the run. Everything is closed afterwards.
  */
 export async function withHeadlessPage<R>(
-  options: { pagePath: string; gpu?: boolean },
+  options: { pagePath: string; gpu?: boolean; pollSeconds?: number; silenceSeconds?: number },
   body: (call: PageCall, browserVersion: string) => Promise<R>,
 ): Promise<R> {
   const server = await startDevServer();
@@ -31,10 +37,25 @@ export async function withHeadlessPage<R>(
     });
     page.on('pageerror', (e) => failures.push(e instanceof Error ? e.message : String(e)));
     await page.goto(new URL(options.pagePath, server.url).href);
+    const { pollSeconds = POLL_S, silenceSeconds = SILENCE_S } = options;
+    let lastSign = Date.now();
+    page.on('console', () => (lastSign = Date.now()));
+    const evaluate = <T>(modulePath: string, exportName: string, ...args: unknown[]) =>
+      page.evaluate(`import(${JSON.stringify(modulePath)}).then((m) => m[${JSON.stringify(exportName)}](...${JSON.stringify(args)}))`) as Promise<T>;
+    // Each call is a job in the page, waited for in polls of pollSeconds (scripts/headless/page-jobs.ts):
+    // no protocol call lasts long enough to time out, and a job that shows no progress (no console
+    // line) for silenceSeconds is ended with that reason rather than waited for without end.
     const call: PageCall = async <T>(modulePath: string, exportName: string, arg: unknown) => {
-      const result = (await page.evaluate(`import(${JSON.stringify(modulePath)}).then((m) => m[${JSON.stringify(exportName)}](${JSON.stringify(arg)}))`)) as T;
-      if (failures.length > 0) throw new Error(`the page reported errors:\n${failures.join('\n')}`);
-      return result;
+      const id = await evaluate<number>(JOBS_MODULE, 'startJob', modulePath, exportName, arg);
+      lastSign = Date.now();
+      for (;;) {
+        const state = await evaluate<{ done: boolean; result?: T; error?: string }>(JOBS_MODULE, 'pollJob', id, pollSeconds);
+        if (failures.length > 0) throw new Error(`the page reported errors:\n${failures.join('\n')}`);
+        if (state.error !== undefined) throw new Error(`${exportName} failed in the page: ${state.error}`);
+        if (state.done) return state.result as T;
+        if (Date.now() - lastSign > 1000 * silenceSeconds)
+          throw new Error(`${exportName} has shown no progress for ${silenceSeconds} s (no line from the page): the page is stuck or the GPU has stopped answering`);
+      }
     };
     return await body(call, await browser.version());
   } finally {

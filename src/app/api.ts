@@ -6,6 +6,7 @@ import { describeStartFailure, idleChangeNotes, launchApp, resolveValues } from 
 import { attachPointer } from './pointer.ts';
 import { exportParticles } from './particle-export.ts';
 import type { ParticleFileFormat } from './particle-files.ts';
+import type { RecordOptions } from './video-recording.ts';
 
 export interface CreateFluidOptions {
   /** Parameter values (the same names and checks as the URL parameters), or a query string. */
@@ -34,6 +35,16 @@ export interface FluidHandle {
    * position, velocity, density, pressure and id of each (src/app/particle-files.ts).
    */
   export(format: ParticleFileFormat): Promise<Blob>;
+  /**
+   * A WebM clip of `seconds` simulated seconds from now at `fps` (default 30), frame-exact: frame i
+   * shows t0 + i/fps however long the GPU took for it (src/app/video-recording.ts).
+   */
+  record(options: RecordOptions): Promise<Blob>;
+  /**
+   * The live validation's readings since the last reset (front, column height; pressure error;
+   * bodies' loads: as the scene has them) as CSV, '' before the first (src/app/live-series.ts).
+   */
+  seriesCsv(): string;
   /** Stops the frame loop and frees every GPU buffer and texture of this instance. */
   destroy(): void;
   /** Live GPU buffers of this instance (0 after destroy). */
@@ -90,7 +101,7 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
   try {
     app = await launchApp(canvas, values);
   } catch (error) {
-    const message = describeStartFailure(error);
+    const message = describeStartFailure(error, values);
     console.error(message);
     throw new Error(message, { cause: error });
   }
@@ -102,6 +113,8 @@ export async function createFluid(canvas: HTMLCanvasElement, options: CreateFlui
     step: (count = 1) => app.step(count),
     stepPass: () => app.stepPass(),
     export: (format) => exportParticles(app.simulation, app.params, format),
+    record: (recording) => app.record(recording),
+    seriesCsv: () => app.series.csv(),
     reset: () => app.reset(),
     setParams: async (changes) => {
       const errors = await app.setParams(changes);

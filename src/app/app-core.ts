@@ -3,13 +3,14 @@ import type { ParamValues } from '../params/schema.ts';
 import { OrbitCamera, framingPose, type OrbitPose } from '../render/camera.ts';
 import { Renderer } from '../render/renderer.ts';
 import { renderSettings } from '../scenes/render-settings.ts';
-import { buildScene, buildSceneSliced, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
+import { buildSceneSliced, sceneParameters, type SceneSetup } from '../scenes/setup.ts';
 import type { SceneDescriptor } from '../scenes/types.ts';
 import { Simulation } from '../sim/simulation.ts';
 import type { AppWarning, FluidAppEvents } from './app-events.ts';
 import { WarningBoard } from './app-warnings.ts';
 import { fixedTimeStepWarning } from './cfl-warning.ts';
 import { Emitter } from './emitter.ts';
+import { capacityAdvice } from './capacity-advice.ts';
 import { errorText } from './error-text.ts';
 import { RunState } from './run-state.ts';
 import type { StartProgress } from './start-progress.ts';
@@ -32,6 +33,8 @@ export class AppCore {
   setup: SceneSetup;
   running: boolean;
   destroyed = false;
+  /** The fluid is being filled anew (refill): no frame may step or draw it. */
+  refilling = false;
   /** A particle was picked or the state replaced: inspect it even if no step runs. */
   inspectionStale = false;
   private queue: Promise<unknown> = Promise.resolve();
@@ -83,15 +86,26 @@ export class AppCore {
 
   /** Tells the page that something failed; `what`, when given, says what did. */
   failed(error: unknown, what?: string): void {
-    const text = errorText(error);
+    // Too many particles for the device after a change: also the value of `particles` that fits.
+    const advice = capacityAdvice(error, this.values);
+    const text = advice ? `${errorText(error)} ${advice}` : errorText(error);
     this.events.emit('error', { message: what ? `${what}: ${text}` : text, error });
   }
 
-  /** Fills the scene anew from the current values: new particles, new parameters, a new run. */
+  /**
+   * Fills the scene anew from the current values: new particles, new parameters, a new run. The
+   * fill and the upload run in slices (a reset at millions of particles never holds the main thread
+   * long); no frame is drawn or stepped meanwhile (`refilling`), the canvas keeps the last one.
+   */
   async refill(): Promise<void> {
-    this.setup = buildScene(this.values.scene, this.values);
-    await this.simulation.setParameters(this.setup.params);
-    this.simulation.setParticles(this.setup.positions);
+    this.refilling = true;
+    try {
+      this.setup = await buildSceneSliced(this.values.scene, this.values);
+      await this.simulation.setParameters(this.setup.params);
+      await this.simulation.setParticlesSliced(this.setup.positions);
+    } finally {
+      this.refilling = false;
+    }
     this.run.restart(this.setup.params);
     // What the old run's state blew up or lost is gone with it.
     this.warn({ key: 'unstable', message: null });

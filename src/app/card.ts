@@ -17,7 +17,8 @@ export class CenterCard {
     this.element.append(this.card);
   }
 
-  show(options: { title?: string; text: string; busy?: boolean }): void {
+  /** `compact`: a smaller card at the bottom, over a poster that shows what cannot run. */
+  show(options: { title?: string; text: string; busy?: boolean; compact?: boolean }): void {
     const doc = this.element.ownerDocument;
     const parts: HTMLElement[] = [];
     if (options.title) {
@@ -37,6 +38,7 @@ export class CenterCard {
     parts.push(body);
     this.card.replaceChildren(...parts);
     this.card.dataset.busy = String(options.busy ?? false);
+    this.element.classList.toggle('sph-card-compact', options.compact ?? false);
     this.element.hidden = false;
   }
 

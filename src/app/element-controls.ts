@@ -2,7 +2,7 @@ import type { ParamKey } from '../params/schema.ts';
 import { paramApplies } from '../params/applicability.ts';
 import { SCENES } from '../scenes/catalog.ts';
 import type { FluidApp } from './fluid-app.ts';
-import type { ParticleFileFormat } from './particle-files.ts';
+import type { FileRequest } from './element-files.ts';
 import { ControlPanel } from './panel.ts';
 import { NARROW_WIDTH } from './styles.ts';
 
@@ -14,8 +14,8 @@ export interface ElementActions {
   step(): void;
   reset(): void;
   copyLink(): void;
-  /** Downloads the current step's particles in `format`. */
-  download(format: ParticleFileFormat): void;
+  /** Makes and downloads a file (the step's particles, a clip, the time series). */
+  save(request: FileRequest): void;
   /** Says, briefly over the canvas, what the next click will do. */
   hint(text: string): void;
 }
@@ -47,7 +47,7 @@ export class ElementControls {
       reset: () => actions.reset(),
       resetCamera: () => app.resetCamera(),
       copyLink: () => actions.copyLink(),
-      download: (format) => actions.download(format),
+      save: (request) => actions.save(request),
       pick: () => {
         this.pickArmed = true;
         actions.hint('click a particle to inspect it (or Alt+click at any time)');

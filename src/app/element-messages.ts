@@ -1,10 +1,12 @@
 import type { ParamKey, ParamValues } from '../params/schema.ts';
 import type { ParamError } from '../params/validate.ts';
 import { SCENES } from '../scenes/catalog.ts';
-import { WebGpuUnavailableError } from '../gpu/device.ts';
+import { WEBGPU_BROWSERS, WebGpuUnavailableError } from '../gpu/device.ts';
 import type { AppWarning, FrameStats } from './app-events.ts';
 import { CenterCard, Hint } from './card.ts';
 import { describeStartFailure, idleChangeNotes } from './launch.ts';
+import { CapacityError } from '../sim/capacity.ts';
+import { PosterView } from './poster.ts';
 import { MessageList, type MessageAction } from './messages.ts';
 import { slowDeviceSuggestion } from './slow-device.ts';
 import { startProgressText, type StartProgress } from './start-progress.ts';
@@ -20,6 +22,7 @@ export class ElementMessages {
   readonly list: MessageList;
   readonly card: CenterCard;
   readonly hint: Hint;
+  readonly poster: PosterView;
   /** Step times [ms] measured at the current scene and count, for the slow-device offer (null once it was made). */
   private stepTimes: number[] | null = [];
 
@@ -27,6 +30,7 @@ export class ElementMessages {
     this.list = new MessageList(doc);
     this.card = new CenterCard(doc);
     this.hint = new Hint(doc);
+    this.poster = new PosterView(doc);
   }
 
   /** Texts of the messages shown now. */
@@ -54,6 +58,7 @@ export class ElementMessages {
     this.rejected(errors);
     this.notes(notes);
     if (reducedMotion) this.list.show('Started paused because the system asks for reduced motion; press play to run.', { severity: 'info', console: false });
+    this.poster.hide();
     this.card.show({ text: 'compiling shaders…', busy: true });
   }
 
@@ -66,11 +71,25 @@ export class ElementMessages {
     this.card.hide();
   }
 
-  /** Nothing can be drawn: the reason takes the canvas's place (and goes to the console). Returns it. */
-  startFailed(error: unknown): string {
-    const message = describeStartFailure(error);
+  /**
+   * Nothing can be drawn: the reason takes the canvas's place (and goes to the console). With a
+   * poster, where the browser or the device cannot run the simulation at all, the poster does, under a shorter card: the reason's first sentence and what is shown
+   * instead (the whole reason comes back if the poster cannot be loaded). Returns the reason.
+   */
+  startFailed(error: unknown, poster?: string | null, values?: Readonly<ParamValues>): string {
+    const message = describeStartFailure(error, values);
     console.error(message);
-    this.card.show({ title: error instanceof WebGpuUnavailableError ? 'WebGPU is not available' : 'The simulation could not start', text: message });
+    const title = error instanceof WebGpuUnavailableError ? 'WebGPU is not available' : 'The simulation could not start';
+    const full = () => this.card.show({ title, text: message });
+    // Too many particles is the user's to fix with a smaller count: the whole advice, no poster.
+    if (!poster || error instanceof CapacityError) {
+      full();
+      return message;
+    }
+    this.poster.show(poster, 'the simulation as it runs where WebGPU is available', full);
+    const shown = this.poster.shown?.video ? 'a recorded clip' : 'a picture';
+    const browsers = error instanceof WebGpuUnavailableError && error.reason === 'no-webgpu' ? ` ${WEBGPU_BROWSERS}.` : '';
+    this.card.show({ title, text: `${firstSentence(message)}${browsers} Shown instead: ${shown} of this setup.`, compact: true });
     return message;
   }
 
@@ -129,4 +148,10 @@ export class ElementMessages {
   link(link: string, copied: boolean): void {
     this.list.show(copied ? `Link copied: ${link}` : `Copy this link: ${link}`, { severity: 'info', key: 'link', console: false });
   }
+}
+
+/** The first sentence of a message (up to its first '. '), for a card that must stay small. */
+function firstSentence(text: string): string {
+  const end = text.indexOf('. ');
+  return end < 0 ? text : text.slice(0, end + 1);
 }

@@ -10,11 +10,19 @@ import { ElementReadouts } from './element-readouts.ts';
 import { attachPointer } from './pointer.ts';
 import { onDeviceLost } from './shared-gpu.ts';
 import { ELEMENT_CSS } from './styles.ts';
-import { exportParticles, particleDownload } from './particle-export.ts';
+import { exportParticles } from './particle-export.ts';
 import type { ParticleFileFormat } from './particle-files.ts';
-import { errorText } from './error-text.ts';
+import { saveRequested } from './element-files.ts';
+import { ElementFit } from './element-fit.ts';
+import type { RecordOptions } from './video-recording.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
+
+/**
+ * The element's attributes that are not parameters of the simulation: HTML's own, and `poster`,
+ * the picture or clip shown where it cannot run (src/app/poster.ts).
+ */
+const PAGE_ATTRIBUTES = new Set(['tabindex', 'style', 'class', 'id', 'poster']);
 
 /** Events the element dispatches (CustomEvent detail types). */
 export interface SphFluidEventMap {
@@ -38,6 +46,9 @@ export class SphFluidElement extends HTMLElement {
     return PARAM_KEYS;
   }
 
+  /** The page's poster where the element names none (src/app/poster.ts): shown if the simulation cannot start. */
+  pagePoster: string | null = null;
+
   /** Defaults of the embedding page, under the attributes: no control panel unless asked for (the demo page shows it). */
   pageDefaults: Partial<ParamValues> = { controls: false };
   /** Values from the page's URL, over the attributes; their errors are shown too. */
@@ -57,6 +68,8 @@ export class SphFluidElement extends HTMLElement {
   private readonly messages: ElementMessages;
   private readonly readouts: ElementReadouts;
   private readonly controls: ElementControls;
+  /** The default particle count fitted to the device while the user has not set one (src/app/element-fit.ts). */
+  private readonly fit: ElementFit;
   private cleanups: (() => void)[] = [];
   private ready!: Promise<void>;
   private resolveReady!: () => void;
@@ -72,9 +85,10 @@ export class SphFluidElement extends HTMLElement {
     this.messages = new ElementMessages(document);
     this.readouts = new ElementReadouts(document, () => this.app?.scene.params.restDensity ?? 1000, () => void this.setParams({ inspect: -1 }));
     this.controls = new ElementControls(document);
+    this.fit = new ElementFit(this.messages);
     const { stats, legend, pipeline, inspector } = this.readouts;
-    const { hint, card, list } = this.messages;
-    container.append(this.canvas, stats.element, legend.element, hint.element, card.element, this.controls.container, pipeline.element, inspector.element, list.element);
+    const { hint, card, list, poster } = this.messages;
+    container.append(this.canvas, poster.element, stats.element, legend.element, hint.element, card.element, this.controls.container, pipeline.element, inspector.element, list.element);
     this.root.append(style, container);
     this.resetReady();
   }
@@ -146,6 +160,7 @@ export class SphFluidElement extends HTMLElement {
   /** Applies values; each invalid one is rejected with a message naming it and its range. */
   async setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]> {
     if (!this.app) return [{ key: '', message: 'the simulation is not running' }];
+    if ('particles' in changes) this.fit.stop();
     const before = this.app.params;
     const errors = await this.app.setParams(changes);
     this.messages.changed(changes, errors, before, this.app.params);
@@ -157,6 +172,17 @@ export class SphFluidElement extends HTMLElement {
   export(format: ParticleFileFormat): Promise<Blob> {
     if (!this.app) return Promise.reject(new Error('export: the simulation is not running'));
     return exportParticles(this.app.simulation, this.app.params, format);
+  }
+
+  /** A frame-exact WebM of `seconds` simulated seconds from now at `fps` (src/app/video-recording.ts). */
+  record(options: RecordOptions): Promise<Blob> {
+    if (!this.app) return Promise.reject(new Error('record: the simulation is not running'));
+    return this.app.record(options);
+  }
+
+  /** The live validation's readings since the last reset as CSV ('' before the first; src/app/live-series.ts). */
+  seriesCsv(): string {
+    return this.app?.series.csv() ?? '';
   }
 
   /** A link that reproduces the current setup. */
@@ -189,7 +215,7 @@ export class SphFluidElement extends HTMLElement {
 
   private attributeValues(): { values: Partial<Record<ParamKey, unknown>>; errors: ParamError[] } {
     const entries: [string, string][] = [];
-    for (const attribute of [...this.attributes]) if (attribute.name !== 'tabindex' && attribute.name !== 'style' && attribute.name !== 'class' && attribute.name !== 'id') entries.push([attribute.name, attribute.value]);
+    for (const attribute of [...this.attributes]) if (!PAGE_ATTRIBUTES.has(attribute.name)) entries.push([attribute.name, attribute.value]);
     return parseParams(entries);
   }
 
@@ -209,7 +235,7 @@ export class SphFluidElement extends HTMLElement {
     } catch (error) {
       stopWatching();
       if (lostWhileStarting !== undefined) this.deviceLost(lostWhileStarting, values);
-      else this.dispatch('sph-error', { message: this.messages.startFailed(error) });
+      else this.dispatch('sph-error', { message: this.messages.startFailed(error, this.getAttribute('poster') ?? this.pagePoster, values) });
       this.starting = undefined;
       this.resolveReady();
       return;
@@ -224,13 +250,13 @@ export class SphFluidElement extends HTMLElement {
       this.resolveReady();
       return;
     }
-    this.wire(this.app);
+    this.wire(this.app, [this.pageDefaults, attributes.values, this.urlValues, this.keptValues].some((layer) => 'particles' in layer));
     this.resolveReady();
     this.dispatch('sph-ready', { particles: this.app.simulation.particleCount });
   }
 
   /** Connects the readouts, the controls, the pointer and the messages to `app`. */
-  private wire(app: FluidApp): void {
+  private wire(app: FluidApp, given: boolean): void {
     const hint = (text: string) => this.messages.hint.show(text);
     this.cleanups.push(
       // The readouts first: the element's own listeners below dispatch, and a page's handler then sees them current.
@@ -242,11 +268,18 @@ export class SphFluidElement extends HTMLElement {
         step: () => this.step(),
         reset: () => void this.reset(),
         copyLink: () => void this.copyLink(),
-        download: (format) => void this.download(format),
+        save: (request) => void saveRequested(app, request, this.messages),
         hint,
       }),
+      this.fit.attach(
+        app,
+        given,
+        (particles) => void app.setParams({ particles }).then(() => this.syncPanel()),
+        (particles) => void this.setParams({ particles }),
+      ),
       app.events.on('stats', (s) => {
-        this.messages.offerFewerParticles(s, (particles) => void this.setParams({ particles }));
+        // While the default count is fitted to the device, the fit answers a slow device.
+        if (!this.fit.active) this.messages.offerFewerParticles(s, (particles) => void this.setParams({ particles }));
         this.dispatch('sph-stats', s);
       }),
       app.events.on('reset', () => this.messages.refilled()),
@@ -287,22 +320,6 @@ export class SphFluidElement extends HTMLElement {
   private showWarning(w: AppWarning): void {
     this.messages.warning(w);
     this.dispatch('sph-warning', w);
-  }
-
-  /** Saves the current step's particles as a file the browser downloads. */
-  private async download(format: ParticleFileFormat): Promise<void> {
-    const app = this.app;
-    if (!app) return;
-    try {
-      const { blob, name } = await particleDownload(app.simulation, app.params, format);
-      const anchor = document.createElement('a');
-      anchor.href = URL.createObjectURL(blob);
-      anchor.download = name;
-      anchor.click();
-      setTimeout(() => URL.revokeObjectURL(anchor.href), 0);
-    } catch (error) {
-      this.messages.error(`The particles could not be exported: ${errorText(error)}`);
-    }
   }
 
   private async copyLink(): Promise<void> {

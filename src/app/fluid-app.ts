@@ -17,6 +17,9 @@ import { pickParticle } from './pick.ts';
 import type { Ray, SimulationPace } from './push-geometry.ts';
 import { readState } from '../sim/probe.ts';
 import type { StartProgress } from './start-progress.ts';
+import { recordApp } from './app-recording.ts';
+import type { LiveSeries } from './live-series.ts';
+import type { RecordOptions } from './video-recording.ts';
 
 /**
  * One simulation with its renderer in one canvas: the page, the custom element and the
@@ -74,6 +77,11 @@ export class FluidApp {
     return this.core.warnings.current;
   }
 
+  /** The live validation's readings since the last reset (src/app/live-series.ts). */
+  get series(): LiveSeries {
+    return this.core.run.series;
+  }
+
   get scene(): SceneSetup {
     return this.core.setup;
   }
@@ -103,6 +111,14 @@ export class FluidApp {
   stepPass(): void {
     this.core.running = false;
     this.frames.requestPass();
+  }
+
+  /**
+   * Records `seconds` of simulated time from the current state as a frame-exact WebM of the canvas
+   * (src/app/app-recording.ts); the display loop waits meanwhile.
+   */
+  record(options: RecordOptions): Promise<Blob> {
+    return recordApp(this.core, this.frames, this.canvas, options);
   }
 
   /** Refills the scene's fluid at rest. */

@@ -38,6 +38,8 @@ export class FrameEncoder {
   private lastGpuDone = 0;
   /** The last frame's steps and wall interval [ms] (the pace before a second of it is measured). */
   private lastFrame = { steps: 0, wallMs: 0 };
+  /** While a recording draws the frames (src/app/app-recording.ts), the display loop draws none and the canvas keeps its size. */
+  private heldBy: string | null = null;
 
   constructor(
     private readonly core: AppCore,
@@ -57,10 +59,22 @@ export class FrameEncoder {
 
   /**
    * Whether the next display frame must be skipped: the GPU is as many frames behind as the
-   * scheduler allows, or a change of solver is building its passes (a frame then has no step to run).
+   * scheduler allows, a change of solver is building its passes (a frame then has no step to run),
+   * the fluid is being filled anew, or a recording draws the frames.
    */
   get busy(): boolean {
-    return this.framesInFlight >= this.core.scheduler.maxFramesInFlight || !this.core.simulation.stepsReady;
+    const { core } = this;
+    return this.heldBy !== null || core.refilling || this.framesInFlight >= core.scheduler.maxFramesInFlight || !core.simulation.stepsReady;
+  }
+
+  /** What holds the frames now (a recording), or null. */
+  get holder(): string | null {
+    return this.heldBy;
+  }
+
+  /** Takes the frames from the display loop for `holder` (null gives them back). */
+  hold(holder: string | null): void {
+    this.heldBy = holder;
   }
 
   /** How fast simulated time runs now: measured over about the last second, else from the last frame. */
@@ -90,7 +104,7 @@ export class FrameEncoder {
   encode(frameMs: number): void {
     const { core } = this;
     const { simulation, renderer, values, run } = core;
-    this.resizeToCanvas();
+    if (this.heldBy === null) this.resizeToCanvas();
     const device = core.gpu.device;
     const encoder = device.createCommandEncoder({ label: 'frame' });
     const timed = values.stats;
@@ -142,7 +156,9 @@ export class FrameEncoder {
       liveError()
         .then((e) => {
           // A snapshot taken before a refill measured the run that is gone.
-          if (!core.destroyed && generation === run.generation) run.liveError = e;
+          if (core.destroyed || generation !== run.generation) return;
+          run.liveError = e;
+          if (e) run.series.add(e);
         })
         .catch((e: unknown) => this.readbackFailed(e));
   }

@@ -8,6 +8,7 @@ import { SCENES } from '../scenes/catalog.ts';
 import { idleValueNotes } from '../params/applicability.ts';
 import { FluidApp } from './fluid-app.ts';
 import { sharedGpu } from './shared-gpu.ts';
+import { capacityAdvice } from './capacity-advice.ts';
 import { errorText } from './error-text.ts';
 import type { StartProgress } from './start-progress.ts';
 
@@ -46,9 +47,12 @@ export function idleChangeNotes(changes: Partial<Record<ParamKey, unknown>>, err
 }
 
 /** A failure to start, in words for the page. */
-export function describeStartFailure(error: unknown): string {
+export function describeStartFailure(error: unknown, values?: Readonly<ParamValues>): string {
   if (error instanceof WebGpuUnavailableError) return error.message;
-  if (error instanceof CapacityError) return `Too many particles for this GPU: ${error.message}`;
+  if (error instanceof CapacityError) {
+    const advice = values ? capacityAdvice(error, values) : null;
+    return `Too many particles for this GPU: ${error.message}${advice ? ` ${advice}` : ''}`;
+  }
   if (error instanceof GpuStageError) return `GPU pass "${error.stage}" failed to build: ${error.message}`;
   return `The simulation could not start: ${errorText(error)}`;
 }

@@ -5,10 +5,26 @@ import { SURGE_N2_2, MARTIN_MOYCE_A } from '../validation/martin-moyce.ts';
 import { dimensionless, hydrostaticError, runSurgeFront, stillDepth } from '../validation/metrics.ts';
 import { BodyReadouts, type BodyReadback } from '../sim/body-readouts.ts';
 
-/** The live error of a scene that has a reference, for the stats overlay. */
+/** The live error of a scene that has a reference, for the stats overlay; `time` is the simulated time it was read at [s]. */
 export type LiveError =
-  | { readonly kind: 'dam-break'; readonly T: number; readonly Z: number; readonly experimentZ: number | null }
-  | { readonly kind: 'hydrostatic'; readonly pressureL2: number; readonly gradientRatio: number; readonly densityMax: number; readonly densityMean: number; readonly meanSpeed: number }
+  | {
+      readonly kind: 'dam-break';
+      readonly time: number;
+      readonly T: number;
+      readonly Z: number;
+      readonly experimentZ: number | null;
+      /** The residual column's height: the highest particle within 2 spacings of the back wall [m]. */
+      readonly columnHeight: number;
+    }
+  | {
+      readonly kind: 'hydrostatic';
+      readonly time: number;
+      readonly pressureL2: number;
+      readonly gradientRatio: number;
+      readonly densityMax: number;
+      readonly densityMean: number;
+      readonly meanSpeed: number;
+    }
   | LiveBodies;
 
 /**
@@ -17,6 +33,7 @@ export type LiveError =
  */
 export interface LiveBodies {
   readonly kind: 'bodies';
+  readonly time: number;
   readonly bodies: readonly { readonly label: string; readonly fixed: boolean; readonly force: readonly number[]; readonly height: number; readonly speed: number }[];
   readonly history: readonly number[];
   readonly peak: number;
@@ -68,20 +85,24 @@ export class LiveValidation {
 
   private encodeBodies(encoder: GPUCommandEncoder, sim: Simulation, scene: SceneDescriptor): (() => Promise<LiveError | null>) | null {
     if (this.bodyReadouts?.sim !== sim) this.bodyReadouts = { sim, readouts: new BodyReadouts((descriptor) => sim.buffers.create(descriptor)) };
-    const read = this.bodyReadouts.readouts.encode(encoder, sim.gpu.bodies!);
+    const read = this.bodyReadouts.readouts.encode(encoder, sim.gpu.bodies!, sim.gpu.stepState);
     if (!read) return null;
     this.last = performance.now();
     const labels = (scene.bodies ?? []).map((b) => b.label);
-    return async () => this.measureBodies(await read(), labels);
+    return async () => {
+      const { bodies, step } = await read();
+      return this.measureBodies(bodies, labels, step.time);
+    };
   }
 
-  private measureBodies(bodies: readonly BodyReadback[], labels: readonly string[]): LiveBodies {
+  private measureBodies(bodies: readonly BodyReadback[], labels: readonly string[], time: number): LiveBodies {
     const first = bodies[0];
     const load = first ? Math.hypot(...first.force) : 0;
     this.history = [...this.history, load].slice(-BODY_HISTORY);
     this.peak = Math.max(this.peak, load);
     return {
       kind: 'bodies',
+      time,
       bodies: bodies.map((b, k) => ({ label: labels[k] ?? `body ${k + 1}`, fixed: b.mass === 0, force: b.force, height: b.position[1], speed: Math.hypot(...b.velocity) })),
       history: this.history,
       peak: this.peak,
@@ -94,12 +115,20 @@ function measure(s: ParticleSnapshot, scene: SceneDescriptor, p: SphParameters, 
   const sample = { count: s.count, stride: 4, positions: s.positions, velocities: s.velocities, density: s.density };
   if (scene.reference === 'martin-moyce-1952') {
     const { T, Z } = dimensionless(s.step.time, runSurgeFront(sample, p, s.step.time) - p.domain.min[0], g, MARTIN_MOYCE_A);
-    return { kind: 'dam-break', T, Z, experimentZ: experimentAt(T) };
+    return { kind: 'dam-break', time: s.step.time, T, Z, experimentZ: experimentAt(T), columnHeight: columnHeight(sample, p) };
   }
   if (scene.reference === 'hydrostatic') {
     const depth = stillDepth(p, s.count, mass);
     const e = hydrostaticError(sample, p, depth);
-    return { kind: 'hydrostatic', pressureL2: e.pressureL2, gradientRatio: e.gradientRatio, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed };
+    return { kind: 'hydrostatic', time: s.step.time, pressureL2: e.pressureL2, gradientRatio: e.gradientRatio, densityMax: e.densityMax, densityMean: e.densityMean, meanSpeed: e.meanSpeed };
   }
   return null;
+}
+
+/** The height of the column left at the back wall: its highest particle within two spacings of it [m] (Martin & Moyce's H). */
+export function columnHeight(s: { readonly count: number; readonly stride: number; readonly positions: ArrayLike<number> }, p: SphParameters): number {
+  const back = p.domain.min[0] + 2 * p.particleSpacing;
+  let top = p.domain.min[1];
+  for (let i = 0; i < s.count; i++) if (s.positions[i * s.stride] <= back) top = Math.max(top, s.positions[i * s.stride + 1]);
+  return top - p.domain.min[1];
 }

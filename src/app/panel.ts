@@ -1,7 +1,9 @@
 import GUI, { type Controller, type NumberController } from 'lil-gui';
 import { formatNumber } from '../params/format.ts';
 import { PARAMS, PARAM_KEYS, type ParamGroup, type ParamKey, type ParamSpec, type ParamValues } from '../params/schema.ts';
-import { PARTICLE_FILE_FORMATS, PARTICLE_FILE_LABELS, type ParticleFileFormat } from './particle-files.ts';
+import { PARTICLE_FILE_FORMATS, PARTICLE_FILE_LABELS } from './particle-files.ts';
+import type { FileRequest } from './element-files.ts';
+import { RECORD_LIMITS } from './video-recording.ts';
 
 const GROUP_TITLES: Record<ParamGroup, string> = { scene: 'Scene', fluid: 'Fluid', time: 'Time stepping', render: 'Rendering', page: 'Page' };
 
@@ -12,7 +14,8 @@ export interface PanelActions {
   reset(): void;
   resetCamera(): void;
   copyLink(): void;
-  download(format: ParticleFileFormat): void;
+  /** Makes and downloads a file: the step's particles, a clip, the live validation's time series. */
+  save(request: FileRequest): void;
   /** Arms the next click on the canvas to pick a particle to inspect. */
   pick(): void;
 }
@@ -28,7 +31,18 @@ export class ControlPanel {
   private readonly controllers = new Map<ParamKey, Controller>();
   private readonly playController: Controller;
 
-  constructor(container: HTMLElement, values: ParamValues, private readonly actions: PanelActions) {
+  /** The folder of what can be taken out of the page: the particles, a clip, the time series. */
+  private addFiles(actions: PanelActions): void {
+    const files = this.gui.addFolder('save files and clips').close();
+    for (const format of PARTICLE_FILE_FORMATS) files.add({ [format]: () => actions.save({ kind: 'particles', format }) }, format).name(`particles: ${PARTICLE_FILE_LABELS[format]}`);
+    files.add({ series: () => actions.save({ kind: 'series' }) }, 'series').name('live validation: time series (CSV)');
+    const clip = { seconds: 4, fps: 30, record: () => actions.save({ kind: 'clip', seconds: clip.seconds, fps: clip.fps }) };
+    files.add(clip, 'seconds', RECORD_LIMITS.seconds.min, 60, 0.1).name('clip length [s, simulated]');
+    files.add(clip, 'fps', [24, 30, 60]).name('clip frames per second');
+    files.add(clip, 'record').name('record a clip (WebM, frame-exact)');
+  }
+
+  constructor(container: HTMLElement, values: ParamValues, actions: PanelActions) {
     this.gui = new GUI({ container, title: 'SPH fluid', injectStyles: false, width: 280 });
     this.model = { ...values, playPause: () => actions.playPause(), step: () => actions.step(), reset: () => actions.reset(), resetCamera: () => actions.resetCamera(), copyLink: () => actions.copyLink(), pick: () => actions.pick() };
     this.playController = this.gui.add(this.model, 'playPause').name(values.paused ? 'play (space)' : 'pause (space)');
@@ -36,8 +50,7 @@ export class ControlPanel {
     this.gui.add(this.model, 'reset').name('reset (R)');
     this.gui.add(this.model, 'resetCamera').name('reset camera');
     this.gui.add(this.model, 'copyLink').name('copy link to this setup');
-    const files = this.gui.addFolder('download the particles').close();
-    for (const format of PARTICLE_FILE_FORMATS) files.add({ [format]: () => actions.download(format) }, format).name(PARTICLE_FILE_LABELS[format]);
+    this.addFiles(actions);
     this.gui.add(this.model, 'pick').name('inspect a particle (Alt+click)');
     const folders = new Map<ParamGroup, GUI>();
     for (const key of PARAM_KEYS) {

@@ -2,6 +2,7 @@ import type { SphParameters } from '../physics/parameters.ts';
 import { initialTimeStep } from '../physics/timestep.ts';
 import type { FluidStats } from '../sim/passes/stats.ts';
 import { LiveValidation, type LiveError } from './live-validation.ts';
+import { LiveSeries } from './live-series.ts';
 import { SpeedMeter } from './speed-meter.ts';
 import { StabilityGuard } from './stability-guard.ts';
 
@@ -22,6 +23,8 @@ export class RunState {
   liveError: LiveError | null = null;
   escapedReported = 0;
   readonly live = new LiveValidation();
+  /** The live validation's readings of this run (its CSV). */
+  readonly series = new LiveSeries();
   readonly guard = new StabilityGuard();
   readonly speed = new SpeedMeter();
 
@@ -41,6 +44,7 @@ export class RunState {
     this.fluid = null;
     this.liveError = null;
     this.live.reset();
+    this.series.clear();
     this.guard.clear();
     this.speed.clear();
     this.escapedReported = 0;

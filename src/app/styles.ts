@@ -61,6 +61,13 @@ canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block
 .sph-message .sph-close { border: none; font-size: 16px; padding: 0 4px; }
 .sph-card-area { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; padding: 16px; pointer-events: none; }
 .sph-card-area[hidden] { display: none; }
+.sph-card-area.sph-card-compact { align-items: flex-end; }
+.sph-card-compact .sph-card { max-width: min(560px, 100%); padding: 8px 14px; font-size: 12px; background: rgba(16, 21, 29, 0.82); }
+.sph-card-compact .sph-card h2 { display: inline; margin: 0 6px 0 0; font-size: 13px; }
+.sph-card-compact .sph-card-text { display: inline; }
+.sph-poster { position: absolute; inset: 0; background: #1b1f25; }
+.sph-poster[hidden] { display: none; }
+.sph-poster img, .sph-poster video { width: 100%; height: 100%; object-fit: contain; display: block; }
 .sph-card { pointer-events: auto; max-width: min(460px, 100%); max-height: 100%; overflow: auto; box-sizing: border-box; padding: 16px 20px; border-radius: 8px;
   background: rgba(16, 21, 29, 0.94); box-shadow: 0 2px 12px rgba(0, 0, 0, 0.5); text-align: center; font-size: 13px; line-height: 1.5; }
 .sph-card h2 { margin: 0 0 6px; font-size: 15px; }

@@ -14,9 +14,11 @@ export class WebGpuUnavailableError extends Error {
   }
 }
 
+/** The browsers that have WebGPU, as the messages name them. */
+export const WEBGPU_BROWSERS = 'Use Chrome or Edge 113 or newer, Firefox 141 or newer on Windows, or Safari 26 or newer';
+
 export const NO_WEBGPU_HELP =
-  'This browser does not expose WebGPU (navigator.gpu is missing). Use Chrome or Edge 113 or newer, ' +
-  'Firefox 141 or newer on Windows, or Safari 26 or newer; on Linux, Chrome needs ' +
+  `This browser does not expose WebGPU (navigator.gpu is missing). ${WEBGPU_BROWSERS}; on Linux, Chrome needs ` +
   '--enable-unsafe-webgpu --enable-features=Vulkan (or chrome://flags/#enable-unsafe-webgpu). ' +
   'WebGPU also needs a secure context: https:// or http://localhost.';
 

@@ -12,7 +12,7 @@
  * and the float64 twin (src/reference/bodies.ts).
  */
 import type { Vec3 } from './vec.ts';
-import { halfExtentsOf, inertiaOf, signedDistance, volumeOf, type BodyShape } from './body-geometry.ts';
+import { inertiaOf, signedDistance, volumeOf, type BodyShape } from './body-geometry.ts';
 import { LocalGrid, boundaryStrength, boundaryVolumes, sampleLayers } from './boundary-sampling.ts';
 import { IDENTITY, conjugate, rotate, type Quat } from './quaternion.ts';
 

@@ -1,6 +1,7 @@
 import { stagedBytes } from '../gpu/readback.ts';
 import type { BodyResources } from './boundaries/bodies.ts';
 import { BODY, BODY_TABLE_BYTES } from './uniforms.ts';
+import { decodeStepState, type StepStateReadback } from './step-state.ts';
 
 /** One body as the GPU has it after the last step (shaders/body-shapes.wgsl, Body). */
 export interface BodyReadback {
@@ -50,15 +51,18 @@ export class BodyReadouts {
 
   constructor(private readonly create: (descriptor: GPUBufferDescriptor) => GPUBuffer) {}
 
-  encode(encoder: GPUCommandEncoder, bodies: BodyResources): (() => Promise<BodyReadback[]>) | null {
+  /** Encodes the copy of the bodies' table and of the step state beside it (the reading's clock). */
+  encode(encoder: GPUCommandEncoder, bodies: BodyResources, stepState: GPUBuffer): (() => Promise<{ bodies: BodyReadback[]; step: StepStateReadback }>) | null {
     if (this.busy) return null;
-    this.staging ??= this.create({ label: 'body readout', size: BODY_TABLE_BYTES, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
+    this.staging ??= this.create({ label: 'body readout', size: BODY_TABLE_BYTES + stepState.size, usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST });
     const staging = this.staging;
     encoder.copyBufferToBuffer(bodies.states, 0, staging, 0, BODY_TABLE_BYTES);
+    encoder.copyBufferToBuffer(stepState, 0, staging, BODY_TABLE_BYTES, stepState.size);
     this.busy = true;
     return async () => {
       try {
-        return decodeBodyTable(await stagedBytes(staging));
+        const bytes = await stagedBytes(staging);
+        return { bodies: decodeBodyTable(bytes.slice(0, BODY_TABLE_BYTES)), step: decodeStepState(bytes.slice(BODY_TABLE_BYTES)) };
       } finally {
         this.busy = false;
       }

@@ -2,7 +2,11 @@ import { VEC4_BYTES } from './constants.ts';
 
 /** The device cannot hold what was asked for; the message names the limit and the largest size that fits. */
 export class CapacityError extends Error {
-  constructor(message: string) {
+  constructor(
+    message: string,
+    /** The most particles this device holds, where the particle count is what does not fit. */
+    readonly fits?: number,
+  ) {
     super(message);
     this.name = 'CapacityError';
   }
@@ -39,6 +43,7 @@ export function checkCapacity(limits: GPUSupportedLimits, particleCount: number,
       `${particleCount.toLocaleString('en')} particles need ${MiB(particleCount * largest.bytes)} for their ${largest.what}, ` +
         `but this device's ${which} is ${MiB(limit)}: at most ${maxParticleCount(limits, neighbourStride).toLocaleString('en')} particles fit ` +
         `(fewer at a larger smoothing radius, whose longer neighbour lists take more memory).`,
+      maxParticleCount(limits, neighbourStride),
     );
   if ((cellCount + 1) * 4 > limit || cellCount >= 0xffffffff)
     throw new CapacityError(

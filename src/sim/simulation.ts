@@ -109,22 +109,14 @@ export class Simulation {
 
   get particleCount(): number { return this.particles.count; }
   get parameters(): SphParameters { return this.params; }
-  get derived(): DerivedConstants {
-    return this.constants;
-  }
+  get derived(): DerivedConstants { return this.constants; }
 
   /** The GPU's voxel grid (voxels of h / cellsPerH; the reference's, derived.grid, has voxels of h). */
-  get gridSpec(): GridSpec {
-    return this.gpuGrid;
-  }
+  get gridSpec(): GridSpec { return this.gpuGrid; }
 
-  get sortMethod(): SortMethod {
-    return this.sort;
-  }
+  get sortMethod(): SortMethod { return this.sort; }
   /** Steps encoded since creation or the last setParticles. */
-  get steps(): number {
-    return this.cursor.steps;
-  }
+  get steps(): number { return this.cursor.steps; }
 
   /** The GPU state, for readbacks (src/sim/probe.ts): never written from outside. */
   get gpu(): SimulationBuffers {
@@ -264,6 +256,18 @@ export class Simulation {
 
   /** Replaces all particles. Buffers are rebuilt (old ones destroyed) when the count changes. */
   setParticles(positions: Float32Array, velocities?: Float32Array): void {
+    runNow(this.replaceParticles(positions, velocities));
+  }
+
+  /**
+   * setParticles with its upload in slices that pause into the event loop (a page's reset at
+   * millions of particles; src/physics/sliced.ts). No step may be encoded until it resolves.
+   */
+  setParticlesSliced(positions: Float32Array, onProgress?: (fraction: number) => void): Promise<void> {
+    return runSliced(this.replaceParticles(positions), onProgress);
+  }
+
+  private *replaceParticles(positions: Float32Array, velocities?: Float32Array): Sliced<void> {
     const count = positions.length / 3;
     const resized = count !== this.particles.count;
     this.checkpoints.drop();
@@ -273,7 +277,7 @@ export class Simulation {
       this.particles.destroy();
       this.particles = new ParticleBuffers(this.buffers, count, this.listStride(this.params));
     }
-    runNow(this.uploadParticles(positions, velocities));
+    yield* this.uploadParticles(positions, velocities);
     if (resized) {
       this.rebind();
       this.writeParams();
@@ -292,17 +296,13 @@ export class Simulation {
   }
 
   /** The particle inspected now, or null. */
-  get inspected(): number | null {
-    return this.inspection.id;
-  }
+  get inspected(): number | null { return this.inspection.id; }
 
   /**
    * Encodes the inspect pass on its own (after a pick while no step runs): the last step's values,
    * from what that step read. Nothing before the first step (the sorted buffers hold no step yet).
    */
-  encodeInspection(encoder: GPUCommandEncoder): void {
-    if (this.cursor.steps > 0) this.inspection.pass?.encode(encoder);
-  }
+  encodeInspection(encoder: GPUCommandEncoder): void { if (this.cursor.steps > 0) this.inspection.pass?.encode(encoder); }
 
   /**
    * The voxel offsets (cellCount + 1 u32, each voxel's first sorted slot) and where the voxels lie,
@@ -317,7 +317,7 @@ export class Simulation {
     return { cellStart: this.grid.cellStart, origin: g.origin, cellSize: g.cellSize, dims: g.dims, cellCount: g.cellCount, positions };
   }
 
-  /** Every readback of the step state, from wherever it came, lets the solver's budget follow the solves (no readback of its own). */
+  /** Every readback of the step state lets the solver's budget follow the solves (no readback of its own). */
   observe(step: StepStateReadback): StepStateReadback {
     this.solver.observe(step);
     return step;

@@ -176,13 +176,51 @@ describe('errors the user can act on', () => {
     });
     await p.goto('/index.html');
     const r = await p.run<{ messages: string[] }>(FIXTURE, 'ready', '#fluid', 0);
-    // A card centred in the canvas area (within a pixel), not a dismissable bar under it.
+    // A card over the scene's poster, centred across the canvas area (within a pixel) at its
+    // bottom, not a dismissable bar under it.
     const card = await p.run<{ text: string | null; offset: [number, number]; dismissable: boolean }>('/tests/browser/fixtures/first-use.ts', 'card', '#fluid');
     expect(card.text).toMatch(/WebGPU is not available.*does not expose WebGPU.*Chrome or Edge 113/);
-    expect(Math.max(...card.offset.map(Math.abs))).toBeLessThan(1);
+    expect(Math.abs(card.offset[0])).toBeLessThan(1);
+    expect(card.offset[1]).toBeGreaterThan(0);
+    const poster = await p.run<{ url: string | null; width: number }>(FIXTURE, 'posterShown', '#fluid');
+    expect(poster.url).toMatch(/\/posters\/dam-break\.jpg$/);
+    expect(poster.width).toBeGreaterThan(0);
     expect(card.dismissable).toBe(false);
     expect(r.messages).toEqual([]);
     expect(p.errors.splice(0).some((e) => e.includes('does not expose WebGPU'))).toBe(true);
+  });
+
+  it('no WebGPU: embed.html shows the scene\'s poster under a shorter card, and <sph-fluid poster> a looping clip', async () => {
+    const p = noGpu();
+    await p.page.evaluateOnNewDocument(() => {
+      Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true });
+    });
+    await p.goto('/embed.html?scene=drop');
+    const embed = await p.run<{ url: string | null; video: boolean; width: number; card: string | null; compact: boolean }>(FIXTURE, 'posterShown', '#fluid');
+    // The poster npm run posters made for the scene (public/posters/drop.jpg), loaded.
+    expect(embed.url).toMatch(/\/posters\/drop\.jpg$/);
+    expect(embed.video).toBe(false);
+    expect(embed.width).toBeGreaterThan(0);
+    expect(embed.compact).toBe(true);
+    expect(embed.card).toMatch(/WebGPU is not available.*does not expose WebGPU.*Chrome or Edge 113.*Shown instead: a picture of this setup/);
+    expect(embed.card!.length).toBeLessThan(260);
+    await p.goto('/tests/browser/pages/blank.html');
+    const clip = await p.run<{ url: string | null; video: boolean; width: number; playing: boolean; card: string | null }>(FIXTURE, 'posterShown', '#clip', { poster: '/posters/dam-break.webm', scene: 'dam-break' });
+    expect(clip.url).toMatch(/\/posters\/dam-break\.webm$/);
+    expect(clip.video).toBe(true);
+    expect(clip.width).toBeGreaterThan(0);
+    expect(clip.playing).toBe(true);
+    expect(clip.card).toMatch(/Shown instead: a recorded clip of this setup/);
+    // A poster that cannot be loaded goes, and the whole reason comes back.
+    await p.goto('/tests/browser/pages/blank.html');
+    await p.run(FIXTURE, 'posterShown', '#none', { poster: '/posters/no-such-poster.jpg' });
+    await p.page.waitForFunction(() => (document.getElementById('none')?.shadowRoot?.querySelector('.sph-poster') as HTMLElement | null)?.hidden === true);
+    const after = await p.run<{ url: string | null; card: string | null; compact: boolean }>(FIXTURE, 'posterShown', '#none');
+    expect(after.url).toBeNull();
+    expect(after.compact).toBe(false);
+    expect(after.card).toMatch(/WebGPU also needs a secure context/);
+    // Expected here: each start's "no WebGPU" in the console, and the missing poster's 404.
+    expect(p.errors.splice(0).filter((e) => !/does not expose WebGPU|no-such-poster/.test(e))).toEqual([]);
   });
 });
 

@@ -88,7 +88,9 @@ describe('fault drills: a long run', () => {
     // steps rather than pixels. (In the demo page a window this small is all header, and a canvas
     // out of view does not draw.)
     await p.page.setViewport({ width: 240, height: 180 });
-    await p.goto('/embed.html');
+    // The default count given: the drill runs the default scene as shipped, not the count the
+    // default's fit to this device would move it to (first-impressions.test.ts tests that).
+    await p.goto('/embed.html?particles=16384');
     await p.page.waitForFunction(() => (document.getElementById('fluid') as unknown as { fluid?: unknown }).fluid !== undefined, { timeout: 60_000 });
     // The baseline once the app is running: the stability guard has taken its first checkpoint. Its
     // second slot is made at the next checkpoint, ~30 frames later (the frames of the default scene

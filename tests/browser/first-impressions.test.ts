@@ -26,8 +26,9 @@ describe('the default scene, as a first visit on SwiftShader', () => {
     }
     const end = await p.run<{ overlay: string; steps: number; particles: number }>(FIXTURE, 'progress');
     console.log(`first ${WATCH_MS / 1000} s: ${waits.length} script calls, longest wait ${Math.max(...waits)} ms, median ${waits.sort((a, b) => a - b)[waits.length >> 1]} ms; ${end.steps} steps of ${end.particles} particles; CFL rows seen: ${[...overlays].join(' | ')}`);
-    // Not vacuous: the default scene (17,576 particles) ran and reported stats meanwhile.
-    expect(end.particles).toBe(17_576);
+    // Not vacuous: the default scene ran and reported stats meanwhile, at its default count
+    // (17,576 particles) or at the count fitted to this device once measured (below).
+    expect([17_576, FITTED_FILL]).toContain(end.particles);
     expect(end.steps).toBeGreaterThan(0);
     expect(overlays.size).toBeGreaterThan(0);
     expect(Math.max(...waits)).toBeLessThan(ANSWER_WITHIN_MS);
@@ -35,6 +36,32 @@ describe('the default scene, as a first visit on SwiftShader', () => {
     for (const row of overlays) expect(row).not.toContain('⚠');
     // A wide window (800 px): the panel starts open.
     expect((await p.run<Layout>(FIXTURE, 'layout')).panelClosed).toBe(false);
+  });
+});
+
+/** What the dam break's lattice fills for `particles=4096`, the ladder's floor. */
+const FITTED_FILL = 4096;
+
+describe('the default count fitted to the device', () => {
+  const page = usePage();
+
+  it('moves the default scene on SwiftShader to the ladder\'s floor (4,096) and says so; a count the user set stays', async () => {
+    const p = page();
+    // A small window: the fit measures the steps; the rendering at 800 × 600 would only slow the frames down.
+    await p.page.setViewport({ width: 320, height: 240 });
+    await p.goto('/index.html');
+    const r = await p.run<{ message: string | null; particles: number; filled: number; steppedFrames: number }>(FIXTURE, 'fitted', 150_000);
+    console.log(`fit: ${r.message} (after ${r.steppedFrames} frames with steps; ${r.filled} particles)`);
+    expect(r.message).toMatch(/^Particles: 4,096, the most that keep about 30 fps in real time on this GPU \(measured: the dam break's default of 16,384 would run at about \d+ fps\)/);
+    expect(r.particles).toBe(4096);
+    expect(r.filled).toBe(FITTED_FILL);
+    // Given in the URL, the count is the user's: nothing is fitted, however slow.
+    await p.goto('/index.html?particles=8192');
+    // More frames than the fit decides after (two skipped, three measured).
+    const given = await p.run<{ message: string | null; particles: number; steppedFrames: number }>(FIXTURE, 'fitted', 120_000, 7);
+    expect(given.steppedFrames).toBeGreaterThanOrEqual(7);
+    expect(given.message).toBeNull();
+    expect(given.particles).toBe(8192);
   });
 });
 

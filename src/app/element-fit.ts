@@ -1,0 +1,63 @@
+import { SCENES } from '../scenes/catalog.ts';
+import { sceneDefaults } from '../scenes/setup.ts';
+import { DeviceFit, FIT_FPS, flowTimeStep, predictedFrameMs } from './device-fit.ts';
+import type { ElementMessages } from './element-messages.ts';
+import type { FluidApp } from './fluid-app.ts';
+
+/**
+ * The element's side of the default count's fit (src/app/device-fit.ts): it feeds the frames'
+ * GPU timings to the fit while the user has not set `particles`, applies its decision as a default
+ * (not as the user's value), and says so with a way back to the scene's own default. Setting
+ * `particles` ends it; a new scene starts it again.
+ */
+export class ElementFit {
+  private fit = new DeviceFit();
+
+  constructor(private readonly messages: ElementMessages) {}
+
+  /** Whether the count is still being fitted (no slow-device offer meanwhile: the fit answers that). */
+  get active(): boolean {
+    return this.fit.active;
+  }
+
+  /** The user set `particles`: the count is theirs from now on. */
+  stop(): void {
+    this.fit.stop();
+  }
+
+  /**
+   * Listens to `app`'s frames; `given`: the user gave `particles` (then nothing is fitted).
+   * `apply` sets a count as a default; `choose` sets it as the user's. Returns the unlisten function.
+   */
+  attach(app: FluidApp, given: boolean, apply: (particles: number) => void, choose: (particles: number) => void): () => void {
+    if (given) this.fit.stop();
+    const offStats = app.events.on('stats', (s) => {
+      if (!this.fit.active || s.stepMs === null || s.renderMs === null || s.stepsPerFrame === 0) return;
+      const params = app.scene.params;
+      const sample = { particles: app.params.particles, stepMs: s.stepMs, renderMs: s.renderMs, dt: Math.min(s.dt, flowTimeStep(params)) };
+      const decision = this.fit.add(sample);
+      if (decision === undefined || decision === 'keep') return;
+      const scene = SCENES[app.params.scene];
+      const own = sceneDefaults(app.params.scene).particles;
+      const n = (x: number) => x.toLocaleString('en');
+      const fps = (count: number) => Math.max(1, Math.round(1000 / predictedFrameMs(sample, count)));
+      apply(decision.particles);
+      this.messages.list.show(
+        `Particles: ${n(decision.particles)}, the most that keep about ${FIT_FPS} fps in real time on this GPU (${sample.particles === own ? 'measured' : 'predicted'}: ` +
+          `the ${scene.title.toLowerCase()}'s default of ${n(own)} would run at about ${fps(own)} fps). Set "particles" to choose.`,
+        { severity: 'info', key: 'fit', console: true, action: decision.particles !== own ? { label: `use ${n(own)}`, run: () => choose(own) } : undefined },
+      );
+    });
+    const offReset = app.events.on('reset', () => this.fit.restart());
+    const offChange = app.events.on('change', (c) => {
+      // A new scene brings its own default count, fitted anew unless the user set one.
+      if (c.keys.includes('scene') && !c.keys.includes('particles')) this.fit = new DeviceFit();
+      else this.fit.restart();
+    });
+    return () => {
+      offStats();
+      offReset();
+      offChange();
+    };
+  }
+}
