@@ -84,6 +84,15 @@ export class AppCore {
     });
   }
 
+  /**
+   * serialise for a caller that does not wait (a frame, the guard): the failure is told to the
+   * page (failed) and goes no further. Left to reject with no one waiting, it would surface as an
+   * uncaught rejection, such as a compile cut off by a lost device.
+   */
+  inBackground(task: () => Promise<unknown>): void {
+    this.serialise(task).catch(() => undefined);
+  }
+
   /** Tells the page that something failed; `what`, when given, says what did. */
   failed(error: unknown, what?: string): void {
     // Too many particles for the device after a change: also the value of `particles` that fits.

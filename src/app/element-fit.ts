@@ -40,11 +40,14 @@ export class ElementFit {
       const scene = SCENES[app.params.scene];
       const own = sceneDefaults(app.params.scene).particles;
       const n = (x: number) => x.toLocaleString('en');
-      const fps = (count: number) => Math.max(1, Math.round(1000 / predictedFrameMs(sample, count)));
+      // A frame that keeps real time covers 1/FIT_FPS s; its predicted GPU time says how fast this GPU runs that, back to back.
+      const speed = (count: number) => 1000 / FIT_FPS / predictedFrameMs(sample, count);
+      const percent = (count: number) => `${(100 * speed(count)).toPrecision(2)} % of real time`;
       apply(decision.particles);
+      const chosen = speed(decision.particles) >= 1 ? `the most that keep real time at ${FIT_FPS} fps on this GPU` : `the fewest offered: on this GPU they run at about ${percent(decision.particles)}`;
       this.messages.list.show(
-        `Particles: ${n(decision.particles)}, the most that keep about ${FIT_FPS} fps in real time on this GPU (${sample.particles === own ? 'measured' : 'predicted'}: ` +
-          `the ${scene.title.toLowerCase()}'s default of ${n(own)} would run at about ${fps(own)} fps). Set "particles" to choose.`,
+        `Particles: ${n(decision.particles)}, ${chosen} (${sample.particles === own ? 'measured' : 'predicted'}: ` +
+          `the ${scene.title.toLowerCase()}'s default of ${n(own)} would run at ${speed(own) >= 1 ? 'real time' : `about ${percent(own)}`}). Set "particles" to choose.`,
         { severity: 'info', key: 'fit', console: true, action: decision.particles !== own ? { label: `use ${n(own)}`, run: () => choose(own) } : undefined },
       );
     });

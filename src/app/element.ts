@@ -83,7 +83,7 @@ export class SphFluidElement extends HTMLElement {
     container.className = 'sph-root';
     this.canvas = document.createElement('canvas');
     this.messages = new ElementMessages(document);
-    this.readouts = new ElementReadouts(document, () => this.app?.scene.params.restDensity ?? 1000, () => void this.setParams({ inspect: -1 }));
+    this.readouts = new ElementReadouts(document, () => this.app?.scene.params.restDensity ?? 1000, () => quietly(this.setParams({ inspect: -1 })));
     this.controls = new ElementControls(document);
     this.fit = new ElementFit(this.messages);
     const { stats, legend, pipeline, inspector } = this.readouts;
@@ -159,11 +159,14 @@ export class SphFluidElement extends HTMLElement {
 
   /** Applies values; each invalid one is rejected with a message naming it and its range. */
   async setParams(changes: Partial<Record<ParamKey, unknown>>): Promise<ParamError[]> {
-    if (!this.app) return [{ key: '', message: 'the simulation is not running' }];
+    const app = this.app;
+    if (!app) return [{ key: '', message: 'the simulation is not running' }];
     if ('particles' in changes) this.fit.stop();
-    const before = this.app.params;
-    const errors = await this.app.setParams(changes);
-    this.messages.changed(changes, errors, before, this.app.params);
+    const before = app.params;
+    const errors = await app.setParams(changes);
+    // The app may have gone meanwhile (a lost device stops it): then its loss is what is shown.
+    if (this.app !== app) return errors;
+    this.messages.changed(changes, errors, before, app.params);
     this.syncPanel();
     return errors;
   }
@@ -206,7 +209,7 @@ export class SphFluidElement extends HTMLElement {
   attributeChangedCallback(name: string, _old: string | null, value: string | null): void {
     if (!this.app) return;
     const key = name as ParamKey;
-    void this.setParams({ [key]: value ?? sceneDefaults(this.app.params.scene)[key] });
+    quietly(this.setParams({ [key]: value ?? sceneDefaults(this.app.params.scene)[key] }));
   }
 
   private resetReady(): void {
@@ -262,11 +265,11 @@ export class SphFluidElement extends HTMLElement {
       // The readouts first: the element's own listeners below dispatch, and a page's handler then sees them current.
       ...this.readouts.attach(app),
       this.controls.attach(this, app, {
-        change: (key, value) => void this.setParams({ [key]: value }),
+        change: (key, value) => quietly(this.setParams({ [key]: value })),
         togglePlay: () => this.togglePlay(),
         pause: () => this.pause(),
         step: () => this.step(),
-        reset: () => void this.reset(),
+        reset: () => quietly(this.reset()),
         copyLink: () => void this.copyLink(),
         save: (request) => void saveRequested(app, request, this.messages),
         hint,
@@ -274,12 +277,12 @@ export class SphFluidElement extends HTMLElement {
       this.fit.attach(
         app,
         given,
-        (particles) => void app.setParams({ particles }).then(() => this.syncPanel()),
-        (particles) => void this.setParams({ particles }),
+        (particles) => quietly(app.setParams({ particles }).then(() => this.syncPanel())),
+        (particles) => quietly(this.setParams({ particles })),
       ),
       app.events.on('stats', (s) => {
         // While the default count is fitted to the device, the fit answers a slow device.
-        if (!this.fit.active) this.messages.offerFewerParticles(s, (particles) => void this.setParams({ particles }));
+        if (!this.fit.active) this.messages.offerFewerParticles(s, (particles) => quietly(this.setParams({ particles })));
         this.dispatch('sph-stats', s);
       }),
       app.events.on('reset', () => this.messages.refilled()),
@@ -382,6 +385,15 @@ declare global {
   interface HTMLElementTagNameMap {
     'sph-fluid': SphFluidElement;
   }
+}
+
+/**
+ * For a promise of the app's that no one waits for (a control's change, a reset): its failure is
+ * told already (the app's 'error' event shows it on the element) and must not surface again as an
+ * uncaught rejection.
+ */
+function quietly(promise: Promise<unknown>): void {
+  promise.catch(() => undefined);
 }
 
 export function defineSphFluid(name = ELEMENT_NAME): void {

@@ -182,7 +182,7 @@ export class FrameEncoder {
     const settings = { colorMode, view: show ? ('spheres' as const) : core.values.view, colorRange: colorRange(colorMode, core.values, core.setup) };
     const now = core.renderer.current;
     if (settings.colorMode !== now.colorMode || settings.view !== now.view)
-      void core.serialise(async () => {
+      core.inBackground(async () => {
         await core.renderer.setSettings(settings);
         core.events.emit('render', core.renderer.current);
       });

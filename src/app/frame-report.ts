@@ -86,7 +86,7 @@ function guardCheck(core: AppCore, frame: number, fluid: FluidStats): boolean {
   if (restore === undefined || reason === null) return false;
   const dt = halvedTimeStep(core.values.dt);
   const at = fluid.step.time;
-  void core.serialise(async () => {
+  core.inBackground(async () => {
     core.values = { ...core.values, dt };
     if (restore !== null && core.simulation.checkpoints.restore(restore)) {
       await core.updateParameters();

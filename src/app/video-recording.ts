@@ -95,8 +95,6 @@ export function stepsToReach(clock: RecordingClock, target: number): number {
 export class VideoRecording {
   private frame = 0;
   private simTime: number;
-  /** Stepping rounds (clock readbacks) so far: one a frame with a fixed dt. */
-  rounds = 0;
 
   private constructor(
     private readonly target: RecordingTarget,
@@ -123,7 +121,7 @@ export class VideoRecording {
     const codec = await getFirstEncodableVideoCodec(CODECS, { width, height });
     if (!codec) throw new Error(`record: this browser encodes none of ${CODECS.join(', ')} at ${width}×${height}, so no WebM can be made`);
     const output = new Output({ format: new WebMOutputFormat(), target: new BufferTarget() });
-    // About 0.1 bit a pixel per frame: sharp for a clip of water on a tiled floor (VP9's "high" quality at 720p30).
+    // About 0.1 bit a pixel per frame (at least 0.5 Mbit/s): the tiles' edges stay sharp behind the water.
     const source = new VideoSampleSource({ codec, bitrate: Math.max(500_000, Math.round(0.1 * width * height * fps)) });
     output.addVideoTrack(source, { frameRate: fps });
     await output.start();
@@ -149,9 +147,10 @@ export class VideoRecording {
       const timestamp = this.frame / this.fps;
       const due = this.start.time + timestamp;
       for (let steps = stepsToReach(this.clockNow, due); steps > 0; steps = stepsToReach(this.clockNow, due)) {
+        const before = this.clockNow.time;
         this.target.step(steps);
         this.clockNow = await this.target.clock();
-        this.rounds++;
+        if (!(this.clockNow.time > before)) throw new Error(`record: the simulated time does not advance (t = ${this.clockNow.time} s after ${steps} more steps): the time step is 0 or the state is not finite`);
       }
       this.target.draw();
       const sample = this.sampleOf(timestamp);

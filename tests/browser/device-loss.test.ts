@@ -126,6 +126,31 @@ describe('device loss at each moment', () => {
     });
 });
 
+describe('device loss while a change compiles', () => {
+  const page = usePage('/index.html?particles=1024&substeps=2');
+
+  it('a colour and a view that compile when the device goes: the message, no uncaught rejection', async () => {
+    const p = page();
+    await p.run(DEMO, 'ready', '#fluid', 2);
+    // Set as attributes (as a course page's script would): the element applies them without
+    // anyone waiting. Both need pipelines not built yet; the device goes in the same task.
+    await p.page.evaluate(() => {
+      const el = document.getElementById('fluid') as unknown as HTMLElement & { fluid: { gpuContext: { device: GPUDevice } } };
+      const device = el.fluid.gpuContext.device;
+      el.setAttribute('color', 'pressure');
+      el.setAttribute('view', 'normals');
+      device.destroy();
+    });
+    await p.run(DRILLS, 'messageContaining', '#fluid', 'was lost');
+    // Time for a rejection no one waited for to surface (the compile fails at once on a lost device).
+    await new Promise((r) => setTimeout(r, 1000));
+    takeLossReports(p.errors);
+    expect(p.errors.filter((e) => /Uncaught|OperationError|Instance reference/.test(e))).toEqual([]);
+    expect(await p.run<string | null>(DEMO, 'clickMessageAction', '#fluid')).toBe('Restart');
+    expect((await p.run<{ particles: number }>(DEMO, 'ready', '#fluid')).particles).toBeGreaterThan(500);
+  });
+});
+
 describe('Restart', () => {
   const blank = usePage('/tests/browser/pages/blank.html');
 

@@ -52,7 +52,8 @@ describe('the default count fitted to the device', () => {
     await p.goto('/index.html');
     const r = await p.run<{ message: string | null; particles: number; filled: number; steppedFrames: number }>(FIXTURE, 'fitted', 150_000);
     console.log(`fit: ${r.message} (after ${r.steppedFrames} frames with steps; ${r.filled} particles)`);
-    expect(r.message).toMatch(/^Particles: 4,096, the most that keep about 30 fps in real time on this GPU \(measured: the dam break's default of 16,384 would run at about \d+ fps\)/);
+    // SwiftShader is too slow for 30 fps even at the floor: the message says so, not that 4,096 keep it.
+    expect(r.message).toMatch(/^Particles: 4,096, the fewest offered: on this GPU they run at about [\d.]+ % of real time \(measured: the dam break's default of 16,384 would run at about [\d.]+ % of real time\)\. Set "particles" to choose\.$/);
     expect(r.particles).toBe(4096);
     expect(r.filled).toBe(FITTED_FILL);
     // Given in the URL, the count is the user's: nothing is fitted, however slow.
