@@ -12,6 +12,7 @@
  * and the float64 twin (src/reference/bodies.ts).
  */
 import type { Vec3 } from './vec.ts';
+import { runNow, type Sliced } from './sliced.ts';
 import { inertiaOf, signedDistance, volumeOf, type BodyShape } from './body-geometry.ts';
 import { LocalGrid, boundaryStrength, boundaryVolumes, sampleLayers } from './boundary-sampling.ts';
 import { IDENTITY, conjugate, rotate, type Quat } from './quaternion.ts';
@@ -70,14 +71,28 @@ export function prepareBodies(bodies: readonly BodySpec[], spacing: number, h: n
 
 /** The points (xyz) farther than `margin` outside every body at its starting pose. */
 export function outsideBodies(positions: Float32Array, bodies: readonly BodySpec[], margin: number): Float32Array {
-  const kept: number[] = [];
+  return runNow(outsideBodiesSlices(positions, bodies, margin));
+}
+
+/** outsideBodies as a sliced job (src/physics/sliced.ts): a page's fill of millions of particles pauses between slices. */
+export function* outsideBodiesSlices(positions: Float32Array, bodies: readonly BodySpec[], margin: number): Sliced<Float32Array> {
+  const kept = new Float32Array(positions.length);
+  const frames = bodies.map((body) => ({ body, toLocal: conjugate(body.orientation ?? IDENTITY) }));
+  let n = 0;
   for (let i = 0; i < positions.length; i += 3) {
-    const p: Vec3 = [positions[i], positions[i + 1], positions[i + 2]];
-    const inside = bodies.some((body) => {
-      const d: Vec3 = [p[0] - body.position[0], p[1] - body.position[1], p[2] - body.position[2]];
-      return signedDistance(body.shape, rotate(conjugate(body.orientation ?? IDENTITY), d)) < margin;
+    const d: [number, number, number] = [0, 0, 0];
+    const inside = frames.some(({ body, toLocal }) => {
+      d[0] = positions[i] - body.position[0];
+      d[1] = positions[i + 1] - body.position[1];
+      d[2] = positions[i + 2] - body.position[2];
+      return signedDistance(body.shape, rotate(toLocal, d)) < margin;
     });
-    if (!inside) kept.push(p[0], p[1], p[2]);
+    if (!inside) {
+      kept[n++] = positions[i];
+      kept[n++] = positions[i + 1];
+      kept[n++] = positions[i + 2];
+    }
+    if (i % (3 * 4096) === 0) yield i / positions.length;
   }
-  return kept.length === positions.length ? positions : Float32Array.from(kept);
+  return n === positions.length ? positions : kept.slice(0, n);
 }

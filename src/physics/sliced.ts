@@ -72,3 +72,12 @@ export function nextTask(): Promise<void> {
     channel.port2.postMessage(undefined);
   });
 }
+
+/** `job` as the part from `from` to `to` of a larger one: its progress (0 … 1) mapped into that range, its waits as they are. */
+export function* within<T>(job: Sliced<T>, from: number, to: number): Sliced<T> {
+  for (;;) {
+    const step = job.next();
+    if (step.done) return step.value;
+    yield typeof step.value === 'number' ? from + (to - from) * step.value : step.value;
+  }
+}

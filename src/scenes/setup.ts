@@ -1,6 +1,6 @@
 import { fillSlices, latticeCount, shapeVolume } from '../physics/fill.ts';
-import { outsideBodies } from '../physics/bodies.ts';
-import { runNow, runSliced, type Sliced } from '../physics/sliced.ts';
+import { outsideBodiesSlices } from '../physics/bodies.ts';
+import { runNow, runSliced, within, type Sliced } from '../physics/sliced.ts';
 import type { SphParameters } from '../physics/parameters.ts';
 import { dfsphSettingsOf } from '../physics/dfsph.ts';
 import { pbfSettingsOf } from '../physics/pbf.ts';
@@ -164,8 +164,10 @@ function* sceneSlices(scene: SceneDescriptor, v: ParamValues): Sliced<SceneSetup
   // Fluid at rest starts in hydrostatic equilibrium (see HydrostaticStart): compressed by its weight
   // with WCSPH, at ρ0 throughout with DFSPH and PBF (incompressible).
   const hydrostatic = v.solver === 'wcsph' ? { gravity: Math.abs(v.gravity), soundSpeed2: forceSoundSpeed2(v.k) } : undefined;
-  const filled = yield* fillSlices(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic);
+  // With bodies, the fill is the first half of the progress and their carve-out the second (similar costs at 4M particles).
+  const fillShare = params.bodies ? 0.5 : 1;
+  const filled = yield* within(fillSlices(scene.fluid, params.particleSpacing, v.seed, 0.05, hydrostatic), 0, fillShare);
   // No fluid where a body is (nor within half a spacing of its surface).
-  const positions = params.bodies ? outsideBodies(filled, params.bodies, params.particleSpacing / 2) : filled;
+  const positions = params.bodies ? yield* within(outsideBodiesSlices(filled, params.bodies, params.particleSpacing / 2), fillShare, 1) : filled;
   return { scene, params, positions, requestedParticles: v.particles };
 }

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { fillShapes, fillSlices, latticeCount, type FluidShape, type HydrostaticStart } from '../../src/physics/fill.ts';
 import { runNow, runSliced } from '../../src/physics/sliced.ts';
+import { IDENTITY, conjugate, outsideBodies, rotate, signedDistance } from '../../src/physics/bodies.ts';
 import { SCENE_IDS } from '../../src/params/schema.ts';
 import { SCENES } from '../../src/scenes/catalog.ts';
 import { buildScene, buildSceneSliced, sceneDefaults } from '../../src/scenes/setup.ts';
@@ -65,6 +66,28 @@ describe('the lattice fill', () => {
         expect(fractions.every((f, i) => i === 0 || f >= fractions[i - 1])).toBe(true);
         expect(fractions.at(-1)).toBe(1);
       }
+  });
+
+  it('leaves out the fluid in and near each body as a particle-by-particle filter does (the carve-out, sliced)', () => {
+    for (const id of ['obstacle', 'floating'] as const) {
+      const values = { ...sceneDefaults(id), particles: 40_000 };
+      const { params } = buildScene(id, values);
+      const filled = fillShapes(SCENES[id].fluid, params.particleSpacing, values.seed, 0.05);
+      const margin = params.particleSpacing / 2;
+      // The scenes' bodies start clear of the fluid (the box beside the column, the others above the
+      // pool): moved down into it, tilted, so that the carve-out has something to carve.
+      const tilt = [Math.sin(0.2), 0, 0, Math.cos(0.2)] as const;
+      const bodies = params.bodies!.map((b) => ({ ...b, position: [b.position[0] * 0.5, 0.03, b.position[2]] as const, orientation: tilt }));
+      const kept: number[] = [];
+      for (let i = 0; i < filled.length; i += 3) {
+        const p = [filled[i], filled[i + 1], filled[i + 2]] as const;
+        const inside = bodies.some((b) => signedDistance(b.shape, rotate(conjugate(b.orientation ?? IDENTITY), [p[0] - b.position[0], p[1] - b.position[1], p[2] - b.position[2]])) < margin);
+        if (!inside) kept.push(...p);
+      }
+      const carved = outsideBodies(filled, bodies, margin);
+      expect(kept.length).toBeLessThan(filled.length);
+      expect(sameBits(carved, Float32Array.from(kept)), id).toBe(true);
+    }
   });
 
   it('a job that fits one slice reports no progress', async () => {
