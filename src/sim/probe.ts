@@ -166,6 +166,14 @@ export async function readStateAndPressure(sim: Simulation): Promise<ParticleRea
 }
 
 /** The bodies' state and the fluid's force on each boundary particle (empty without bodies). */
+/** The body table the fluid's passes read (the uniform copy of the bodies' states, made each step). */
+export async function readBodyTable(sim: Simulation): Promise<BodyReadback[]> {
+  const { device, bodies } = sim.gpu;
+  if (!bodies) return [];
+  const [table] = await readBuffers(device, [bodies.table]);
+  return decodeBodyTable(table);
+}
+
 export async function readBodies(sim: Simulation): Promise<{ bodies: BodyReadback[]; boundaryForces: Float32Array }> {
   const { device, bodies } = sim.gpu;
   if (!bodies) return { bodies: [], boundaryForces: new Float32Array(0) };

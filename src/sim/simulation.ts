@@ -88,7 +88,8 @@ export class Simulation {
     this.stepState = this.buffers.create({ label: 'step state', size: STEP_STATE.size, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
     this.boundaries = new Boundaries(device, this.buffers, this.cellsPerH);
     const p = () => this.particles;
-    this.checkpoints = new Checkpoints(device, this.buffers, () => [p().current.positions, p().current.velocities, p().current.ids, p().density, this.stepState], () => this.writeTimeStep());
+    const bodyState = () => (this.resources.bodies ? [this.resources.bodies.states, this.resources.bodies.table] : []);
+    this.checkpoints = new Checkpoints(device, this.buffers, () => [p().current.positions, p().current.velocities, p().current.ids, p().density, this.stepState, ...bodyState()], () => this.writeTimeStep());
     this.readouts = new FrameReadouts(device, this.buffers, () => ({ particles: this.particles, stepState: this.stepState, resources: this.resources, observe: (s) => this.observe(s) }));
     this.inspection = new ParticleInspection(device, this.buffers, this.cellsPerH);
     this.particles = new ParticleBuffers(this.buffers, count, this.listStride(setup.params));

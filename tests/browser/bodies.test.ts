@@ -42,6 +42,17 @@ describe('bodies in the water', () => {
       }
     });
 
+  it('the stability guard\'s checkpoint holds the bodies: a restore puts them back with the fluid', async () => {
+    const r = await page().run<{ taken: number[][]; movedOn: number[][]; restored: number[][]; restoredTable: number[][]; steps: [number, number] }>(FIXTURE, 'checkpointWithBodies');
+    expect(r.taken).toHaveLength(3);
+    // The bodies fall between the checkpoint and the restore: the test is not vacuous.
+    expect(Math.abs(r.movedOn[0][1] - r.taken[0][1])).toBeGreaterThan(1e-4);
+    // Copies of the same bytes: equal exactly, in the states the bodies' pass writes and in the table the fluid reads.
+    expect(r.restored).toEqual(r.taken);
+    expect(r.restoredTable).toEqual(r.taken);
+    expect(r.steps[1]).toBe(r.steps[0]);
+  });
+
   // Archimedes: the submerged fraction of a floating box within 5 % of ρ_b/ρ0.
   it('a box of 500 kg/m³ floats half submerged (DFSPH)', async () => {
     const r = await page().run<FloatingBox>(FIXTURE, 'floatingBox', { solver: 'dfsph', density: 500 });

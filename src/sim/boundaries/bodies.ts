@@ -50,7 +50,8 @@ export class RigidBodies implements BoundarySource {
     /** Voxels per h of the fluid's grid, which the body forces search. */
     private readonly cellsPerH: number,
   ) {
-    this.table = registry.create({ label: 'body table', size: BODY_TABLE_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    // COPY_SRC: the stability guard's checkpoints copy it (src/sim/checkpoints.ts).
+    this.table = registry.create({ label: 'body table', size: BODY_TABLE_BYTES, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC });
     this.states = registry.create({ label: 'body states', size: BODY_TABLE_BYTES, usage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_SRC | GPUBufferUsage.COPY_DST });
   }
 
