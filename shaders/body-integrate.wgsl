@@ -3,7 +3,7 @@
 // every body that is not fixed (semi-implicit Euler on linear and angular momentum, the
 // orientation turned by ω: src/reference/bodies.ts is the float64 twin):
 //   v ← v + dt (F/M + g),  L ← L + dt τ,  ω = R I⁻¹ Rᵀ L,  x ← x + dt v,  q ← q + dt/2 (ω, 0) q
-// (and dragged by the user's push where it reaches the body), and resolves contact with the tank's
+// (and pulled by the grab's spring where the user's push reaches it), and resolves contact with the tank's
 // walls and the other bodies by impulses at contact points (the box's corners, edge and face
 // centres; the cylinder's rims; the ball's nearest point): the
 // normal velocity into the contact is removed (no bounce), Coulomb friction up to μ of that, and
@@ -19,6 +19,8 @@ override BODIES: bool = true;     // always: the pass exists only with bodies
 
 const FRICTION_COEFFICIENT: f32 = 0.4;
 const CONTACT_ITERATIONS: u32 = 4u;
+// The grab's spring [rad/s]: 3 Hz, critically damped; a body follows the cursor within about a third of a second.
+const GRAB_OMEGA: f32 = 6.2831853 * 3.0;
 
 var<workgroup> partialForce: array<vec3f, WORKGROUP_SIZE>;
 var<workgroup> partialTorque: array<vec3f, WORKGROUP_SIZE>;
@@ -202,15 +204,22 @@ fn main(@builtin(local_invocation_index) lid: u32) {
     if (bodies[k].inverseMass == 0.0) { continue; }
     bodies[k].velocity += dt * (totalForce[k] * bodies[k].inverseMass + params.gravity) + impulse * bodies[k].inverseMass;
     bodies[k].angularMomentum += dt * totalTorque[k] + angularImpulse;
-    // The user's push drags a body whose surface lies within its radius of the point: the body is
-    // pulled towards the cursor's velocity as the fluid is (pushAcceleration), capped at 5 g.
+    // The user's push grabs a body whose surface lies within its radius of the cursor: a critically
+    // damped spring, a = ω² (x_c − x_a) + 2ω (v_c − v_a), pulls the body's point nearest the cursor
+    // (x_a, moving at v_a = v + ω_b × r) onto it, capped at 5 g, and acts at that point, so a plank
+    // held by its end swings. Explicit steps hold it while ω dt < 2 (ω dt ≈ 0.1 at dt = 5 ms).
     if (params.interactionStrength > 0.0) {
-      let reach = shapeDistance(bodies[k], toBodyFrame(bodies[k], params.interactionPoint));
+      let local = toBodyFrame(bodies[k], params.interactionPoint);
+      let reach = shapeDistance(bodies[k], local);
       if (reach < params.interactionRadius) {
-        let falloff = 1.0 - max(reach, 0.0) / params.interactionRadius;
-        let pull = params.interactionStrength * falloff * falloff * (params.interactionVelocity - bodies[k].velocity);
+        let nearest = local - max(reach, 0.0) * shapeNormal(bodies[k], local);
+        let arm = rotateByQuat(bodies[k].orientation, nearest);
+        let pointVelocity = bodies[k].velocity + cross(bodies[k].angularVelocity, arm);
+        let pull = GRAB_OMEGA * GRAB_OMEGA * (params.interactionPoint - bodies[k].position - arm) + 2.0 * GRAB_OMEGA * (params.interactionVelocity - pointVelocity);
         let cap = 5.0 * max(length(params.gravity), 9.81);
-        bodies[k].velocity += dt * pull * min(1.0, cap / max(length(pull), 1e-9));
+        let a = pull * min(1.0, cap / max(length(pull), 1e-9));
+        bodies[k].velocity += dt * a;
+        bodies[k].angularMomentum += dt * cross(arm, a / bodies[k].inverseMass);
       }
     }
     bodies[k].angularVelocity = inverseInertiaWorld(bodies[k], bodies[k].angularMomentum);

@@ -53,6 +53,21 @@ describe('bodies in the water', () => {
     expect(r.steps[1]).toBe(r.steps[0]);
   });
 
+  it('the pointer grabs a body with a spring: its nearest face comes to the cursor and rests there; bodies out of reach stay', async () => {
+    const r = await page().run<{ gaps: number[]; rise: number; speed: number; othersMoved: number; maxSpeed: number }>(FIXTURE, 'grabbedBody', 0.02, 0.6);
+    console.log(`grab: gap to the cursor ${r.gaps.map((g) => (1000 * g).toFixed(2)).join(', ')} mm; rose ${(1000 * r.rise).toFixed(1)} mm, max speed ${r.maxSpeed.toFixed(3)} m/s, others moved ${r.othersMoved.toExponential(1)} m`);
+    // 3 Hz, critically damped: from 20 mm the gap is e^(−ωt)(1 + ωt) of it, under 0.1 mm after 0.6 s.
+    expect(r.rise).toBeGreaterThan(0.019);
+    expect(Math.abs(r.gaps.at(-1)!)).toBeLessThan(5e-4);
+    expect(r.speed).toBeLessThan(0.01);
+    // No overshoot beyond the rounding of a critically damped spring's explicit steps.
+    expect(Math.min(...r.gaps)).toBeGreaterThan(-5e-4);
+    // A critically damped spring's peak speed from rest, ω · 20 mm / e = 0.139 m/s (the 5 g cap, 49 m/s², is above its 7.1 m/s² here).
+    expect(r.maxSpeed).toBeGreaterThan(0.12);
+    expect(r.maxSpeed).toBeLessThan(0.16);
+    expect(r.othersMoved).toBeLessThan(1e-6);
+  });
+
   // Archimedes: the submerged fraction of a floating box within 5 % of ρ_b/ρ0.
   it('a box of 500 kg/m³ floats half submerged (DFSPH)', async () => {
     const r = await page().run<FloatingBox>(FIXTURE, 'floatingBox', { solver: 'dfsph', density: 500 });
