@@ -23,6 +23,11 @@ export async function recordApp(core: AppCore, frames: FrameEncoder, canvas: HTM
         step: (steps) => core.simulation.step(steps),
         draw: () => frames.encode(0),
         clock: async () => ({ ...(await readStepState(core.simulation)), maxDt: core.setup.params.timeStep }),
+        // A change mid-clip (a new scene, a reset) refills the fluid: the clip waits for it, then goes on.
+        ready: async () => {
+          while (core.refilling || !core.simulation.stepsReady) await new Promise((r) => setTimeout(r, 16));
+          return core.run.generation;
+        },
       },
       options,
     );

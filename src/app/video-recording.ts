@@ -57,6 +57,11 @@ export interface RecordingTarget {
   draw(): void;
   /** The clock after everything submitted so far (resolves once the GPU has done it). */
   clock(): Promise<RecordingClock>;
+  /**
+   * Resolves when steps and a draw may be encoded (not while the fluid is being filled anew), to
+   * the fluid's generation: a new one means it was filled anew (a reset, a new scene) since.
+   */
+  ready?(): Promise<number>;
 }
 
 /** The options checked: each wrong one named with what it must be (a RangeError). */
@@ -95,6 +100,8 @@ export function stepsToReach(clock: RecordingClock, target: number): number {
 export class VideoRecording {
   private frame = 0;
   private simTime: number;
+  /** The fluid's generation the clip follows (RecordingTarget.ready). */
+  private generation?: number;
 
   private constructor(
     private readonly target: RecordingTarget,
@@ -104,11 +111,12 @@ export class VideoRecording {
     private readonly sampleOf: (timestamp: number) => VideoSample,
     private readonly fps: number,
     private readonly frames: number,
-    private readonly start: RecordingClock,
+    /** The simulated time of the clip's first frame [s] (moved when the fluid is filled anew mid-clip). */
+    private origin: number,
     private clockNow: RecordingClock,
     private readonly onProgress?: (progress: RecordingProgress) => void,
   ) {
-    this.simTime = start.time;
+    this.simTime = origin;
   }
 
   /** Checks the options, picks the codec and opens the file; the clip starts at the current state. */
@@ -127,11 +135,11 @@ export class VideoRecording {
     await output.start();
     const clock = await target.clock();
     const sampleOf = (timestamp: number) => new VideoSample(target.canvas, { timestamp, duration: 1 / fps });
-    return new VideoRecording(target, output, source, sampleOf, fps, clipFrames(seconds, fps), clock, clock, options.onProgress);
+    return new VideoRecording(target, output, source, sampleOf, fps, clipFrames(seconds, fps), clock.time, clock, options.onProgress);
   }
 
   get progress(): RecordingProgress {
-    const lag = this.frame > 0 ? this.simTime - this.start.time - (this.frame - 1) / this.fps : 0;
+    const lag = this.frame > 0 ? this.simTime - this.origin - (this.frame - 1) / this.fps : 0;
     return { frame: this.frame, frames: this.frames, simTime: this.simTime, lag, finished: this.frame >= this.frames };
   }
 
@@ -145,13 +153,17 @@ export class VideoRecording {
     do {
       if (this.progress.finished) break;
       const timestamp = this.frame / this.fps;
-      const due = this.start.time + timestamp;
-      for (let steps = stepsToReach(this.clockNow, due); steps > 0; steps = stepsToReach(this.clockNow, due)) {
+      for (;;) {
+        await this.follow(timestamp);
+        const steps = stepsToReach(this.clockNow, this.origin + timestamp);
+        if (steps === 0) break;
         const before = this.clockNow.time;
         this.target.step(steps);
         this.clockNow = await this.target.clock();
-        if (!(this.clockNow.time > before)) throw new Error(`record: the simulated time does not advance (t = ${this.clockNow.time} s after ${steps} more steps): the time step is 0 or the state is not finite`);
+        // A clock that went back was filled anew meanwhile: follow() takes it up on the next round.
+        if (this.clockNow.time === before) throw new Error(`record: the simulated time does not advance (t = ${before} s after ${steps} more steps): the time step is 0 or the state is not finite`);
       }
+      // Nothing may come between the draw and the capture: both in this task.
       this.target.draw();
       const sample = this.sampleOf(timestamp);
       await this.source.add(sample);
@@ -161,6 +173,20 @@ export class VideoRecording {
       this.onProgress?.(this.progress);
     } while (performance.now() < until);
     return this.progress;
+  }
+
+  /**
+   * Waits until steps may be encoded; where the fluid was filled anew since (a reset, a new scene),
+   * the clip goes on from its clock: the frame at `timestamp` is its present state.
+   */
+  private async follow(timestamp: number): Promise<void> {
+    const generation = await this.target.ready?.();
+    if (generation === undefined || generation === this.generation) return;
+    const first = this.generation === undefined;
+    this.generation = generation;
+    if (first) return;
+    this.clockNow = await this.target.clock();
+    this.origin = this.clockNow.time - timestamp;
   }
 
   /** Ends the file (every frame must have been added) and returns it as WebM. */

@@ -51,6 +51,16 @@ describe('files out of the page', () => {
     expect(r.wrong[2]).toMatch(/options must be an object.*got null/);
   });
 
+  it('fluid.record() goes on through a reset mid-clip, from the refilled fluid\'s clock', async () => {
+    const r = await page().run<{ webm: string; after: number; frames: number }>(FIXTURE, 'appRecordWithReset', 0.2, 30, 3);
+    const clip = await readClip(r.webm);
+    console.log(`record() through a reset: ${clip.frames} frames, ${clip.duration} s; the refilled fluid's clock at the end ${r.after} s`);
+    expect(clip.frames).toBe(6);
+    expect(r.frames).toBe(6);
+    // Frames 3 … 5 from the refilled fluid's t = 0: the last at 2/30 s of its clock, within one step (dt ≤ 5 ms).
+    expect(Math.abs(r.after - 2 / 30)).toBeLessThan(5e-3);
+  });
+
   it('the live validation\'s time series comes out as CSV: a header with units, rows in simulated time', async () => {
     const csv = await page().run<string>(FIXTURE, 'seriesCsv', 2500);
     const [header, ...rows] = csv.trim().split('\n');
