@@ -18,10 +18,7 @@ import type { RecordOptions } from './video-recording.ts';
 
 export const ELEMENT_NAME = 'sph-fluid';
 
-/**
- * The element's attributes that are not parameters of the simulation: HTML's own, and `poster`,
- * the picture or clip shown where it cannot run (src/app/poster.ts).
- */
+/** The attributes that are no parameters: HTML's own, and `poster` (shown where it cannot run: src/app/poster.ts). */
 const PAGE_ATTRIBUTES = new Set(['tabindex', 'style', 'class', 'id', 'poster']);
 
 /** Events the element dispatches (CustomEvent detail types). */
