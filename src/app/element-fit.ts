@@ -12,6 +12,8 @@ import type { FluidApp } from './fluid-app.ts';
  */
 export class ElementFit {
   private fit = new DeviceFit();
+  /** Says in the stats overlay, beside the count, whether it is the fitted one. */
+  private note: (text: string | null) => void = () => undefined;
 
   constructor(private readonly messages: ElementMessages) {}
 
@@ -23,13 +25,16 @@ export class ElementFit {
   /** The user set `particles`: the count is theirs from now on. */
   stop(): void {
     this.fit.stop();
+    this.note(null);
   }
 
   /**
    * Listens to `app`'s frames; `given`: the user gave `particles` (then nothing is fitted).
-   * `apply` sets a count as a default; `choose` sets it as the user's. Returns the unlisten function.
+   * `apply` sets a count as a default; `choose` sets it as the user's; `note` says beside the count
+   * in the stats overlay that it was fitted. Returns the unlisten function.
    */
-  attach(app: FluidApp, given: boolean, apply: (particles: number) => void, choose: (particles: number) => void): () => void {
+  attach(app: FluidApp, given: boolean, apply: (particles: number) => void, choose: (particles: number) => void, note: (text: string | null) => void): () => void {
+    this.note = note;
     if (given) this.fit.stop();
     const offStats = app.events.on('stats', (s) => {
       if (!this.fit.active || s.stepMs === null || s.renderMs === null || s.stepsPerFrame === 0) return;
@@ -44,6 +49,7 @@ export class ElementFit {
       const speed = (count: number) => 1000 / FIT_FPS / predictedFrameMs(sample, count);
       const percent = (count: number) => `${(100 * speed(count)).toPrecision(2)} % of real time`;
       apply(decision.particles);
+      note('fitted to this GPU');
       const chosen = speed(decision.particles) >= 1 ? `the most that keep real time at ${FIT_FPS} fps on this GPU` : `the fewest offered: on this GPU they run at about ${percent(decision.particles)}`;
       this.messages.list.show(
         `Particles: ${n(decision.particles)}, ${chosen} (${sample.particles === own ? 'measured' : 'predicted'}: ` +
@@ -54,7 +60,10 @@ export class ElementFit {
     const offReset = app.events.on('reset', () => this.fit.restart());
     const offChange = app.events.on('change', (c) => {
       // A new scene brings its own default count, fitted anew unless the user set one.
-      if (c.keys.includes('scene') && !c.keys.includes('particles')) this.fit = new DeviceFit();
+      if (c.keys.includes('scene') && !c.keys.includes('particles')) {
+        this.fit = new DeviceFit();
+        note(null);
+      }
       else this.fit.restart();
     });
     return () => {

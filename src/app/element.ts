@@ -276,6 +276,7 @@ export class SphFluidElement extends HTMLElement {
         given,
         (particles) => quietly(app.setParams({ particles }).then(() => this.syncPanel())),
         (particles) => quietly(this.setParams({ particles })),
+        (text) => (this.readouts.stats.countNote = text),
       ),
       app.events.on('stats', (s) => {
         // While the default count is fitted to the device, the fit answers a slow device.

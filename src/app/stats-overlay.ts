@@ -48,6 +48,8 @@ export class StatsOverlay {
   private expanded = false;
   private collapsed: boolean | null = storedCollapsed();
   private readonly frameMs = new RollingMedian(FRAME_WINDOW);
+  /** Said after the particle count, e.g. that it was fitted to the device (src/app/element-fit.ts). */
+  countNote: string | null = null;
 
   constructor(doc: Document) {
     this.element = doc.createElement('div');
@@ -106,7 +108,7 @@ export class StatsOverlay {
     const frameMs = this.frameMs.value;
     const fps = frameMs > 0 ? 1000 / frameMs : 0;
     const rate = frameMs > 0 ? `${fps >= 100 ? fps.toFixed(0) : fps.toPrecision(3)} fps · frame ${frameMs >= 100 ? frameMs.toFixed(0) : frameMs.toFixed(1)} ms` : 'first frames';
-    this.summary.textContent = `${rate} · ${s.particles.toLocaleString('en')} particles`;
+    this.summary.textContent = `${rate} · ${s.particles.toLocaleString('en')} particles${this.countNote ? ` (${this.countNote})` : ''}`;
     const rows = [
       `${s.stepsPerFrame} steps/frame · frame time: median of the last ${FRAME_WINDOW} frames`,
       `step ${s.stepMs !== null ? `${s.stepMs.toFixed(2)} ms` : '–'} · render ${s.renderMs !== null ? `${s.renderMs.toFixed(2)} ms` : '–'} (GPU)`,

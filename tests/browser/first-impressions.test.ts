@@ -50,19 +50,22 @@ describe('the default count fitted to the device', () => {
     // A small window: the fit measures the steps; the rendering at 800 × 600 would only slow the frames down.
     await p.page.setViewport({ width: 320, height: 240 });
     await p.goto('/index.html');
-    const r = await p.run<{ message: string | null; particles: number; filled: number; steppedFrames: number }>(FIXTURE, 'fitted', 150_000);
+    const r = await p.run<{ message: string | null; particles: number; filled: number; steppedFrames: number; overlay: string }>(FIXTURE, 'fitted', 150_000);
     console.log(`fit: ${r.message} (after ${r.steppedFrames} frames with steps; ${r.filled} particles)`);
     // SwiftShader is too slow for 30 fps even at the floor: the message says so, not that 4,096 keep it.
     expect(r.message).toMatch(/^Particles: 4,096, the fewest offered: on this GPU they run at about [\d.]+ % of real time \(measured: the dam break's default of 16,384 would run at about [\d.]+ % of real time\)\. Set "particles" to choose\.$/);
     expect(r.particles).toBe(4096);
     expect(r.filled).toBe(FITTED_FILL);
+    // The overlay says it too, beside the count.
+    expect(r.overlay).toContain('4,096 particles (fitted to this GPU)');
     // Given in the URL, the count is the user's: nothing is fitted, however slow.
     await p.goto('/index.html?particles=8192');
     // More frames than the fit decides after (two skipped, three measured).
-    const given = await p.run<{ message: string | null; particles: number; steppedFrames: number }>(FIXTURE, 'fitted', 120_000, 7);
+    const given = await p.run<{ message: string | null; particles: number; steppedFrames: number; overlay: string }>(FIXTURE, 'fitted', 120_000, 7);
     expect(given.steppedFrames).toBeGreaterThanOrEqual(7);
     expect(given.message).toBeNull();
     expect(given.particles).toBe(8192);
+    expect(given.overlay).not.toContain('fitted');
   });
 });
 
