@@ -63,8 +63,8 @@ export function seriesRow(e: LiveError): { columns: string[]; values: number[] }
       const values = [e.time];
       for (const b of e.bodies) {
         const name = b.label.replace(/[^A-Za-z0-9]+/g, '_');
-        columns.push(`${name}_Fx_N`, `${name}_Fy_N`, `${name}_Fz_N`, `${name}_y_m`, `${name}_speed_m_s`);
-        values.push(...b.force, b.height, b.speed);
+        columns.push(`${name}_Fx_N`, `${name}_Fy_N`, `${name}_Fz_N`, `${name}_Tx_Nm`, `${name}_Ty_Nm`, `${name}_Tz_Nm`, `${name}_y_m`, `${name}_speed_m_s`);
+        values.push(...b.force, ...b.torque, b.height, b.speed);
       }
       return { columns, values };
     }

@@ -34,7 +34,8 @@ export type LiveError =
 export interface LiveBodies {
   readonly kind: 'bodies';
   readonly time: number;
-  readonly bodies: readonly { readonly label: string; readonly fixed: boolean; readonly force: readonly number[]; readonly height: number; readonly speed: number }[];
+  /** Each body's force and torque (about its centre) from the fluid [N, N·m], height [m] and speed [m/s]. */
+  readonly bodies: readonly { readonly label: string; readonly fixed: boolean; readonly force: readonly number[]; readonly torque: readonly number[]; readonly height: number; readonly speed: number }[];
   readonly history: readonly number[];
   readonly peak: number;
 }
@@ -103,7 +104,7 @@ export class LiveValidation {
     return {
       kind: 'bodies',
       time,
-      bodies: bodies.map((b, k) => ({ label: labels[k] ?? `body ${k + 1}`, fixed: b.mass === 0, force: b.force, height: b.position[1], speed: Math.hypot(...b.velocity) })),
+      bodies: bodies.map((b, k) => ({ label: labels[k] ?? `body ${k + 1}`, fixed: b.mass === 0, force: b.force, torque: b.torque, height: b.position[1], speed: Math.hypot(...b.velocity) })),
       history: this.history,
       peak: this.peak,
     };

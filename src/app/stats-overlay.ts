@@ -158,14 +158,14 @@ export class StatsOverlay {
   }
 }
 
-/** The bodies' rows: a fixed body's load from the fluid with its history as a sparkline, a free body's height and speed. */
+/** The bodies' rows: a fixed body's load and torque from the fluid, the load's history as a sparkline; a free body's height, speed, |F| and |τ|. */
 function bodyRows(v: LiveBodies): string[] {
   const bars = '▁▂▃▄▅▆▇█';
   const top = Math.max(v.peak, 1e-9);
   const spark = v.history.map((f) => bars[Math.min(bars.length - 1, Math.floor((f / top) * bars.length))]).join('');
   return v.bodies.map((b, k) =>
     b.fixed
-      ? `${b.label}: force of the water (${b.force.map((f) => f.toFixed(3)).join(', ')}) N${k === 0 ? ` ${spark} peak ${v.peak.toFixed(3)} N` : ''}`
-      : `${b.label}: height ${(100 * b.height).toFixed(1)} cm, speed ${b.speed.toFixed(2)} m/s, force of the water ${Math.hypot(...b.force).toFixed(3)} N`,
+      ? `${b.label}: force of the water (${b.force.map((f) => f.toFixed(3)).join(', ')}) N, torque (${b.torque.map((t) => t.toFixed(4)).join(', ')}) N·m${k === 0 ? ` ${spark} peak ${v.peak.toFixed(3)} N` : ''}`
+      : `${b.label}: height ${(100 * b.height).toFixed(1)} cm, speed ${b.speed.toFixed(2)} m/s, force of the water ${Math.hypot(...b.force).toFixed(3)} N, torque ${Math.hypot(...b.torque).toFixed(4)} N·m`,
   );
 }

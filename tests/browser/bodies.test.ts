@@ -105,3 +105,17 @@ describe('bodies in the water', () => {
     expect(r.insideAtEnd).toBe(0);
   });
 });
+
+describe('the obstacle scene\'s overlay', () => {
+  const page = usePage('/index.html?scene=obstacle&particles=2048&stats=1');
+
+  // The rows' form: at the page's speed the front has not reached the box yet, so the figures are 0.
+  it('shows the force and the torque of the water on the box, with the load\'s history', async () => {
+    const p = page();
+    await p.run('/tests/browser/fixtures/demo.ts', 'ready', '#fluid', 1);
+    const lines = await p.run<string[]>('/tests/browser/fixtures/first-use.ts', 'overlayUntil', '#fluid', 'box: force of the water', 60);
+    const row = lines.find((l) => l.startsWith('box: force of the water')) ?? '';
+    console.log(`obstacle overlay: ${row}`);
+    expect(row).toMatch(/^box: force of the water \(-?[\d.]+, -?[\d.]+, -?[\d.]+\) N, torque \(-?[\d.]+, -?[\d.]+, -?[\d.]+\) N·m [▁▂▃▄▅▆▇█]+ peak [\d.]+ N$/);
+  });
+});

@@ -18,9 +18,10 @@ describe('the live validation\'s time series', () => {
   it('starts again when the readings change kind or bodies, and keeps at most MAX_ROWS', () => {
     const series = new LiveSeries();
     series.add({ kind: 'dam-break', time: 0.1, T: 1, Z: 1, experimentZ: 1, columnHeight: 0.1 });
-    const body = (label: string, time: number) => ({ kind: 'bodies' as const, time, bodies: [{ label, fixed: true, force: [1, 2, 3], height: 0.05, speed: 0 }], history: [], peak: 0 });
+    const body = (label: string, time: number) => ({ kind: 'bodies' as const, time, bodies: [{ label, fixed: true, force: [1, 2, 3], torque: [0.1, 0.2, 0.3], height: 0.05, speed: 0 }], history: [], peak: 0 });
     series.add(body('box', 0.2));
-    expect(series.columns).toEqual(['t_s', 'box_Fx_N', 'box_Fy_N', 'box_Fz_N', 'box_y_m', 'box_speed_m_s']);
+    expect(series.columns).toEqual(['t_s', 'box_Fx_N', 'box_Fy_N', 'box_Fz_N', 'box_Tx_Nm', 'box_Ty_Nm', 'box_Tz_Nm', 'box_y_m', 'box_speed_m_s']);
+    expect(series.csv().split('\n')[1]).toBe('0.2,1,2,3,0.1,0.2,0.3,0.05,0');
     expect(series.length).toBe(1);
     series.add(body('light box', 0.3));
     expect(series.columns?.[1]).toBe('light_box_Fx_N');
