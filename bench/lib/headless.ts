@@ -31,15 +31,16 @@ export async function withHeadlessPage<R>(
   try {
     const page = await browser.newPage();
     const failures: string[] = [];
+    // Every line from the page is progress: a job that writes none for silenceSeconds is stuck.
+    let lastSign = Date.now();
     page.on('console', (m) => {
       if (m.type() === 'error') failures.push(m.text());
       console.log(m.text());
+      lastSign = Date.now();
     });
     page.on('pageerror', (e) => failures.push(e instanceof Error ? e.message : String(e)));
     await page.goto(new URL(options.pagePath, server.url).href);
     const { pollSeconds = POLL_S, silenceSeconds = SILENCE_S } = options;
-    let lastSign = Date.now();
-    page.on('console', () => (lastSign = Date.now()));
     const evaluate = <T>(modulePath: string, exportName: string, ...args: unknown[]) =>
       page.evaluate(`import(${JSON.stringify(modulePath)}).then((m) => m[${JSON.stringify(exportName)}](...${JSON.stringify(args)}))`) as Promise<T>;
     // Each call is a job in the page, waited for in polls of pollSeconds (scripts/headless/page-jobs.ts):

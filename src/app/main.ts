@@ -1,21 +1,9 @@
 /** The demo page: one full-window simulation set up from the URL, with keyboard shortcuts. */
-import { parseParams } from '../params/validate.ts';
 import { SCENES } from '../scenes/catalog.ts';
-import { defineSphFluid, SphFluidElement } from './element.ts';
-import { pagePoster } from './poster.ts';
+import { pageElement } from './page-element.ts';
 
-defineSphFluid();
-// Created here, not in the HTML, so that the URL's values are set before it starts.
-const element = new SphFluidElement();
-// The poster shown where WebGPU is missing: the URL's `poster`, else the scene's from npm run posters.
-const { params, poster } = pagePoster(new URLSearchParams(location.search), location.href);
-const parsed = parseParams(params);
-element.pageDefaults = { controls: true }; // the demo page shows the panel; embeds and elements only when asked
-element.urlValues = parsed.values;
-element.urlErrors = parsed.errors;
-element.urlNotes = parsed.notes;
-element.pagePoster = poster;
-element.id = 'fluid';
+// The demo page shows the panel; embeds and elements only when asked.
+const element = pageElement({ controls: true });
 document.getElementById('stage')!.append(element);
 
 const title = document.getElementById('scene-title');
